@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(invoc VERSION 0.1.0 LANGUAGES CXX)
+
+# Layers (DESIGN.md): core <- models <- costs ; core <- solvers ; dsl -> everything ; app -> dsl.
+option(INVOC_BUILD_TESTS "Build the test suite" ON)
+option(INVOC_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(INVOC_WITH_MPI "Build MPI sweeps when MPI is found" ON)
+option(INVOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Numerical tests run many times slower unoptimised.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+if(INVOC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+
+# Every target includes from the project root: #include "core/expr.h".
+set(INVOC_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+set(INVOC_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models/data")
+
+add_subdirectory(core)
+add_subdirectory(models)
+add_subdirectory(costs)
+add_subdirectory(solvers)
+add_subdirectory(problems)
+add_subdirectory(dsl)
+add_subdirectory(app)
+
+if(INVOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(INVOC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is not built")
+  endif()
+endif()

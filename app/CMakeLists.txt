@@ -1,0 +1,1 @@
+# invoc_app: see DESIGN.md

@@ -1,0 +1,1 @@
+# invoc_costs: see DESIGN.md

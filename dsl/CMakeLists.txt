@@ -1,0 +1,1 @@
+# invoc_dsl: see DESIGN.md

@@ -1,0 +1,1 @@
+# invoc_models: see DESIGN.md

@@ -1,0 +1,1 @@
+# invoc_problems: see DESIGN.md

@@ -1,0 +1,1 @@
+# invoc_solvers: see DESIGN.md
