@@ -6,6 +6,8 @@ add_library(invoc_core
   sparsity.cc
   function.cc
   nlp.cc
+  block_nlp.cc
+  transcription.cc
 )
 add_library(invoc::core ALIAS invoc_core)
 target_include_directories(invoc_core PUBLIC ${INVOC_ROOT})

@@ -1,5 +1,6 @@
 #include "core/expr.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -324,6 +325,76 @@ double Evaluate(const Expr& e, const std::vector<Expr>& symbols,
     stack.pop_back();
   }
   return memo[e.node()];
+}
+
+namespace {
+Expr Rebuild(const Node* n, const Expr& a, const Expr& b) {
+  switch (n->op) {
+    case Op::kAdd: return a + b;
+    case Op::kSub: return a - b;
+    case Op::kMul: return a * b;
+    case Op::kDiv: return a / b;
+    case Op::kNeg: return -a;
+    case Op::kSquare: return square(a);
+    case Op::kSqrt: return sqrt(a);
+    case Op::kPowConst: return pow(a, n->value);
+    case Op::kExp: return exp(a);
+    case Op::kLog: return log(a);
+    case Op::kSin: return sin(a);
+    case Op::kCos: return cos(a);
+    case Op::kTan: return tan(a);
+    case Op::kTanh: return tanh(a);
+    case Op::kAtan2: return atan2(a, b);
+    case Op::kConstant:
+    case Op::kSymbol:
+      break;
+  }
+  return Expr(n);
+}
+}  // namespace
+
+std::vector<Expr> Substitute(const std::vector<Expr>& exprs, const std::vector<Expr>& from,
+                             const std::vector<Expr>& to) {
+  if (from.size() != to.size())
+    throw std::invalid_argument("Substitute: from and to differ in length");
+  std::unordered_map<const Node*, Expr> memo;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    if (!from[i].is_symbol())
+      throw std::invalid_argument("Substitute: " + ToString(from[i]) + " is not a symbol");
+    memo[from[i].node()] = to[i];
+  }
+  // Reachable nodes in increasing id order, so operands are rebuilt before their users.
+  std::unordered_set<const Node*> seen;
+  std::vector<const Node*> stack, order;
+  for (const Expr& e : exprs) stack.push_back(e.node());
+  while (!stack.empty()) {
+    const Node* n = stack.back();
+    stack.pop_back();
+    if (!seen.insert(n).second) continue;
+    order.push_back(n);
+    if (n->a) stack.push_back(n->a);
+    if (n->b) stack.push_back(n->b);
+  }
+  std::sort(order.begin(), order.end(),
+            [](const Node* x, const Node* y) { return x->id < y->id; });
+  for (const Node* n : order) {
+    if (memo.count(n)) continue;
+    if (Arity(n->op) == 0) {
+      memo.emplace(n, Expr(n));
+      continue;
+    }
+    const Expr a = memo.at(n->a);
+    const Expr b = n->b ? memo.at(n->b) : Expr(0.0);
+    memo.emplace(n, Rebuild(n, a, b));
+  }
+  std::vector<Expr> out;
+  out.reserve(exprs.size());
+  for (const Expr& e : exprs) out.push_back(memo.at(e.node()));
+  return out;
+}
+
+Expr Substitute(const Expr& e, const std::vector<Expr>& from, const std::vector<Expr>& to) {
+  return Substitute(std::vector<Expr>{e}, from, to)[0];
 }
 
 std::size_t CountNodes(const std::vector<Expr>& roots) {

@@ -122,6 +122,12 @@ Expr smooth_max(const Expr& a, const Expr& b, double eps);
 /// graph. Slow; for tests and one-off checks. Throws std::invalid_argument for a missing symbol.
 double Evaluate(const Expr& e, const std::vector<Expr>& symbols, const std::vector<double>& values);
 
+/// The expressions with every occurrence of from[i] (a symbol) replaced by to[i]; shared
+/// subexpressions are rebuilt once. Throws std::invalid_argument if a `from` entry is no symbol.
+std::vector<Expr> Substitute(const std::vector<Expr>& exprs, const std::vector<Expr>& from,
+                             const std::vector<Expr>& to);
+Expr Substitute(const Expr& e, const std::vector<Expr>& from, const std::vector<Expr>& to);
+
 /// Number of distinct nodes reachable from the given expressions (shared nodes counted once).
 std::size_t CountNodes(const std::vector<Expr>& roots);
 /// Total number of nodes in the process-wide pool.

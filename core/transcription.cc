@@ -1,0 +1,314 @@
+#include "core/transcription.h"
+
+#include <stdexcept>
+
+namespace invoc::core {
+namespace {
+
+ExprVector Concat(std::initializer_list<const ExprVector*> parts) {
+  ExprVector out;
+  for (const ExprVector* p : parts) out.insert(out.end(), p->begin(), p->end());
+  return out;
+}
+
+std::string Name(const std::vector<std::string>& names, int i, const char* fallback) {
+  return i < static_cast<int>(names.size()) ? names[i] : fallback + std::to_string(i);
+}
+
+}  // namespace
+
+const char* SchemeName(Scheme s) {
+  switch (s) {
+    case Scheme::kTrapezoidal: return "trapezoidal";
+    case Scheme::kEuler: return "euler";
+    case Scheme::kHermiteSimpson: return "hermite-simpson";
+  }
+  return "?";
+}
+
+std::vector<std::string> SchemeNames() { return {"trapezoidal", "euler", "hermite-simpson"}; }
+
+Scheme ParseScheme(const std::string& name) {
+  if (name == "trapezoidal") return Scheme::kTrapezoidal;
+  if (name == "euler") return Scheme::kEuler;
+  if (name == "hermite-simpson") return Scheme::kHermiteSimpson;
+  throw std::invalid_argument("unknown scheme '" + name +
+                              "'; allowed: trapezoidal, euler, hermite-simpson");
+}
+
+int SchemeOrder(Scheme s) {
+  switch (s) {
+    case Scheme::kTrapezoidal: return 2;
+    case Scheme::kEuler: return 1;
+    case Scheme::kHermiteSimpson: return 4;
+  }
+  return 0;
+}
+
+Transcription::Transcription(const OcpSpec& spec)
+    : scheme_(spec.scheme),
+      n_(spec.intervals),
+      ns_(static_cast<int>(spec.state.size())),
+      nu_(static_cast<int>(spec.control.size())),
+      nz_(ns_ + nu_),
+      nt_(static_cast<int>(spec.terms.size())),
+      nc_(static_cast<int>(spec.path.size())) {
+  if (n_ < 1) throw std::invalid_argument("transcription: intervals must be at least 1");
+  if (!(spec.duration > 0.0))
+    throw std::invalid_argument("transcription: duration must be positive");
+  if (static_cast<int>(spec.dynamics.size()) != ns_)
+    throw std::invalid_argument("transcription: dynamics must have one entry per state");
+  if (!spec.term_names.empty() && static_cast<int>(spec.term_names.size()) != nt_)
+    throw std::invalid_argument("transcription: term_names and terms differ in length");
+  if (spec.parameters.size() != spec.parameter_values.size())
+    throw std::invalid_argument("transcription: parameters and their values differ in length");
+  if ((!spec.lower.empty() && static_cast<int>(spec.lower.size()) != nz_) ||
+      (!spec.upper.empty() && static_cast<int>(spec.upper.size()) != nz_))
+    throw std::invalid_argument("transcription: node bounds must have one entry per component");
+  h_ = spec.duration / n_;
+  scales_ = spec.term_scales.empty() ? std::vector<double>(nt_, 1.0) : spec.term_scales;
+  weights_ = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
+  if (static_cast<int>(scales_.size()) != nt_ || static_cast<int>(weights_.size()) != nt_)
+    throw std::invalid_argument("transcription: term_scales/weights must match the terms");
+
+  const ExprVector z = Concat({&spec.state, &spec.control});
+  const ExprVector& par = spec.parameters;
+  const bool hs = scheme_ == Scheme::kHermiteSimpson;
+  const int nb0 = static_cast<int>(spec.start.size()) + (scheme_ == Scheme::kEuler ? nu_ : 0);
+  const int nbT = static_cast<int>(spec.goal.size());
+  const int num_vars = (n_ + 1) * nz_ + (hs ? n_ * nu_ : 0);
+  const int defect_rows = n_ * ns_, path_rows = (n_ + 1) * nc_;
+  const int num_cons = defect_rows + path_rows + nb0 + nbT;
+  nlp_ = std::make_shared<BlockNlp>(num_vars, num_cons);
+
+  // Quadrature weights of the node integrands.
+  beta_.assign(n_ + 1, h_);
+  switch (scheme_) {
+    case Scheme::kTrapezoidal: beta_.front() = beta_.back() = h_ / 2; break;
+    case Scheme::kEuler: beta_.front() = 0.0; break;
+    case Scheme::kHermiteSimpson:
+      beta_.assign(n_ + 1, h_ / 3);
+      beta_.front() = beta_.back() = h_ / 6;
+      break;
+  }
+
+  // Node kind: [terms…, r, path…] of (z; p).
+  {
+    ExprVector out = spec.terms;
+    out.push_back(spec.regularization);
+    out.insert(out.end(), spec.path.begin(), spec.path.end());
+    node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", z, par, out));
+    for (int k = 0; k <= n_; ++k) {
+      BlockInstance in;
+      for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
+      in.params = spec.parameter_values;
+      for (int i = 0; i < nt_; ++i) {
+        in.rows.push_back(BlockInstance::kObjective);
+        in.coefs.push_back(beta_[k] * weights_[i] * scales_[i]);
+      }
+      in.rows.push_back(BlockInstance::kObjective);
+      in.coefs.push_back(beta_[k]);
+      for (int c = 0; c < nc_; ++c) {
+        in.rows.push_back(defect_rows + k * nc_ + c);
+        in.coefs.push_back(1.0);
+      }
+      nlp_->AddInstance(node_kind_, std::move(in));
+    }
+  }
+
+  // Interval kind: defects (and Simpson midpoint integrands) of (z_k, z_{k+1}[, u_c]; h, p).
+  {
+    const ExprVector z0 = Expr::Symbols("z0", nz_), z1 = Expr::Symbols("z1", nz_);
+    const ExprVector uc = hs ? Expr::Symbols("uc", nu_) : ExprVector{};
+    const Expr h = Expr::Symbol("h");
+    const ExprVector f0 = Substitute(spec.dynamics, z, z0);
+    const ExprVector f1 = Substitute(spec.dynamics, z, z1);
+    ExprVector out;
+    ExprVector mid_terms;
+    Expr mid_reg(0.0);
+    if (hs) {
+      ExprVector zc;
+      for (int i = 0; i < ns_; ++i)
+        zc.push_back(0.5 * (z0[i] + z1[i]) + h / 8.0 * (f0[i] - f1[i]));
+      zc.insert(zc.end(), uc.begin(), uc.end());
+      const ExprVector fc = Substitute(spec.dynamics, z, zc);
+      for (int i = 0; i < ns_; ++i)
+        out.push_back(z1[i] - z0[i] - h / 6.0 * (f0[i] + 4.0 * fc[i] + f1[i]));
+      mid_terms = Substitute(spec.terms, z, zc);
+      mid_reg = Substitute(spec.regularization, z, zc);
+    } else {
+      for (int i = 0; i < ns_; ++i) {
+        out.push_back(scheme_ == Scheme::kTrapezoidal ? z1[i] - z0[i] - h / 2.0 * (f0[i] + f1[i])
+                                                      : z1[i] - z0[i] - h * f1[i]);
+      }
+    }
+    out.insert(out.end(), mid_terms.begin(), mid_terms.end());
+    if (hs) out.push_back(mid_reg);
+    ExprVector y = Concat({&z0, &z1, &uc});
+    ExprVector p{h};
+    p.insert(p.end(), par.begin(), par.end());
+    interval_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("interval", y, p, out));
+    for (int k = 0; k < n_; ++k) {
+      BlockInstance in;
+      for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
+      for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k + 1, i));
+      for (int j = 0; hs && j < nu_; ++j) in.vars.push_back(MidpointIndex(k, j));
+      in.params.push_back(h_);
+      in.params.insert(in.params.end(), spec.parameter_values.begin(),
+                       spec.parameter_values.end());
+      for (int i = 0; i < ns_; ++i) {
+        in.rows.push_back(k * ns_ + i);
+        in.coefs.push_back(1.0);
+      }
+      if (hs) {
+        for (int i = 0; i < nt_; ++i) {
+          in.rows.push_back(BlockInstance::kObjective);
+          in.coefs.push_back(4.0 * h_ / 6.0 * weights_[i] * scales_[i]);
+        }
+        in.rows.push_back(BlockInstance::kObjective);
+        in.coefs.push_back(4.0 * h_ / 6.0);
+      }
+      nlp_->AddInstance(interval_kind_, std::move(in));
+    }
+  }
+
+  // Boundary kinds.
+  int row = defect_rows + path_rows;
+  auto add_boundary = [&](const char* name, ExprVector out, int k) {
+    if (out.empty()) return -1;
+    const int kind = nlp_->AddKind(std::make_shared<BlockKind>(name, z, par, out));
+    BlockInstance in;
+    for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
+    in.params = spec.parameter_values;
+    for (std::size_t o = 0; o < out.size(); ++o) {
+      in.rows.push_back(row++);
+      in.coefs.push_back(1.0);
+    }
+    nlp_->AddInstance(kind, std::move(in));
+    return kind;
+  };
+  ExprVector start = spec.start;
+  if (scheme_ == Scheme::kEuler)
+    start.insert(start.end(), spec.control.begin(), spec.control.end());
+  start_kind_ = add_boundary("start", start, 0);
+  goal_kind_ = add_boundary("goal", spec.goal, n_);
+
+  // Bounds and names.
+  for (int k = 0; k <= n_; ++k) {
+    for (int i = 0; i < nz_; ++i) {
+      const int g = NodeIndex(k, i);
+      if (!spec.lower.empty()) nlp_->x_lower()[g] = spec.lower[i];
+      if (!spec.upper.empty()) nlp_->x_upper()[g] = spec.upper[i];
+    }
+  }
+  for (int k = 0; hs && k < n_; ++k) {
+    for (int j = 0; j < nu_; ++j) {
+      const int g = MidpointIndex(k, j);
+      if (!spec.lower.empty()) nlp_->x_lower()[g] = spec.lower[ns_ + j];
+      if (!spec.upper.empty()) nlp_->x_upper()[g] = spec.upper[ns_ + j];
+    }
+  }
+  auto& vn = nlp_->variable_names();
+  vn.resize(num_vars);
+  for (int k = 0; k <= n_; ++k) {
+    for (int i = 0; i < ns_; ++i)
+      vn[NodeIndex(k, i)] = Name(spec.state_names, i, "s") + "[k=" + std::to_string(k) + "]";
+    for (int j = 0; j < nu_; ++j)
+      vn[NodeIndex(k, ns_ + j)] =
+          Name(spec.control_names, j, "u") + "[k=" + std::to_string(k) + "]";
+  }
+  for (int k = 0; hs && k < n_; ++k)
+    for (int j = 0; j < nu_; ++j)
+      vn[MidpointIndex(k, j)] =
+          Name(spec.control_names, j, "u") + "[mid k=" + std::to_string(k) + "]";
+  auto& cn = nlp_->constraint_names();
+  cn.resize(num_cons);
+  for (int k = 0; k < n_; ++k)
+    for (int i = 0; i < ns_; ++i)
+      cn[k * ns_ + i] = "defect " + Name(spec.state_names, i, "s") + "[k=" + std::to_string(k) +
+                        "]";
+  for (int k = 0; k <= n_; ++k)
+    for (int c = 0; c < nc_; ++c)
+      cn[defect_rows + k * nc_ + c] = "path[" + std::to_string(c) + "][k=" + std::to_string(k) +
+                                      "]";
+  for (int r = defect_rows + path_rows; r < defect_rows + path_rows + nb0; ++r)
+    cn[r] = "start[" + std::to_string(r - defect_rows - path_rows) + "]";
+  for (int r = defect_rows + path_rows + nb0; r < num_cons; ++r)
+    cn[r] = "goal[" + std::to_string(r - defect_rows - path_rows - nb0) + "]";
+
+  nlp_->Finalize();
+}
+
+void Transcription::SetWeights(const std::vector<double>& w) {
+  if (static_cast<int>(w.size()) != nt_)
+    throw std::invalid_argument("SetWeights: expected " + std::to_string(nt_) + " weights");
+  weights_ = w;
+  for (int k = 0; k <= n_; ++k) {
+    BlockInstance& in = nlp_->instance(node_kind_, k);
+    for (int i = 0; i < nt_; ++i) in.coefs[i] = beta_[k] * weights_[i] * scales_[i];
+  }
+  if (scheme_ == Scheme::kHermiteSimpson) {
+    for (int k = 0; k < n_; ++k) {
+      BlockInstance& in = nlp_->instance(interval_kind_, k);
+      for (int i = 0; i < nt_; ++i) in.coefs[ns_ + i] = 4.0 * h_ / 6.0 * weights_[i] * scales_[i];
+    }
+  }
+}
+
+void Transcription::SetInitialGuess(const std::vector<std::vector<double>>& nodes) {
+  if (static_cast<int>(nodes.size()) != n_ + 1)
+    throw std::invalid_argument("SetInitialGuess: expected N+1 node vectors");
+  auto& x0 = nlp_->x0();
+  for (int k = 0; k <= n_; ++k) {
+    if (static_cast<int>(nodes[k].size()) != nz_)
+      throw std::invalid_argument("SetInitialGuess: node vector of wrong size");
+    for (int i = 0; i < nz_; ++i) x0[NodeIndex(k, i)] = nodes[k][i];
+  }
+  if (scheme_ == Scheme::kHermiteSimpson)
+    for (int k = 0; k < n_; ++k)
+      for (int j = 0; j < nu_; ++j)
+        x0[MidpointIndex(k, j)] = 0.5 * (nodes[k][ns_ + j] + nodes[k + 1][ns_ + j]);
+}
+
+std::vector<std::vector<double>> Transcription::Nodes(const double* x) const {
+  std::vector<std::vector<double>> out(n_ + 1, std::vector<double>(nz_));
+  for (int k = 0; k <= n_; ++k)
+    for (int i = 0; i < nz_; ++i) out[k][i] = x[NodeIndex(k, i)];
+  return out;
+}
+
+std::vector<double> Transcription::Times() const {
+  std::vector<double> t(n_ + 1);
+  for (int k = 0; k <= n_; ++k) t[k] = k * h_;
+  return t;
+}
+
+std::vector<double> Transcription::TermIntegrals(const double* x) const {
+  const auto outputs = nlp_->BlockOutputs(x);
+  const int no = nlp_->kind(node_kind_).num_outputs();
+  std::vector<double> integral(nt_, 0.0);
+  for (int k = 0; k <= n_; ++k)
+    for (int i = 0; i < nt_; ++i)
+      integral[i] += beta_[k] * scales_[i] * outputs[node_kind_][k * no + i];
+  if (scheme_ == Scheme::kHermiteSimpson) {
+    const int ni = nlp_->kind(interval_kind_).num_outputs();
+    for (int k = 0; k < n_; ++k)
+      for (int i = 0; i < nt_; ++i)
+        integral[i] += 4.0 * h_ / 6.0 * scales_[i] * outputs[interval_kind_][k * ni + ns_ + i];
+  }
+  return integral;
+}
+
+double Transcription::RegularizationIntegral(const double* x) const {
+  const auto outputs = nlp_->BlockOutputs(x);
+  const int no = nlp_->kind(node_kind_).num_outputs();
+  double r = 0.0;
+  for (int k = 0; k <= n_; ++k) r += beta_[k] * outputs[node_kind_][k * no + nt_];
+  if (scheme_ == Scheme::kHermiteSimpson) {
+    const int ni = nlp_->kind(interval_kind_).num_outputs();
+    for (int k = 0; k < n_; ++k) r += 4.0 * h_ / 6.0 * outputs[interval_kind_][k * ni + ns_ + nt_];
+  }
+  return r;
+}
+
+}  // namespace invoc::core

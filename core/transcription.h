@@ -1,0 +1,126 @@
+// Direct transcription of a fixed-duration optimal control problem into a BlockNlp.
+//
+// The continuous problem, with node vector z = (s, u), state s and control u:
+//
+//   minimise  ∫₀ᵀ Σᵢ wᵢ σᵢ ℓᵢ(s, u) + r(s, u) dt
+//   s.t.      ṡ = f(s, u),  c(s, u) = 0 on [0, T],  b₀(z(0)) = 0,  b_T(z(T)) = 0,
+//             z_lower ≤ z ≤ z_upper
+//
+// with integrands ℓᵢ (the cost terms, scale σᵢ, weight wᵢ), a fixed regularisation r, dynamics f,
+// path constraints c and boundary conditions b. On N intervals of length h = T/N with nodes
+// k = 0…N, the variables are X = (z₀, …, z_N[, u_c,0 … u_c,N−1]) and the schemes are
+//
+//   trapezoidal      s_{k+1} − s_k − h/2 (f_k + f_{k+1}) = 0;  ∫ ≈ Σ βₖ ℓ(z_k), β = h/2, h, …, h, h/2
+//   euler (implicit) s_{k+1} − s_k − h f_{k+1} = 0;           ∫ ≈ Σ_{k≥1} h ℓ(z_k);
+//                    u₀ enters neither, so it is pinned by the constraint u₀ = 0
+//   hermite-simpson  s_c = (s_k + s_{k+1})/2 + h/8 (f_k − f_{k+1}),  f_c = f(s_c, u_c),
+//                    s_{k+1} − s_k − h/6 (f_k + 4 f_c + f_{k+1}) = 0;
+//                    ∫ ≈ Σ h/6 (ℓ(z_k) + 4 ℓ(s_c, u_c) + ℓ(z_{k+1}))  (Simpson)
+//
+// Integrands, path and boundary functions are node-local and the defects interval-local, so the
+// NLP has four block kinds whatever N is: node, interval, start and goal.
+#ifndef INVOC_CORE_TRANSCRIPTION_H_
+#define INVOC_CORE_TRANSCRIPTION_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/block_nlp.h"
+#include "core/expr.h"
+
+namespace invoc::core {
+
+enum class Scheme { kTrapezoidal, kEuler, kHermiteSimpson };
+
+/// "trapezoidal", "euler", "hermite-simpson".
+const char* SchemeName(Scheme s);
+/// Parses a scheme name; throws std::invalid_argument listing the allowed names.
+Scheme ParseScheme(const std::string& name);
+std::vector<std::string> SchemeNames();
+/// Order of accuracy of the scheme's state approximation (2, 1, 4).
+int SchemeOrder(Scheme s);
+
+/// The continuous problem, in symbols of one node. Parameters are symbols with values fixed per
+/// problem (start and goal, say) that any function may use; they are inputs, not variables.
+struct OcpSpec {
+  ExprVector state;           ///< s
+  ExprVector control;         ///< u
+  ExprVector dynamics;        ///< f(s, u) = ṡ, one per state
+  std::vector<std::string> term_names;
+  ExprVector terms;           ///< ℓᵢ(s, u)
+  std::vector<double> term_scales;   ///< σᵢ (empty: all 1)
+  std::vector<double> weights;       ///< wᵢ (empty: all 1)
+  Expr regularization = Expr(0.0);   ///< r(s, u), weight 1
+  ExprVector path;            ///< c(s, u) = 0 at every node
+  ExprVector start;           ///< b₀(s, u) = 0 at node 0
+  ExprVector goal;            ///< b_T(s, u) = 0 at node N
+  ExprVector parameters;      ///< symbols
+  std::vector<double> parameter_values;
+  std::vector<double> lower, upper;  ///< bounds on z = (s, u) at every node; empty: none
+  std::vector<std::string> state_names, control_names;  ///< for messages; optional
+  double duration = 1.0;
+  int intervals = 50;
+  Scheme scheme = Scheme::kTrapezoidal;
+};
+
+/// The transcribed problem: a BlockNlp plus the maps between X and the nodes.
+class Transcription {
+ public:
+  /// Throws std::invalid_argument for inconsistent sizes or a non-positive duration or N.
+  explicit Transcription(const OcpSpec& spec);
+
+  BlockNlp& nlp() { return *nlp_; }
+  const BlockNlp& nlp() const { return *nlp_; }
+  std::shared_ptr<BlockNlp> shared_nlp() const { return nlp_; }
+
+  int intervals() const { return n_; }
+  int node_size() const { return nz_; }
+  int num_states() const { return ns_; }
+  int num_controls() const { return nu_; }
+  int num_terms() const { return nt_; }
+  double step() const { return h_; }
+  double duration() const { return h_ * n_; }
+  Scheme scheme() const { return scheme_; }
+  /// Global index of component i of z_k.
+  int NodeIndex(int k, int i) const { return k * nz_ + i; }
+  /// Global index of component j of the midpoint control of interval k (hermite-simpson).
+  int MidpointIndex(int k, int j) const { return (n_ + 1) * nz_ + k * nu_ + j; }
+  /// Quadrature weight βₖ of node k.
+  double NodeWeight(int k) const { return beta_[k]; }
+
+  /// Sets the weights wᵢ (the objective coefficients change; nothing is recompiled).
+  void SetWeights(const std::vector<double>& w);
+  const std::vector<double>& weights() const { return weights_; }
+  const std::vector<double>& term_scales() const { return scales_; }
+
+  /// Initial guess from node values z_k (N+1 rows of node_size()); midpoint controls are set to
+  /// the mean of their neighbours' controls.
+  void SetInitialGuess(const std::vector<std::vector<double>>& nodes);
+  /// The node values z_k of a solution vector.
+  std::vector<std::vector<double>> Nodes(const double* x) const;
+  /// Times t_k = k h.
+  std::vector<double> Times() const;
+
+  /// ∫ σᵢ ℓᵢ dt under the scheme's quadrature (unweighted, scaled), per term, at x.
+  std::vector<double> TermIntegrals(const double* x) const;
+  /// ∫ r dt at x.
+  double RegularizationIntegral(const double* x) const;
+
+  /// Kind indices inside nlp(): node kind outputs are [terms…, r, path…]; the interval kind's
+  /// [defects…, (hermite-simpson) midpoint terms…, midpoint r].
+  int node_kind() const { return node_kind_; }
+  int interval_kind() const { return interval_kind_; }
+
+ private:
+  std::shared_ptr<BlockNlp> nlp_;
+  Scheme scheme_;
+  int n_, ns_, nu_, nz_, nt_, nc_;
+  double h_;
+  std::vector<double> beta_, weights_, scales_;
+  int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;
+};
+
+}  // namespace invoc::core
+
+#endif  // INVOC_CORE_TRANSCRIPTION_H_
