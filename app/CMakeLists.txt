@@ -1,1 +1,39 @@
-# invoc_app: see DESIGN.md
+# The `invoc` executable (CLI11). One file per subcommand: app/cmd_<name>.cc; the list of
+# registrations is app/commands.cc.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
+
+set(INVOC_APP_SOURCES
+  main.cc
+  commands.cc
+  cmd_solve.cc
+  cmd_identify.cc
+  cmd_transfer.cc
+  cmd_cluster.cc
+  cmd_sweep.cc
+  cmd_sparsity.cc
+  cmd_validate.cc
+  cmd_list.cc
+  cmd_check.cc
+  cmd_dtw.cc
+  cmd_synth.cc
+  cmd_pipeline.cc
+)
+# `invoc model` is the models developer's app/cmd_model.cc; a placeholder stands in until it exists.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_model.cc)
+  list(APPEND INVOC_APP_SOURCES cmd_model.cc)
+else()
+  list(APPEND INVOC_APP_SOURCES cmd_model_placeholder.cc)
+endif()
+
+add_executable(invoc ${INVOC_APP_SOURCES})
+target_include_directories(invoc PRIVATE ${INVOC_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(invoc PRIVATE invoc::core CLI11::CLI11)
+if(TARGET invoc::solvers)
+  target_link_libraries(invoc PRIVATE invoc::solvers)
+endif()
+if(TARGET invoc::dsl)
+  target_link_libraries(invoc PRIVATE invoc::dsl)
+endif()
+if(TARGET invoc::models)
+  target_link_libraries(invoc PRIVATE invoc::models)
+endif()
