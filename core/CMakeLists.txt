@@ -6,6 +6,7 @@ add_library(invoc_core
   sparsity.cc
   function.cc
   nlp.cc
+  derivative_check.cc
   block_nlp.cc
   transcription.cc
 )

@@ -1,3 +1,3 @@
 invoc_test_executable(core_tests
-  SOURCES expr_test.cc derivative_test.cc sparsity_test.cc function_test.cc
+  SOURCES expr_test.cc derivative_test.cc sparsity_test.cc function_test.cc transcription_test.cc
   LIBS invoc::core)

@@ -1,0 +1,114 @@
+// The lower-level problem of invoc: the optimal reaching motion of an arm under a weighted sum
+// of cost terms, transcribed into a node-structured NLP (core/transcription.h).
+//
+//   node state s = (q, q̇, q̈[, F]), control u = (q⃛[, Ḟ]), ṡ = (q̇, q̈, q⃛[, Ḟ])
+//   path constraint (with muscles):  A(q) F − ID(q, q̇, q̈) = 0
+//   start: q = q_start, q̇ = q̈ = 0;   goal: q = q_goal or p_hand(q) = p_goal, q̇ = q̈ = 0
+//   cost:  Σᵢ wᵢ ∫ ℓᵢ dt / refᵢ  +  ε ∫ (‖q⃛‖²/ref_q⃛ + ‖F‖²/ref_F + ‖Ḟ‖²/ref_Ḟ) dt
+//
+// refᵢ normalises term i: by default its integral over the *reference motion* of the task, the
+// joint-space minimum-jerk interpolation q(t) = q₀ + (q₁ − q₀)(10s³ − 15s⁴ + 6s⁵), s = t/T,
+// from the start posture to the posture that inverse kinematics gives for the goal hand position
+// (seeded at the start posture), with F = A⁺ ID. It depends only on the model, the duration, the
+// start posture and the goal hand position — what a recording fixes too — so weights identified
+// from a solved motion's recording come back unscaled. The ε terms regularise the modes that no
+// cost term sees (redundant muscle forces, the alternating mode of Ḟ, the joint null space of a
+// hand-only cost); DESIGN.md's numerics section gives ε ≈ 1e-6.
+#ifndef INVOC_COSTS_REACHING_PROBLEM_H_
+#define INVOC_COSTS_REACHING_PROBLEM_H_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/transcription.h"
+#include "costs/arm_symbols.h"
+#include "costs/cost_registry.h"
+#include "models/arm_functions.h"
+#include "models/arm_model.h"
+
+namespace invoc::costs {
+
+/// A configured term: registry name, options, weight and optional fixed reference value.
+struct TermChoice {
+  std::string name;
+  TermOptions options;
+  double weight = 1.0;
+  std::optional<double> reference;  ///< nullopt: 'auto' (the reference motion)
+};
+
+/// Start or goal: joint angles (rad, active joints) or a position of `point` (m, base frame).
+struct Endpoint {
+  std::vector<double> q;
+  std::vector<double> position;
+  std::string point = "hand";
+  bool is_position() const { return q.empty(); }
+};
+
+struct ReachingSpec {
+  models::ArmModel model;
+  std::vector<TermChoice> terms;
+  Endpoint start, goal;
+  double duration = 1.0;
+  int intervals = 50;
+  core::Scheme scheme = core::Scheme::kTrapezoidal;
+  double regularization = 1e-6;  ///< ε, relative to each regularised quantity's reference
+  bool joint_bounds = true;      ///< model joint ranges as bounds on q
+  bool velocity_bounds = true;   ///< model velocity limits as bounds on q̇
+};
+
+/// A motion sampled at the nodes: times, joint angles and each named point's positions.
+struct Motion {
+  std::vector<double> t;
+  std::vector<std::vector<double>> q;                               ///< [k][joint]
+  std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz]
+};
+
+class ReachingProblem {
+ public:
+  /// Builds the symbols, the transcription, the normalisation and the initial guess. Throws
+  /// std::invalid_argument with a readable message for an unknown term, a wrong number of joint
+  /// angles, or a goal that inverse kinematics cannot reach.
+  explicit ReachingProblem(const ReachingSpec& spec,
+                           const CostRegistry& registry = CostRegistry::Builtin());
+
+  core::Transcription& transcription() { return *transcription_; }
+  const core::Transcription& transcription() const { return *transcription_; }
+  const ReachingSpec& spec() const { return spec_; }
+  const models::ArmFunctions& arm() const { return *arm_; }
+  std::vector<std::string> term_names() const;
+
+  /// Resolved start and goal postures (goal: the inverse-kinematics posture for a hand goal).
+  const std::vector<double>& start_q() const { return start_q_; }
+  const std::vector<double>& goal_q() const { return goal_q_; }
+  /// Reference value refᵢ of each term (its integral over the reference motion, or as given).
+  const std::vector<double>& references() const { return references_; }
+  /// The reference motion's node values (for a hand goal also the initial guess).
+  const std::vector<std::vector<double>>& reference_nodes() const { return reference_nodes_; }
+
+  /// Changes the weights (no recompilation).
+  void SetWeights(const std::vector<double>& w) { transcription_->SetWeights(w); }
+  /// The motion of a solution vector x.
+  Motion Extract(const double* x) const;
+  /// Each term's normalised integral ∫ ℓᵢ dt / refᵢ at x.
+  std::vector<double> NormalizedTermValues(const double* x) const;
+
+ private:
+  void ResolveEndpoints();
+  void BuildReferenceMotion();
+  /// Node values of the joint-space minimum-jerk motion from start_q_ to q_end, F = A⁺ ID.
+  std::vector<std::vector<double>> MinimumJerkNodes(const std::vector<double>& q_end) const;
+
+  ReachingSpec spec_;
+  std::unique_ptr<models::ArmFunctions> arm_;
+  std::unique_ptr<ArmSymbols> symbols_;
+  std::unique_ptr<core::Transcription> transcription_;
+  std::vector<double> start_q_, goal_q_, references_;
+  std::vector<std::vector<double>> reference_nodes_, guess_nodes_;
+};
+
+}  // namespace invoc::costs
+
+#endif  // INVOC_COSTS_REACHING_PROBLEM_H_
