@@ -12,3 +12,4 @@ function(invoc_test_executable name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(solvers)

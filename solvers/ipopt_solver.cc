@@ -1,0 +1,407 @@
+#include "solvers/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+
+namespace invoc::solvers {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+bool AllFinite(const double* v, long n) {
+  for (long i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// Ipopt's ApplicationReturnStatus as a status word and a sentence.
+void DescribeStatus(Ipopt::ApplicationReturnStatus s, std::string* word, std::string* message) {
+  using A = Ipopt::ApplicationReturnStatus;
+  switch (s) {
+    case A::Solve_Succeeded:
+      *word = "solved", *message = "optimal solution found";
+      return;
+    case A::Solved_To_Acceptable_Level:
+      *word = "solved_to_acceptable_level";
+      *message = "solved to the acceptable (not the desired) tolerance";
+      return;
+    case A::Infeasible_Problem_Detected:
+      *word = "infeasible_problem_detected";
+      *message = "the problem appears locally infeasible";
+      return;
+    case A::Search_Direction_Becomes_Too_Small:
+      *word = "search_direction_becomes_too_small";
+      *message = "the search direction became too small";
+      return;
+    case A::Diverging_Iterates:
+      *word = "diverging_iterates", *message = "the iterates diverge";
+      return;
+    case A::User_Requested_Stop:
+      *word = "user_requested_stop", *message = "stopped by the progress callback";
+      return;
+    case A::Feasible_Point_Found:
+      *word = "feasible_point_found", *message = "a feasible point was found";
+      return;
+    case A::Maximum_Iterations_Exceeded:
+      *word = "maximum_iterations_exceeded";
+      *message = "the iteration limit (max_iter) was reached";
+      return;
+    case A::Restoration_Failed:
+      *word = "restoration_failed", *message = "the feasibility restoration phase failed";
+      return;
+    case A::Error_In_Step_Computation:
+      *word = "error_in_step_computation", *message = "error in the step computation";
+      return;
+    case A::Maximum_CpuTime_Exceeded:
+      *word = "maximum_cpu_time_exceeded";
+      *message = "the CPU time limit (max_cpu_time) was reached";
+      return;
+    case A::Not_Enough_Degrees_Of_Freedom:
+      *word = "not_enough_degrees_of_freedom";
+      *message = "more equality constraints than variables";
+      return;
+    case A::Invalid_Problem_Definition:
+      *word = "invalid_problem_definition", *message = "the problem definition is invalid";
+      return;
+    case A::Invalid_Option:
+      *word = "invalid_option", *message = "an Ipopt option is invalid";
+      return;
+    case A::Invalid_Number_Detected:
+      *word = "invalid_number_detected";
+      *message = "a function returned NaN or inf where Ipopt could not recover";
+      return;
+    case A::Unrecoverable_Exception:
+      *word = "unrecoverable_exception", *message = "Ipopt raised an unrecoverable exception";
+      return;
+    case A::NonIpopt_Exception_Thrown:
+      *word = "non_ipopt_exception_thrown", *message = "an exception was thrown inside Ipopt";
+      return;
+    case A::Insufficient_Memory:
+      *word = "insufficient_memory", *message = "not enough memory";
+      return;
+    case A::Internal_Error:
+      *word = "internal_error", *message = "Ipopt internal error";
+      return;
+  }
+  *word = "unknown", *message = "unknown Ipopt status";
+}
+
+/// The TNLP over a core::Nlp. Every callback is timed, guarded against exceptions and checked
+/// for non-finite results; returning false tells Ipopt the evaluation failed at that point.
+class NlpAdapter : public Ipopt::TNLP {
+ public:
+  NlpAdapter(core::Nlp* nlp, const WarmStart* warm, const ProgressCallback* progress,
+             SolveReport* report)
+      : nlp_(nlp), warm_(warm), progress_(progress), report_(report) {}
+
+  double callback_seconds() const { return callback_s_; }
+  int last_iteration() const { return last_iteration_; }
+  const std::string& callback_error() const { return callback_error_; }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = nlp_->num_variables();
+    m = nlp_->num_constraints();
+    nnz_jac_g = static_cast<Ipopt::Index>(nlp_->JacobianPattern().nnz());
+    nnz_h_lag = static_cast<Ipopt::Index>(nlp_->HessianPattern().nnz());
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    nlp_->Bounds(x_l, x_u, g_l, g_u);
+    // Ipopt reads ±1e19 (nlp_lower/upper_bound_inf) as infinite.
+    auto clip = [](double* v, long k) {
+      for (long i = 0; i < k; ++i) v[i] = std::clamp(v[i], -1e20, 1e20);
+    };
+    clip(x_l, n), clip(x_u, n), clip(g_l, m), clip(g_u, m);
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
+                          bool init_lambda, Ipopt::Number* lambda) override {
+    if (init_x) {
+      if (!warm_->x.empty()) std::copy(warm_->x.begin(), warm_->x.end(), x);
+      else nlp_->InitialGuess(x);
+    }
+    if (init_z) {
+      for (Ipopt::Index i = 0; i < n; ++i) {
+        z_L[i] = warm_->z_lower.empty() ? 0.0 : warm_->z_lower[i];
+        z_U[i] = warm_->z_upper.empty() ? 0.0 : warm_->z_upper[i];
+      }
+    }
+    if (init_lambda) {
+      for (Ipopt::Index i = 0; i < m; ++i) lambda[i] = warm_->lambda.empty() ? 0.0 : warm_->lambda[i];
+    }
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) override {
+    return Guard([&] {
+      obj_value = nlp_->Objective(x);
+      return std::isfinite(obj_value);
+    });
+  }
+
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) override {
+    return Guard([&] {
+      nlp_->ObjectiveGradient(x, grad_f);
+      return AllFinite(grad_f, n);
+    });
+  }
+
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index m,
+              Ipopt::Number* g) override {
+    return Guard([&] {
+      nlp_->Constraints(x, g);
+      return AllFinite(g, m);
+    });
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele_jac,
+                  Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      const auto& entries = nlp_->JacobianPattern().entries();
+      for (Ipopt::Index k = 0; k < nele_jac; ++k) i_row[k] = entries[k].row, j_col[k] = entries[k].col;
+      return true;
+    }
+    return Guard([&] {
+      nlp_->JacobianValues(x, values);
+      return AllFinite(values, nele_jac);
+    });
+  }
+
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* i_row,
+              Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      const auto& entries = nlp_->HessianPattern().entries();  // lower triangle, row ≥ col
+      for (Ipopt::Index k = 0; k < nele_hess; ++k) i_row[k] = entries[k].row, j_col[k] = entries[k].col;
+      return true;
+    }
+    return Guard([&] {
+      nlp_->HessianValues(x, obj_factor, lambda, values);
+      return AllFinite(values, nele_hess);
+    });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    last_iteration_ = iter;
+    if (!progress_ || !*progress_) return true;
+    IterationInfo info;
+    info.iteration = iter;
+    info.objective = obj_value;
+    info.inf_pr = inf_pr;
+    info.inf_du = inf_du;
+    info.restoration = mode == Ipopt::RestorationPhaseMode;
+    return (*progress_)(info);
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    report_->x.assign(x, x + n);
+    report_->z_lower.assign(z_L, z_L + n);
+    report_->z_upper.assign(z_U, z_U + n);
+    report_->g.assign(g, g + m);
+    report_->lambda.assign(lambda, lambda + m);
+    report_->objective = obj_value;
+    finalized_ = true;
+  }
+
+  bool finalized() const { return finalized_; }
+
+ private:
+  template <typename F>
+  bool Guard(F&& evaluate) {
+    const auto start = Clock::now();
+    bool ok = false;
+    try {
+      ok = evaluate();
+    } catch (const std::exception& e) {
+      if (callback_error_.empty()) callback_error_ = e.what();
+      ok = false;
+    }
+    callback_s_ += Seconds(start);
+    return ok;
+  }
+
+  core::Nlp* nlp_;
+  const WarmStart* warm_;
+  const ProgressCallback* progress_;
+  SolveReport* report_;
+  double callback_s_ = 0.0;
+  int last_iteration_ = 0;
+  bool finalized_ = false;
+  std::string callback_error_;
+};
+
+// Sets an option, typed by Ipopt's registry. Returns false (and fills *error) when the name is
+// unknown or the value does not parse or is rejected.
+bool SetTypedOption(Ipopt::IpoptApplication* app, const std::string& name,
+                    const std::string& value, std::string* error) {
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(option)) {
+    *error = "unknown Ipopt option '" + name + "'";
+    return false;
+  }
+  bool ok = false;
+  try {
+    std::size_t used = 0;
+    switch (option->Type()) {
+      case Ipopt::OT_Integer: {
+        const long v = std::stol(value, &used);
+        ok = used == value.size() && app->Options()->SetIntegerValue(name, static_cast<int>(v));
+        break;
+      }
+      case Ipopt::OT_Number: {
+        const double v = std::stod(value, &used);
+        ok = used == value.size() && app->Options()->SetNumericValue(name, v);
+        break;
+      }
+      default:
+        ok = app->Options()->SetStringValue(name, value);
+        break;
+    }
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) *error = "invalid value '" + value + "' for Ipopt option '" + name + "'";
+  return ok;
+}
+
+}  // namespace
+
+const std::map<std::string, std::string>& IpoptSolver::Defaults() {
+  static const std::map<std::string, std::string> defaults = {
+      {"hessian_approximation", "exact"},
+      {"linear_solver", "mumps"},
+      {"mumps_scaling", "0"},
+      {"mumps_permuting_scaling", "0"},
+      {"mumps_pivot_order", "3"},
+      {"mumps_mem_percent", "100"},
+  };
+  return defaults;
+}
+
+IpoptSolver::IpoptSolver(IpoptSolverOptions options) : options_(std::move(options)) {}
+
+std::string SolveReport::Summary() const {
+  std::ostringstream os;
+  os.precision(10);
+  os << "status: " << status << " (" << message << ")\n"
+     << "iterations: " << iterations << "\n"
+     << "objective: " << objective << "\n";
+  os.precision(3);
+  os << "constraint violation: " << constraint_violation << "\n"
+     << "nlp: " << nlp.variables << " variables, " << nlp.constraints << " constraints, "
+     << nlp.jacobian_nnz << " Jacobian and " << nlp.hessian_nnz << " Hessian non-zeros\n"
+     << "time: " << timing.total_s << " s total, " << timing.solver_s << " s in Ipopt, "
+     << timing.function_evaluations_s << " s in function evaluations\n";
+  return os.str();
+}
+
+SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
+  const auto start = Clock::now();
+  SolveReport report;
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  report.nlp.variables = n;
+  report.nlp.constraints = m;
+  report.nlp.jacobian_nnz = static_cast<long>(nlp.JacobianPattern().nnz());
+  report.nlp.hessian_nnz = static_cast<long>(nlp.HessianPattern().nnz());
+
+  auto fail = [&](const std::string& status, const std::string& message) {
+    report.status = status;
+    report.message = message;
+    report.timing.total_s = Seconds(start);
+    return report;
+  };
+  if (!warm.x.empty() && static_cast<int>(warm.x.size()) != n)
+    return fail("invalid_problem_definition", "warm start x has the wrong length");
+  if (!warm.lambda.empty() && static_cast<int>(warm.lambda.size()) != m)
+    return fail("invalid_problem_definition", "warm start lambda has the wrong length");
+  if ((!warm.z_lower.empty() && static_cast<int>(warm.z_lower.size()) != n) ||
+      (!warm.z_upper.empty() && static_cast<int>(warm.z_upper.size()) != n))
+    return fail("invalid_problem_definition", "warm start z has the wrong length");
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // Silence Ipopt before Initialize() so that not even the banner prints unless asked.
+  app->Options()->SetIntegerValue("print_level", options_.print_level);
+  if (options_.print_level <= 0) app->Options()->SetStringValue("sb", "yes");
+  std::string error;
+  for (const auto& [name, value] : Defaults())
+    if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
+  if (options_.max_iter >= 0) app->Options()->SetIntegerValue("max_iter", options_.max_iter);
+  if (options_.max_cpu_time > 0) app->Options()->SetNumericValue("max_cpu_time", options_.max_cpu_time);
+  for (const auto& [name, value] : options_.ipopt)
+    if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
+  if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
+
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    return fail("invalid_option", "Ipopt could not be initialised");
+
+  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(&nlp, &warm, &options_.progress, &report);
+  const auto ipopt_start = Clock::now();
+  Ipopt::ApplicationReturnStatus status;
+  try {
+    status = app->OptimizeTNLP(GetRawPtr(adapter));
+  } catch (const std::exception& e) {
+    status = Ipopt::NonIpopt_Exception_Thrown;
+    error = e.what();
+  }
+  const double ipopt_s = Seconds(ipopt_start);
+  DescribeStatus(status, &report.status, &report.message);
+  if (!adapter->callback_error().empty())
+    report.message += "; first error in a callback: " + adapter->callback_error();
+  else if (!error.empty())
+    report.message += ": " + error;
+
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  report.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();
+  if (!adapter->finalized()) {
+    // Ipopt stopped before having a point (e.g. NaN at the initial guess): report the start.
+    report.x.assign(n, 0.0);
+    if (!warm.x.empty()) report.x = warm.x;
+    else nlp.InitialGuess(report.x.data());
+    report.objective = std::nan("");
+  }
+
+  // Violation of bounds and constraints at the returned point, from our own g(x).
+  std::vector<double> xl(n), xu(n), gl(m), gu(m);
+  nlp.Bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  double violation = 0.0;
+  for (int i = 0; i < n; ++i)
+    violation = std::max({violation, xl[i] - report.x[i], report.x[i] - xu[i]});
+  if (report.g.size() == static_cast<std::size_t>(m)) {
+    for (int i = 0; i < m; ++i)
+      violation = std::max({violation, gl[i] - report.g[i], report.g[i] - gu[i]});
+  }
+  report.constraint_violation = violation;
+
+  report.timing.function_evaluations_s = adapter->callback_seconds();
+  report.timing.solver_s = std::max(0.0, ipopt_s - adapter->callback_seconds());
+  report.timing.total_s = Seconds(start);
+  return report;
+}
+
+}  // namespace invoc::solvers
