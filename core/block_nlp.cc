@@ -28,6 +28,14 @@ BlockNlp::BlockNlp(int num_variables, int num_constraints)
       g_upper_(num_constraints, 0.0),
       x0_(num_variables, 0.0) {}
 
+void BlockNlp::SetWeights(std::vector<double> w) {
+  if (w.size() != weights_.size())
+    throw std::invalid_argument("BlockNlp::SetWeights: expected " +
+                                std::to_string(weights_.size()) + " weights, got " +
+                                std::to_string(w.size()));
+  weights_ = std::move(w);
+}
+
 int BlockNlp::AddKind(std::shared_ptr<const BlockKind> kind) {
   if (finalized_) throw std::logic_error("BlockNlp::AddKind after Finalize");
   KindData kd;
@@ -48,6 +56,15 @@ int BlockNlp::AddInstance(int kind, BlockInstance instance) {
   if (static_cast<int>(instance.rows.size()) != k.num_outputs() ||
       static_cast<int>(instance.coefs.size()) != k.num_outputs())
     fail("rows/coefs do not match the outputs");
+  if (!instance.weight_index.empty()) {
+    if (static_cast<int>(instance.weight_index.size()) != k.num_outputs())
+      fail("weight_index does not match the outputs");
+    for (int o = 0; o < k.num_outputs(); ++o) {
+      const int wi = instance.weight_index[o];
+      if (wi >= num_weights()) fail("weight index " + std::to_string(wi) + " out of range");
+      if (wi >= 0 && instance.rows[o] >= 0) fail("a constraint output cannot be weighted");
+    }
+  }
   for (int v : instance.vars)
     if (v < 0 || v >= n_) fail("variable index " + std::to_string(v) + " out of range");
   for (int r : instance.rows)
@@ -139,7 +156,7 @@ double BlockNlp::Objective(const double* x) {
       for (int c = 0; c < count; ++c) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (int o = 0; o < no; ++o)
-          if (inst.rows[o] < 0) f += inst.coefs[o] * out[static_cast<std::size_t>(c) * no + o];
+          if (inst.rows[o] < 0) f += Coef(inst, o) * out[static_cast<std::size_t>(c) * no + o];
       }
     }
   }
@@ -161,7 +178,7 @@ void BlockNlp::Constraints(const double* x, double* g) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (int o = 0; o < no; ++o)
           if (inst.rows[o] >= 0)
-            g[inst.rows[o]] += inst.coefs[o] * out[static_cast<std::size_t>(c) * no + o];
+            g[inst.rows[o]] += Coef(inst, o) * out[static_cast<std::size_t>(c) * no + o];
       }
     }
   }
@@ -183,7 +200,7 @@ void BlockNlp::ObjectiveGradient(const double* x, double* grad) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (std::size_t e = 0; e < nnz; ++e) {
           const int o = jp[e].row;
-          if (inst.rows[o] < 0) grad[inst.vars[jp[e].col]] += inst.coefs[o] * out[c * nnz + e];
+          if (inst.rows[o] < 0) grad[inst.vars[jp[e].col]] += Coef(inst, o) * out[c * nnz + e];
         }
       }
     }
@@ -206,7 +223,7 @@ void BlockNlp::JacobianValues(const double* x, double* values) {
         const BlockInstance& inst = kd.instances[begin + c];
         const long* target = kd.jacobian_target.data() + (begin + c) * nnz;
         for (std::size_t e = 0; e < nnz; ++e)
-          if (target[e] >= 0) values[target[e]] += inst.coefs[jp[e].row] * out[c * nnz + e];
+          if (target[e] >= 0) values[target[e]] += Coef(inst, jp[e].row) * out[c * nnz + e];
       }
     }
   }
@@ -227,7 +244,7 @@ void BlockNlp::HessianValues(const double* x, double sigma, const double* lambda
         const BlockInstance& inst = kd.instances[begin + c];
         double* mu = kd.mu.data() + static_cast<std::size_t>(c) * no;
         for (int o = 0; o < no; ++o)
-          mu[o] = inst.coefs[o] * (inst.rows[o] < 0 ? sigma : lambda[inst.rows[o]]);
+          mu[o] = Coef(inst, o) * (inst.rows[o] < 0 ? sigma : lambda[inst.rows[o]]);
       }
       const double* in[3] = {kd.y.data(), kd.p.data(), kd.mu.data()};
       double* out = kd.out.data();

@@ -57,13 +57,17 @@ class BlockKind {
   Function values_fn_, jacobian_fn_, hessian_fn_;
 };
 
-/// Where one block's outputs go. `rows[o] < 0` sends output o to the objective.
+/// Where one block's outputs go. `rows[o] < 0` sends output o to the objective. An objective
+/// output may belong to a weighted term: its coefficient is then c_o · w[weight_index[o]], with
+/// the weight vector w of the BlockNlp (the named weighted sum of STYLE.md point 5).
 struct BlockInstance {
-  std::vector<int> vars;        ///< global variable index of each local variable
-  std::vector<double> params;   ///< parameter values
-  std::vector<int> rows;        ///< per output: constraint row, or kObjective
-  std::vector<double> coefs;    ///< per output: coefficient c_o
+  std::vector<int> vars;          ///< global variable index of each local variable
+  std::vector<double> params;     ///< parameter values
+  std::vector<int> rows;          ///< per output: constraint row, or kObjective
+  std::vector<double> coefs;      ///< per output: coefficient c_o
+  std::vector<int> weight_index;  ///< per output: weight index or kUnweighted (empty: none)
   static constexpr int kObjective = -1;
+  static constexpr int kUnweighted = -1;
 };
 
 /// The assembled NLP. Build: AddKind, AddInstance, set bounds and guess, then Finalize().
@@ -77,7 +81,13 @@ class BlockNlp : public Nlp {
   const BlockKind& kind(int k) const { return *kinds_[k].kind; }
   int num_kinds() const { return static_cast<int>(kinds_.size()); }
   int num_instances(int kind) const { return static_cast<int>(kinds_[kind].instances.size()); }
-  /// Coefficients may change after Finalize (weights of a weighted sum); nothing else may.
+  /// Weights of the weighted objective outputs (see BlockInstance::weight_index).
+  void SetWeights(std::vector<double> w);
+  const std::vector<double>& weights() const { return weights_; }
+  int num_weights() const { return static_cast<int>(weights_.size()); }
+  /// Sets the number of weights (all 1); before adding instances that use them.
+  void SetNumWeights(int n) { weights_.assign(n, 1.0); }
+  /// Coefficients and parameters may change after Finalize; nothing else may.
   BlockInstance& instance(int kind, int i) { return kinds_[kind].instances[i]; }
   const BlockInstance& instance(int kind, int i) const { return kinds_[kind].instances[i]; }
 
@@ -127,11 +137,18 @@ class BlockNlp : public Nlp {
   };
 
   void Gather(KindData& kd, const double* x, int begin, int count);
+  /// The effective coefficient of output o of an instance (weights applied).
+  double Coef(const BlockInstance& in, int o) const {
+    return in.weight_index.empty() || in.weight_index[o] < 0
+               ? in.coefs[o]
+               : in.coefs[o] * weights_[in.weight_index[o]];
+  }
   static constexpr int kBatch = 32;
 
   int n_, m_;
   bool finalized_ = false;
   std::vector<KindData> kinds_;
+  std::vector<double> weights_;
   std::vector<double> x_lower_, x_upper_, g_lower_, g_upper_, x0_;
   std::vector<std::string> variable_names_, constraint_names_;
   Sparsity jacobian_pattern_, hessian_pattern_;

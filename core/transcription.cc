@@ -67,8 +67,8 @@ Transcription::Transcription(const OcpSpec& spec)
     throw std::invalid_argument("transcription: node bounds must have one entry per component");
   h_ = spec.duration / n_;
   scales_ = spec.term_scales.empty() ? std::vector<double>(nt_, 1.0) : spec.term_scales;
-  weights_ = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
-  if (static_cast<int>(scales_.size()) != nt_ || static_cast<int>(weights_.size()) != nt_)
+  const std::vector<double> weights = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
+  if (static_cast<int>(scales_.size()) != nt_ || static_cast<int>(weights.size()) != nt_)
     throw std::invalid_argument("transcription: term_scales/weights must match the terms");
 
   const ExprVector z = Concat({&spec.state, &spec.control});
@@ -80,6 +80,8 @@ Transcription::Transcription(const OcpSpec& spec)
   const int defect_rows = n_ * ns_, path_rows = (n_ + 1) * nc_;
   const int num_cons = defect_rows + path_rows + nb0 + nbT;
   nlp_ = std::make_shared<BlockNlp>(num_vars, num_cons);
+  nlp_->SetNumWeights(nt_);
+  nlp_->SetWeights(weights);
 
   // Quadrature weights of the node integrands.
   beta_.assign(n_ + 1, h_);
@@ -104,13 +106,16 @@ Transcription::Transcription(const OcpSpec& spec)
       in.params = spec.parameter_values;
       for (int i = 0; i < nt_; ++i) {
         in.rows.push_back(BlockInstance::kObjective);
-        in.coefs.push_back(beta_[k] * weights_[i] * scales_[i]);
+        in.coefs.push_back(beta_[k] * scales_[i]);
+        in.weight_index.push_back(i);
       }
       in.rows.push_back(BlockInstance::kObjective);
       in.coefs.push_back(beta_[k]);
+      in.weight_index.push_back(BlockInstance::kUnweighted);
       for (int c = 0; c < nc_; ++c) {
         in.rows.push_back(defect_rows + k * nc_ + c);
         in.coefs.push_back(1.0);
+        in.weight_index.push_back(BlockInstance::kUnweighted);
       }
       nlp_->AddInstance(node_kind_, std::move(in));
     }
@@ -159,14 +164,17 @@ Transcription::Transcription(const OcpSpec& spec)
       for (int i = 0; i < ns_; ++i) {
         in.rows.push_back(k * ns_ + i);
         in.coefs.push_back(1.0);
+        in.weight_index.push_back(BlockInstance::kUnweighted);
       }
       if (hs) {
         for (int i = 0; i < nt_; ++i) {
           in.rows.push_back(BlockInstance::kObjective);
-          in.coefs.push_back(4.0 * h_ / 6.0 * weights_[i] * scales_[i]);
+          in.coefs.push_back(4.0 * h_ / 6.0 * scales_[i]);
+          in.weight_index.push_back(i);
         }
         in.rows.push_back(BlockInstance::kObjective);
         in.coefs.push_back(4.0 * h_ / 6.0);
+        in.weight_index.push_back(BlockInstance::kUnweighted);
       }
       nlp_->AddInstance(interval_kind_, std::move(in));
     }
@@ -242,17 +250,7 @@ Transcription::Transcription(const OcpSpec& spec)
 void Transcription::SetWeights(const std::vector<double>& w) {
   if (static_cast<int>(w.size()) != nt_)
     throw std::invalid_argument("SetWeights: expected " + std::to_string(nt_) + " weights");
-  weights_ = w;
-  for (int k = 0; k <= n_; ++k) {
-    BlockInstance& in = nlp_->instance(node_kind_, k);
-    for (int i = 0; i < nt_; ++i) in.coefs[i] = beta_[k] * weights_[i] * scales_[i];
-  }
-  if (scheme_ == Scheme::kHermiteSimpson) {
-    for (int k = 0; k < n_; ++k) {
-      BlockInstance& in = nlp_->instance(interval_kind_, k);
-      for (int i = 0; i < nt_; ++i) in.coefs[ns_ + i] = 4.0 * h_ / 6.0 * weights_[i] * scales_[i];
-    }
-  }
+  nlp_->SetWeights(w);
 }
 
 void Transcription::SetInitialGuess(const std::vector<std::vector<double>>& nodes) {

@@ -91,7 +91,7 @@ class Transcription {
 
   /// Sets the weights wᵢ (the objective coefficients change; nothing is recompiled).
   void SetWeights(const std::vector<double>& w);
-  const std::vector<double>& weights() const { return weights_; }
+  const std::vector<double>& weights() const { return nlp_->weights(); }
   const std::vector<double>& term_scales() const { return scales_; }
 
   /// Initial guess from node values z_k (N+1 rows of node_size()); midpoint controls are set to
@@ -117,7 +117,7 @@ class Transcription {
   Scheme scheme_;
   int n_, ns_, nu_, nz_, nt_, nc_;
   double h_;
-  std::vector<double> beta_, weights_, scales_;
+  std::vector<double> beta_, scales_;
   int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;
 };
 
