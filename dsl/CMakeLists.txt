@@ -1,1 +1,11 @@
-# invoc_dsl: see DESIGN.md
+# invoc::dsl — the only folder that reads YAML: model files now, problem files later.
+# Errors a user can cause are dsl::InputError "FILE:LINE:COL: message" (yaml_error.h).
+add_library(invoc_dsl
+  yaml_error.cc
+  scalar_expression.cc
+  model_loader.cc
+)
+add_library(invoc::dsl ALIAS invoc_dsl)
+target_include_directories(invoc_dsl PUBLIC ${INVOC_ROOT})
+target_link_libraries(invoc_dsl PUBLIC invoc::models invoc::core yaml-cpp)
+target_compile_definitions(invoc_dsl PRIVATE INVOC_MODEL_DIR="${INVOC_MODEL_DIR}")

@@ -13,3 +13,5 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(solvers)
+add_subdirectory(models)
+add_subdirectory(dsl)

@@ -1,0 +1,102 @@
+#include "dsl/yaml_error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+namespace invoc::dsl {
+namespace {
+std::string Format(const std::string& file, int line, int column, const std::string& message) {
+  std::ostringstream os;
+  os << file;
+  if (line > 0) os << ':' << line << ':' << column;
+  os << ": " << message;
+  return os.str();
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+InputError::InputError(std::string file, int line, int column, std::string message)
+    : std::runtime_error(Format(file, line, column, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      message_(std::move(message)) {}
+
+InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
+  if (mark.line < 0) return InputError(file, 0, 0, message);
+  return InputError(file, mark.line + 1, mark.column + 1, message);
+}
+
+InputError ErrorAt(const std::string& file, const YAML::Node& node, const std::string& message) {
+  return ErrorAt(file, node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(), message);
+}
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string ClosestMatch(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string best;
+  int best_d = 1 << 30;
+  for (const std::string& a : allowed) {
+    const int d = Lower(a) == Lower(key) ? 0 : EditDistance(key, a);
+    if (d < best_d) best_d = d, best = a;
+  }
+  const int max_d = std::max<int>(1, static_cast<int>(key.size()) / 3);
+  return best_d <= max_d ? best : std::string();
+}
+
+std::string DidYouMean(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string m = ClosestMatch(key, allowed);
+  return m.empty() ? std::string() : "; did you mean '" + m + "'?";
+}
+
+YAML::Node LoadYamlString(const std::string& text, const std::string& file_label) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ErrorAt(file_label, e.mark, e.msg);
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, 0, "cannot read the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return LoadYamlString(ss.str(), path);
+}
+
+void CheckMapKeys(const std::string& file, const YAML::Node& node, const std::string& where,
+                  const std::vector<std::string>& allowed) {
+  if (!node.IsMap()) throw ErrorAt(file, node, where + ": expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw ErrorAt(file, kv.first,
+                    "unknown key '" + key + "' in " + where + DidYouMean(key, allowed));
+  }
+}
+
+YAML::Node RequireKey(const std::string& file, const YAML::Node& node, const std::string& where,
+                      const std::string& key) {
+  YAML::Node v = node[key];
+  if (!v.IsDefined() || v.IsNull()) throw ErrorAt(file, node, where + ": missing '" + key + "'");
+  return v;
+}
+
+}  // namespace invoc::dsl

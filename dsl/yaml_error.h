@@ -1,0 +1,64 @@
+// Errors in user input files, with their location, and "did you mean" suggestions. Shared by the
+// model-file and problem-file parsers: every error a user can cause is an InputError whose what()
+// reads "FILE:LINE:COL: message" (1-based line and column, as editors and compilers print them).
+#ifndef INVOC_DSL_YAML_ERROR_H_
+#define INVOC_DSL_YAML_ERROR_H_
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace invoc::dsl {
+
+/// An error in an input file. line and column are 1-based; 0 means unknown (then omitted from
+/// what(): "FILE: message").
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, int column, std::string message);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  /// The message without the location.
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_, column_;
+  std::string message_;
+};
+
+/// An InputError at a YAML node (yaml-cpp marks are 0-based; a node without a mark gives 0:0).
+InputError ErrorAt(const std::string& file, const YAML::Node& node, const std::string& message);
+InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message);
+
+/// Levenshtein distance (insertions, deletions, substitutions; a transposition counts 2).
+int EditDistance(const std::string& a, const std::string& b);
+
+/// The closest of `allowed` to `key` if it is close enough to be a plausible typo (distance at
+/// most max(1, |key|/3), or a case-insensitive match), else "".
+std::string ClosestMatch(const std::string& key, const std::vector<std::string>& allowed);
+
+/// "; did you mean 'x'?" for the closest match, or "" when nothing is close.
+std::string DidYouMean(const std::string& key, const std::vector<std::string>& allowed);
+
+/// Parses a YAML file; a syntax error or an unreadable file becomes an InputError.
+YAML::Node LoadYamlFile(const std::string& path);
+/// Parses YAML text; errors are reported against `file_label`.
+YAML::Node LoadYamlString(const std::string& text, const std::string& file_label);
+
+/// Throws unless `node` is a map whose keys are all in `allowed`:
+/// "unknown key 'intertia' in bodies[2]; did you mean 'inertia'?" (at the key), or
+/// "bodies[2]: expected a map" (at the node). `where` names the node in messages.
+void CheckMapKeys(const std::string& file, const YAML::Node& node, const std::string& where,
+                  const std::vector<std::string>& allowed);
+
+/// Throws "where: missing 'key'" at the map unless `node[key]` is present.
+YAML::Node RequireKey(const std::string& file, const YAML::Node& node, const std::string& where,
+                      const std::string& key);
+
+}  // namespace invoc::dsl
+
+#endif  // INVOC_DSL_YAML_ERROR_H_
