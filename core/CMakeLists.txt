@@ -9,6 +9,7 @@ add_library(invoc_core
   derivative_check.cc
   block_nlp.cc
   transcription.cc
+  kkt.cc
 )
 add_library(invoc::core ALIAS invoc_core)
 target_include_directories(invoc_core PUBLIC ${INVOC_ROOT})

@@ -1,3 +1,3 @@
 invoc_test_executable(solvers_tests
-  SOURCES ipopt_solver_test.cc derivative_check_test.cc
+  SOURCES ipopt_solver_test.cc derivative_check_test.cc kkt_test.cc
   LIBS invoc::solvers invoc::zoo)
