@@ -1,10 +1,120 @@
-// invoc check: the derivative checker (placeholder until solvers/ lands).
+// invoc check: the derivative checker. Compares the exact gradient, constraint Jacobian and
+// Lagrangian Hessian with central finite differences and the declared sparsity patterns
+// (core/derivative_check.h). For now it runs on the built-in Hock–Schittkowski zoo; problem
+// files follow with dsl/.
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
 #include "app/command.h"
+#include "core/derivative_check.h"
+#include "solvers/ipopt_solver.h"
+#include "solvers/zoo/hs_problems.h"
 
 namespace invoc::app {
+namespace {
+
+struct CheckOptions {
+  std::string file;
+  bool zoo = false;
+  std::vector<std::string> problems;
+  bool solve = false;
+  bool progress = false;
+  double step = 1e-5;
+  double tolerance = 1e-6;
+};
+
+// The start x0 shifted by pseudo-random amounts in [0.05, 0.3], to stay off special values (zeros,
+// active bounds) where a wrong derivative can look right.
+std::vector<double> CheckPoint(const core::Nlp& nlp) {
+  std::vector<double> x(nlp.num_variables());
+  nlp.InitialGuess(x.data());
+  std::mt19937 rng(2011);
+  std::uniform_real_distribution<double> shift(0.05, 0.3);
+  for (double& v : x) v += shift(rng);
+  return x;
+}
+
+int RunCheck(const CheckOptions& opts) {
+  if (!opts.file.empty()) {
+    std::cerr << "invoc check: problem files are not yet available in this version; use --zoo\n";
+    return kExitBadInput;
+  }
+  if (!opts.zoo) {
+    std::cerr << "invoc check: give --zoo (problem files follow in a later version)\n";
+    return kExitBadInput;
+  }
+  std::vector<solvers::zoo::ZooProblem> problems;
+  if (opts.problems.empty()) {
+    problems = solvers::zoo::HockSchittkowskiProblems();
+  } else {
+    for (const std::string& name : opts.problems) {
+      try {
+        problems.push_back(solvers::zoo::HockSchittkowskiProblem(name));
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "invoc check: " << e.what() << '\n';
+        return kExitBadInput;
+      }
+    }
+  }
+
+  core::DerivativeCheckOptions check_options;
+  check_options.step = opts.step;
+  check_options.tolerance = opts.tolerance;
+  int failed = 0, unsolved = 0;
+  for (const solvers::zoo::ZooProblem& p : problems) {
+    core::SymbolicNlp nlp(p.spec);
+    const std::vector<double> x = CheckPoint(nlp);
+    const core::DerivativeCheckReport r = core::CheckDerivatives(nlp, x.data(), check_options);
+    std::printf("%-11s %d variables, %d constraints: %s\n", p.name.c_str(), nlp.num_variables(),
+                nlp.num_constraints(), r.ok() ? "ok" : "FAILED");
+    std::cout << r.Summary().substr(r.Summary().find('\n') + 1);
+    if (!r.ok()) ++failed;
+
+    if (opts.solve) {
+      solvers::IpoptSolverOptions solver_options;
+      if (opts.progress) {
+        solver_options.progress = [](const solvers::IterationInfo& it) {
+          std::printf("    iter %3d  f %+.8e  inf_pr %.2e  inf_du %.2e%s\n", it.iteration,
+                      it.objective, it.inf_pr, it.inf_du, it.restoration ? "  (restoration)" : "");
+          return true;
+        };
+      }
+      const solvers::SolveReport s = solvers::IpoptSolver(solver_options).Solve(nlp);
+      std::printf("  ipopt: %s in %d iterations, f = %.9g (published %.9g), %.2f ms\n",
+                  s.status.c_str(), s.iterations, s.objective, p.f_star, 1e3 * s.timing.total_s);
+      if (!s.solved()) ++unsolved;
+    }
+  }
+  std::printf("%zu problems: %d with derivative errors%s\n", problems.size(), failed,
+              opts.solve ? (", " + std::to_string(unsolved) + " not solved").c_str() : "");
+  return failed > 0 || unsolved > 0 ? kExitNotConverged : kExitSuccess;
+}
+
+}  // namespace
 
 void RegisterCheckCommand(CommandRegistry& registry) {
-  registry.AddNotYetAvailable("check", "compare exact derivatives with finite differences");
+  CheckOptions& opts = registry.Options<CheckOptions>();
+  CLI::App* cmd = registry.Add(
+      "check", "compare exact derivatives (gradient, Jacobian, Lagrangian Hessian) and sparsity "
+               "patterns with central finite differences",
+      [&opts] { return RunCheck(opts); });
+  cmd->add_option("FILE", opts.file, "problem file (YAML) [not yet available; use --zoo]");
+  cmd->add_flag("--zoo", opts.zoo, "check the built-in Hock-Schittkowski problems");
+  cmd->add_option("--problem", opts.problems, "only these zoo problems (hs071, rosenbrock, ...)");
+  cmd->add_flag("--solve", opts.solve, "also solve each problem with Ipopt");
+  cmd->add_flag("--progress", opts.progress, "with --solve: print one line per Ipopt iteration");
+  cmd->add_option("--step", opts.step, "relative finite-difference step h (default 1e-5)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tolerance", opts.tolerance,
+                  "largest accepted error |exact - fd| / max(1, |fd|) (default 1e-6)")
+      ->check(CLI::PositiveNumber);
+  cmd->footer(
+      "Prints, per problem, the worst error of each derivative and where it is. Exit status: 0 "
+      "all derivatives agree (and, with --solve, all problems solved), 1 a derivative or "
+      "pattern is wrong or a solve did not converge, 2 bad input.");
 }
 
 }  // namespace invoc::app
