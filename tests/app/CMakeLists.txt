@@ -1,0 +1,9 @@
+# Smoke tests of the command line: exit statuses are part of the interface (docs/cli.md).
+add_test(NAME cli.version COMMAND invoc --version)
+add_test(NAME cli.help COMMAND invoc --help)
+add_test(NAME cli.check_zoo COMMAND invoc check --zoo --solve)
+add_test(NAME cli.unknown_option COMMAND invoc check --no-such-option)
+add_test(NAME cli.not_yet_available COMMAND invoc dtw a.csv b.csv)
+set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(cli.not_yet_available PROPERTIES
+  PASS_REGULAR_EXPRESSION "invoc dtw: not yet available in this version")
