@@ -9,6 +9,8 @@ add_library(invoc_models
   kinematics.cc
   dynamics.cc
   arm_functions.cc
+  urdf_import.cc
+  inverse_kinematics.cc
 )
 add_library(invoc::models ALIAS invoc_models)
 target_include_directories(invoc_models PUBLIC ${INVOC_ROOT})
