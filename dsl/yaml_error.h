@@ -34,7 +34,8 @@ class InputError : public std::runtime_error {
 InputError ErrorAt(const std::string& file, const YAML::Node& node, const std::string& message);
 InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message);
 
-/// Levenshtein distance (insertions, deletions, substitutions; a transposition counts 2).
+/// Edit distance: insertions, deletions, substitutions and adjacent transpositions count 1
+/// each (optimal string alignment), so "lne" is 1 from "len".
 int EditDistance(const std::string& a, const std::string& b);
 
 /// The closest of `allowed` to `key` if it is close enough to be a plausible typo (distance at
