@@ -35,3 +35,8 @@ if(TARGET invoc::models)
   target_link_libraries(invoc PRIVATE invoc::models)
 endif()
 # Command-line smoke tests: tests/app/CMakeLists.txt.
+
+# Result files (result.json, trajectory.csv, atomic writes) and the SVG line-plot builder, shared
+# by solve and the later identify/transfer/cluster commands.
+target_sources(invoc PRIVATE result_files.cc svg_plot.cc)
+target_link_libraries(invoc PRIVATE nlohmann_json::nlohmann_json)

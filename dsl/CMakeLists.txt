@@ -9,3 +9,7 @@ add_library(invoc::dsl ALIAS invoc_dsl)
 target_include_directories(invoc_dsl PUBLIC ${INVOC_ROOT})
 target_link_libraries(invoc_dsl PUBLIC invoc::models invoc::core yaml-cpp)
 target_compile_definitions(invoc_dsl PRIVATE INVOC_MODEL_DIR="${INVOC_MODEL_DIR}")
+
+# Problem files: schema table, parser and validation, spec -> costs::ReachingSpec + solver options.
+target_sources(invoc_dsl PRIVATE problem_schema.cc problem_loader.cc model_catalog.cc)
+target_link_libraries(invoc_dsl PUBLIC invoc::costs invoc::solvers)

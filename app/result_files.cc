@@ -1,0 +1,154 @@
+#include "app/result_files.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "app/svg_plot.h"
+
+namespace invoc::app {
+namespace {
+
+void AppendNumber(std::string* out, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  *out += buf;
+}
+
+/// nlohmann-json writes NaN and inf as null; keep that explicit for values that may be NaN.
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+}  // namespace
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
+                                   ec.message());
+  fs::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << contents;
+    out.flush();
+    if (!out) {
+      out.close();
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                             ec.message());
+  }
+}
+
+nlohmann::json ResultJson(const solvers::SolveReport& report,
+                          const std::vector<std::string>& term_names,
+                          const std::vector<double>& weights, const ResultTiming& timing) {
+  nlohmann::json j;
+  j["status"] = report.status;
+  j["message"] = report.message;
+  j["objective"] = Finite(report.objective);
+  nlohmann::json w = nlohmann::json::object();
+  for (std::size_t i = 0; i < term_names.size() && i < weights.size(); ++i)
+    w[term_names[i]] = weights[i];
+  j["weights"] = w;
+  j["iterations"] = report.iterations;
+  j["timing"] = {{"total_s", timing.total_s},
+                 {"setup_s", timing.setup_s},
+                 {"solver_s", timing.solver_s},
+                 {"function_evaluations_s", timing.function_evaluations_s}};
+  j["nlp"] = {{"variables", report.nlp.variables},
+              {"constraints", report.nlp.constraints},
+              {"jacobian_nnz", report.nlp.jacobian_nnz},
+              {"hessian_nnz", report.nlp.hessian_nnz}};
+  j["constraint_violation"] = Finite(report.constraint_violation);
+  return j;
+}
+
+std::string JsonText(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+
+std::string TrajectoryCsv(const costs::Motion& motion, const std::vector<std::string>& joints) {
+  const auto hand = motion.points.find("hand");
+  const auto elbow = motion.points.find("elbow");
+  std::string out = "t";
+  for (const std::string& name : joints) out += ",q_" + name;
+  if (hand != motion.points.end()) out += ",hand_x,hand_y,hand_z";
+  if (elbow != motion.points.end()) out += ",elbow_x,elbow_y,elbow_z";
+  out += '\n';
+  for (std::size_t k = 0; k < motion.t.size(); ++k) {
+    AppendNumber(&out, motion.t[k]);
+    for (double q : motion.q[k]) out += ',', AppendNumber(&out, q);
+    if (hand != motion.points.end())
+      for (double p : hand->second[k]) out += ',', AppendNumber(&out, p);
+    if (elbow != motion.points.end())
+      for (double p : elbow->second[k]) out += ',', AppendNumber(&out, p);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<double> HandSpeed(const costs::Motion& motion) {
+  const auto it = motion.points.find("hand");
+  if (it == motion.points.end()) return {};
+  const auto& p = it->second;
+  const std::size_t n = std::min(p.size(), motion.t.size());
+  std::vector<double> v(n, 0.0);
+  if (n < 2) return v;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? k : k + 1;
+    const double dt = motion.t[hi] - motion.t[lo];
+    double s = 0.0;
+    for (int a = 0; a < 3; ++a) s += std::pow((p[hi][a] - p[lo][a]) / dt, 2);
+    v[k] = std::sqrt(s);
+  }
+  return v;
+}
+
+std::string HandFigureSvg(const std::vector<std::pair<std::string, costs::Motion>>& motions,
+                          const std::string& title) {
+  static const char* const kAxis[] = {"x", "y", "z"};
+  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  SvgFigure fig(2);
+  fig.set_title(title);
+  for (const auto& plane : kPlanes) {
+    const std::string a = kAxis[plane[0]], b = kAxis[plane[1]];
+    LinePlot plot("hand path, " + a + "-" + b, a + " (m)", b + " (m)");
+    plot.set_equal_aspect(true);
+    for (const auto& [label, motion] : motions) {
+      const auto it = motion.points.find("hand");
+      if (it == motion.points.end()) continue;
+      PlotSeries s;
+      s.name = motions.size() > 1 ? label : "";
+      for (const auto& p : it->second) {
+        s.x.push_back(p[plane[0]]);
+        s.y.push_back(p[plane[1]]);
+      }
+      plot.AddSeries(std::move(s));
+    }
+    fig.Add(std::move(plot));
+  }
+  LinePlot speed("hand speed", "t (s)", "speed (m/s)");
+  for (const auto& [label, motion] : motions) {
+    PlotSeries s;
+    s.name = motions.size() > 1 ? label : "";
+    s.x = motion.t;
+    s.y = HandSpeed(motion);
+    speed.AddSeries(std::move(s));
+  }
+  fig.Add(std::move(speed));
+  return fig.Render();
+}
+
+}  // namespace invoc::app

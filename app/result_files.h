@@ -1,0 +1,55 @@
+// The files the solving commands write (DESIGN.md, "Contracts"): result.json, trajectory.csv and
+// the hand-path figure, each written atomically (a temporary file in the same folder, then a
+// rename), so a reader never sees half a file and an interrupted run leaves the previous one.
+#ifndef INVOC_APP_RESULT_FILES_H_
+#define INVOC_APP_RESULT_FILES_H_
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "costs/reaching_problem.h"
+#include "solvers/ipopt_solver.h"
+
+namespace invoc::app {
+
+/// Writes `contents` to `path` via `path.tmp.<pid>` in the same folder and a rename; creates the
+/// folder. Throws std::runtime_error naming the path on failure (the temporary is removed).
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
+
+/// The wall-clock split of a command run (s).
+struct ResultTiming {
+  double total_s = 0.0;   ///< the whole command: loading, set-up, solve, up to writing
+  double setup_s = 0.0;   ///< building the problem and compiling its derivatives
+  double solver_s = 0.0;  ///< Ipopt's own work
+  double function_evaluations_s = 0.0;
+};
+
+/// The contract keys of result.json: status, message, objective, weights (term → value),
+/// iterations, timing, nlp, constraint_violation. Commands add their own keys to it.
+nlohmann::json ResultJson(const solvers::SolveReport& report,
+                          const std::vector<std::string>& term_names,
+                          const std::vector<double>& weights, const ResultTiming& timing);
+
+/// JSON text with 2-space indentation and full double precision, ending in a newline.
+std::string JsonText(const nlohmann::json& j);
+
+/// trajectory.csv: header `t,q_<joint>...,hand_x,hand_y,hand_z[,elbow_x,elbow_y,elbow_z]` (the
+/// elbow columns where the motion has an "elbow" point), one row per node, %.17g.
+std::string TrajectoryCsv(const costs::Motion& motion, const std::vector<std::string>& joints);
+
+/// Hand speed |dp/dt| (m/s) at each node of a motion, by finite differences of the hand
+/// positions (central inside, one-sided at the ends).
+std::vector<double> HandSpeed(const costs::Motion& motion);
+
+/// hand.svg: the hand path of each motion in the x–y, x–z and y–z planes (equal scales) and its
+/// speed against time. `motions` pairs a legend label with a motion ("computed", "recorded").
+std::string HandFigureSvg(const std::vector<std::pair<std::string, costs::Motion>>& motions,
+                          const std::string& title);
+
+}  // namespace invoc::app
+
+#endif  // INVOC_APP_RESULT_FILES_H_

@@ -1,0 +1,499 @@
+#include "dsl/problem_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "costs/arm_symbols.h"
+#include "dsl/problem_schema.h"
+
+namespace invoc::dsl {
+namespace {
+
+namespace fs = std::filesystem;
+
+Location LocationOf(const YAML::Node& n) {
+  if (!n.IsDefined()) return {};
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+std::string Join(const std::vector<std::string>& v, const std::string& sep = ", ") {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+bool Contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+/// The parser of one file. Every check throws an InputError at the node concerned.
+class ProblemParser {
+ public:
+  ProblemParser(std::string file, std::string directory, const costs::CostRegistry& registry)
+      : file_(std::move(file)), directory_(std::move(directory)), registry_(registry) {}
+
+  ProblemSpec Parse(const YAML::Node& root) {
+    ProblemSpec spec;
+    spec.file = file_;
+    spec.directory = directory_;
+    if (!root.IsDefined() || root.IsNull()) throw InputError(file_, 0, 0, "empty problem file");
+    if (!root.IsMap()) throw Error(root, "expected a map of sections (model, task, costs, ...)");
+    spec.root_where = LocationOf(root);
+    CheckMapKeys(file_, root, "the problem file", SectionKeys(""));
+
+    if (root["description"]) spec.description = String(root["description"], "description");
+    ParseModel(root, &spec);
+    ParseDiscretization(root["discretization"], &spec);
+    ParseTask(root["task"], &spec);
+    ParseCosts(RequireKey(file_, root, "the problem file", "costs"), &spec);
+    if (root["regularization"]) {
+      spec.regularization = Number(root["regularization"], "regularization");
+      if (spec.regularization < 0.0)
+        throw Error(root["regularization"], "regularization: must be >= 0");
+    }
+    ParseBounds(root["bounds"], &spec);
+    ParseSolver(root["solver"], &spec);
+    ParseSource(root["source"], &spec);
+    ParseIdentify(root["identify"], &spec);
+    return spec;
+  }
+
+ private:
+  InputError Error(const YAML::Node& n, const std::string& message) const {
+    return dsl::ErrorAt(file_, n, message);
+  }
+
+  // --- scalars ---------------------------------------------------------------------------------
+  std::string String(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsScalar()) throw Error(n, where + ": expected a string");
+    return n.Scalar();
+  }
+  double Number(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsScalar()) throw Error(n, where + ": expected a number");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+      throw Error(n, where + ": expected a number, got '" + s + "'");
+    return v;
+  }
+  int Integer(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsScalar()) throw Error(n, where + ": expected an integer");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v > 1000000000L ||
+        v < -1000000000L)
+      throw Error(n, where + ": expected an integer, got '" + s + "'");
+    return static_cast<int>(v);
+  }
+  bool Bool(const YAML::Node& n, const std::string& where) const {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+      if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+    }
+    throw Error(n, where + ": expected true or false");
+  }
+  std::vector<double> Numbers(const YAML::Node& n, const std::string& where,
+                              int size = -1) const {
+    const std::string what =
+        size < 0 ? "a list of numbers" : "a list of " + std::to_string(size) + " numbers";
+    if (!n.IsSequence()) throw Error(n, where + ": expected " + what);
+    if (size >= 0 && static_cast<int>(n.size()) != size)
+      throw Error(n, where + ": expected " + what + ", got " + std::to_string(n.size()));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(Number(n[i], where + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+  std::string Enum(const YAML::Node& n, const std::string& where,
+                   const std::vector<std::string>& allowed) const {
+    const std::string s = String(n, where);
+    if (!Contains(allowed, s))
+      throw Error(n, where + ": unknown value '" + s + "' (allowed: " + Join(allowed, " | ") +
+                         ")" + DidYouMean(s, allowed));
+    return s;
+  }
+  std::string Path(const std::string& p) const {
+    const fs::path path(p);
+    if (path.is_absolute() || directory_.empty()) return p;
+    return (fs::path(directory_) / path).lexically_normal().string();
+  }
+  void Section(const YAML::Node& n, const std::string& where) const {
+    CheckMapKeys(file_, n, where, SectionKeys(where));
+  }
+
+  // --- sections --------------------------------------------------------------------------------
+  void ParseModel(const YAML::Node& root, ProblemSpec* spec) const {
+    const YAML::Node m = RequireKey(file_, root, "the problem file", "model");
+    spec->model = String(m, "model");
+    spec->model_where = LocationOf(m);
+    // A path relative to the problem file's folder if such a file exists, else a shipped name.
+    const std::string relative = Path(spec->model);
+    const std::string candidate = fs::exists(relative) ? relative : spec->model;
+    try {
+      spec->model_path = ResolveModelPath(candidate);
+    } catch (const InputError& e) {
+      throw Error(m, "model: " + e.message());
+    }
+    if (const YAML::Node p = root["parameters"]) {
+      if (!p.IsMap()) throw Error(p, "parameters: expected a map of name: number");
+      for (const auto& kv : p) {
+        const std::string name = kv.first.as<std::string>();
+        spec->parameters[name] = Number(kv.second, "parameters." + name);
+        spec->parameter_locations[name] = LocationOf(kv.first);
+      }
+    }
+  }
+
+  void ParseDiscretization(const YAML::Node& d, ProblemSpec* spec) const {
+    if (!d) return;
+    Section(d, "discretization");
+    spec->discretization_where = LocationOf(d);
+    if (d["intervals"]) {
+      spec->intervals = Integer(d["intervals"], "discretization.intervals");
+      if (spec->intervals < 1)
+        throw Error(d["intervals"], "discretization.intervals: must be at least 1");
+    }
+    if (d["scheme"]) {
+      const std::string s =
+          Enum(d["scheme"], "discretization.scheme", core::SchemeNames());
+      spec->scheme = core::ParseScheme(s);
+    }
+    if (d["duration"]) {
+      const double t = Number(d["duration"], "discretization.duration");
+      if (!(t > 0.0)) throw Error(d["duration"], "discretization.duration: must be positive (s)");
+      spec->duration = t;
+    }
+  }
+
+  EndpointSpec ParseEndpoint(const YAML::Node& e, const std::string& where) const {
+    CheckMapKeys(file_, e, where, SectionKeys("task.start"));
+    EndpointSpec out;
+    out.where = LocationOf(e);
+    const bool has_q = e["q"].IsDefined(), has_hand = e["hand"].IsDefined(),
+               has_position = e["position"].IsDefined();
+    const int given = has_q + has_hand + has_position;
+    if (given != 1)
+      throw Error(e, where + ": give exactly one of 'q' (joint angles), 'hand' (hand position) "
+                             "or 'point' + 'position'");
+    if (e["point"] && !has_position)
+      throw Error(e["point"], where + ": 'point' goes with 'position'");
+    if (has_q) {
+      out.q = Numbers(e["q"], where + ".q");
+      if (out.q.empty()) throw Error(e["q"], where + ".q: expected at least one joint angle");
+      out.values = LocationOf(e["q"]);
+    } else {
+      const YAML::Node p = has_hand ? e["hand"] : e["position"];
+      out.position = Numbers(p, where + (has_hand ? ".hand" : ".position"), 3);
+      out.values = LocationOf(p);
+      if (e["point"]) out.point = String(e["point"], where + ".point");
+    }
+    return out;
+  }
+
+  void ParseTask(const YAML::Node& t, ProblemSpec* spec) const {
+    if (!t) return;
+    Section(t, "task");
+    spec->task_where = LocationOf(t);
+    spec->start = ParseEndpoint(RequireKey(file_, t, "task", "start"), "task.start");
+    spec->goal = ParseEndpoint(RequireKey(file_, t, "task", "goal"), "task.goal");
+  }
+
+  void CheckTermName(const YAML::Node& key, const std::string& name) const {
+    if (registry_.Find(name)) return;
+    const auto names = registry_.Names();
+    throw Error(key, "unknown cost term '" + name + "'" + DidYouMean(name, names) +
+                         " (known terms: " + Join(names) + ")");
+  }
+
+  std::string Axes(const YAML::Node& n, const std::string& where) const {
+    std::string axes;
+    if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string a = String(n[i], where + "[" + std::to_string(i) + "]");
+        if (a.size() != 1) throw Error(n[i], where + ": expected axis letters x, y, z");
+        axes += a;
+      }
+    } else if (n.IsScalar()) {
+      axes = n.Scalar();
+    } else {
+      throw Error(n, where + ": expected axes as a list [x, y] or a string \"xy\"");
+    }
+    if (axes.empty()) throw Error(n, where + ": expected at least one axis");
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const char c = axes[i];
+      if (c != 'x' && c != 'y' && c != 'z')
+        throw Error(n, where + ": unknown axis '" + std::string(1, c) + "' (allowed: x, y, z)");
+      if (axes.find(c) != i)
+        throw Error(n, where + ": axis '" + std::string(1, c) + "' given twice");
+    }
+    return axes;
+  }
+
+  CostSpec ParseTerm(const YAML::Node& key, const YAML::Node& options) const {
+    const std::string name = key.as<std::string>();
+    CheckTermName(key, name);
+    CostSpec term;
+    term.name = name;
+    term.where = LocationOf(key);
+    term.options = registry_.Defaults(name);
+    if (!options.IsDefined() || options.IsNull()) return term;
+    const std::string where = "costs." + name;
+    const auto specs = registry_.AllOptions(name);
+    std::vector<std::string> keys;
+    for (const auto& o : specs) keys.push_back(o.key);
+    CheckMapKeys(file_, options, where, keys);
+    for (const auto& o : specs) {
+      const YAML::Node v = options[o.key];
+      if (!v) continue;
+      const std::string w = where + "." + o.key;
+      if (o.key == "weight") {
+        const double x = Number(v, w);
+        if (x < 0.0) throw Error(v, w + ": must be >= 0");
+        term.weight = x;
+      } else if (o.key == "reference") {
+        if (v.IsScalar() && v.Scalar() == "auto") continue;
+        const double x = Number(v, w + " (a positive number or 'auto')");
+        if (!(x > 0.0)) throw Error(v, w + ": must be positive or 'auto'");
+        term.reference = x;
+      } else if (o.type == "number") {
+        term.options.SetNumber(o.key, Number(v, w));
+      } else if (o.type == "axes") {
+        term.options.SetString(o.key, Axes(v, w));
+      } else {
+        term.options.SetString(o.key, String(v, w));
+      }
+    }
+    return term;
+  }
+
+  void ParseCosts(const YAML::Node& c, ProblemSpec* spec) const {
+    if (c.IsSequence()) {
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        if (!c[i].IsScalar())
+          throw Error(c[i], "costs[" + std::to_string(i) +
+                                "]: expected a term name (use a map for options)");
+        spec->costs.push_back(ParseTerm(c[i], YAML::Node()));
+      }
+    } else if (c.IsMap()) {
+      for (const auto& kv : c) spec->costs.push_back(ParseTerm(kv.first, kv.second));
+    } else {
+      throw Error(c, "costs: expected a map of term name: options, or a list of term names");
+    }
+    if (spec->costs.empty()) throw Error(c, "costs: expected at least one term");
+    for (std::size_t i = 0; i < spec->costs.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (spec->costs[i].name == spec->costs[j].name)
+          throw InputError(file_, spec->costs[i].where.line, spec->costs[i].where.column,
+                           "cost term '" + spec->costs[i].name + "' given twice");
+  }
+
+  void ParseBounds(const YAML::Node& b, ProblemSpec* spec) const {
+    if (!b) return;
+    Section(b, "bounds");
+    if (b["joints"]) spec->joint_bounds = Bool(b["joints"], "bounds.joints");
+    if (b["velocities"]) spec->velocity_bounds = Bool(b["velocities"], "bounds.velocities");
+  }
+
+  void ParseSolver(const YAML::Node& s, ProblemSpec* spec) const {
+    if (!s) return;
+    Section(s, "solver");
+    if (const YAML::Node ip = s["ipopt"]) {
+      if (!ip.IsMap()) throw Error(ip, "solver.ipopt: expected a map of Ipopt option: value");
+      for (const auto& kv : ip) {
+        const std::string key = kv.first.as<std::string>();
+        if (!kv.second.IsScalar())
+          throw Error(kv.second, "solver.ipopt." + key + ": expected a number or a string");
+        spec->solver.ipopt[key] = kv.second.Scalar();
+      }
+    }
+    if (s["max_iter"]) {
+      spec->solver.max_iter = Integer(s["max_iter"], "solver.max_iter");
+      if (spec->solver.max_iter < 0) throw Error(s["max_iter"], "solver.max_iter: must be >= 0");
+    }
+    if (s["max_cpu_time"]) {
+      spec->solver.max_cpu_time = Number(s["max_cpu_time"], "solver.max_cpu_time");
+      if (!(spec->solver.max_cpu_time > 0.0))
+        throw Error(s["max_cpu_time"], "solver.max_cpu_time: must be positive (s)");
+    }
+    if (s["print_level"]) {
+      spec->solver.print_level = Integer(s["print_level"], "solver.print_level");
+      if (spec->solver.print_level < 0 || spec->solver.print_level > 12)
+        throw Error(s["print_level"], "solver.print_level: must be in 0..12");
+    }
+  }
+
+  void ParseSource(const YAML::Node& s, ProblemSpec* spec) const {
+    if (!s) return;
+    if (!s.IsMap() || s.size() != 1)
+      throw Error(s, "source: expected exactly one source kind (" + Join(SourceKinds(), " | ") +
+                         ")");
+    const auto kv = *s.begin();
+    const std::string kind = kv.first.as<std::string>();
+    if (!Contains(SourceKinds(), kind))
+      throw Error(kv.first, "source: unknown kind '" + kind + "' (allowed: " +
+                                Join(SourceKinds(), " | ") + ")" + DidYouMean(kind, SourceKinds()));
+    SourceSpec src;
+    src.kind = kind;
+    src.where = LocationOf(kv.first);
+    const YAML::Node t = kv.second;
+    Section(t, "source.tracking");
+    const YAML::Node f = RequireKey(file_, t, "source.tracking", "file");
+    src.file = Path(String(f, "source.tracking.file"));
+    if (!fs::exists(src.file))
+      throw Error(f, "source.tracking.file: no such file '" + src.file + "'");
+    if (t["format"]) src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
+    spec->source = src;
+  }
+
+  void ParseIdentify(const YAML::Node& i, ProblemSpec* spec) const {
+    if (!i) return;
+    Section(i, "identify");
+    IdentifySpec id;
+    id.where = LocationOf(i);
+    if (i["method"]) id.method = Enum(i["method"], "identify.method", IdentifyMethods());
+    if (i["distance"]) id.distance = Enum(i["distance"], "identify.distance", DistanceMetrics());
+    spec->identify = id;
+  }
+
+  std::string file_, directory_;
+  const costs::CostRegistry& registry_;
+};
+
+void CheckEndpoint(const ProblemSpec& spec, const EndpointSpec& e, const std::string& where,
+                   const models::ArmModel& model) {
+  if (e.is_position()) {
+    if (model.PointIndex(e.point) < 0) {
+      std::vector<std::string> names;
+      for (const auto& p : model.points) names.push_back(p.name);
+      throw spec.ErrorAt(e.where, where + ": model " + model.name + " has no point '" + e.point +
+                                      "'" + DidYouMean(e.point, names) + " (points: " +
+                                      Join(names) + ")");
+    }
+    return;
+  }
+  const int n = model.dof();
+  if (static_cast<int>(e.q.size()) != n)
+    throw spec.ErrorAt(e.values, where + ".q: expected " + std::to_string(n) +
+                                     " joint angles (model " + model.name + ": " +
+                                     Join(model.ActiveJointNames()) + "), got " +
+                                     std::to_string(e.q.size()));
+}
+
+}  // namespace
+
+std::vector<double> ProblemSpec::Weights() const {
+  std::vector<double> w;
+  for (const CostSpec& c : costs) w.push_back(c.weight ? *c.weight : 1.0 / costs.size());
+  return w;
+}
+
+InputError ProblemSpec::ErrorAt(const Location& where, const std::string& message) const {
+  return InputError(file, where.line, where.column, message);
+}
+
+ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_label,
+                         const std::string& directory, const costs::CostRegistry& registry) {
+  const YAML::Node root = LoadYamlString(yaml_text, file_label);
+  return ProblemParser(file_label, directory, registry).Parse(root);
+}
+
+ProblemSpec LoadProblemFile(const std::string& path, const costs::CostRegistry& registry) {
+  const YAML::Node root = LoadYamlFile(path);
+  std::string dir = fs::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  return ProblemParser(path, dir, registry).Parse(root);
+}
+
+models::ArmModel LoadProblemModel(const ProblemSpec& spec) {
+  if (spec.parameters.empty()) return LoadModelFile(spec.model_path);
+  // Check the override names here, so that an unknown one is reported at its key in the
+  // problem file rather than in the model file.
+  const models::ArmModel plain = LoadModelFile(spec.model_path);
+  std::vector<std::string> names;
+  for (const auto& kv : plain.parameters) names.push_back(kv.first);
+  if (!names.empty()) {
+    for (const auto& kv : spec.parameters) {
+      if (plain.parameters.count(kv.first)) continue;
+      throw spec.ErrorAt(spec.parameter_locations.at(kv.first),
+                         "parameters: model " + plain.name + " has no parameter '" + kv.first +
+                             "'" + DidYouMean(kv.first, names) + " (parameters: " + Join(names) +
+                             ")");
+    }
+  }
+  return LoadModelFile(spec.model_path, spec.parameters);
+}
+
+void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
+                       const costs::CostRegistry& registry) {
+  if (spec.start) CheckEndpoint(spec, *spec.start, "task.start", model);
+  if (spec.goal) CheckEndpoint(spec, *spec.goal, "task.goal", model);
+  // Building each integrand checks its options against the model (points, muscles); the
+  // symbols are computed on demand, so this costs only what the terms need.
+  costs::ArmSymbols symbols(model);
+  for (const CostSpec& c : spec.costs) {
+    const costs::CostTermInfo* info = registry.Find(c.name);
+    if (!info) throw spec.ErrorAt(c.where, "unknown cost term '" + c.name + "'");
+    try {
+      info->integrand(symbols, c.options);
+    } catch (const std::invalid_argument& e) {
+      throw spec.ErrorAt(c.where, "costs." + c.name + ": " + e.what());
+    }
+  }
+}
+
+costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {
+  if (!spec.start || !spec.goal)
+    throw spec.ErrorAt(spec.root_where, "the problem file: missing 'task' (start and goal)");
+  if (!spec.duration)
+    throw spec.ErrorAt(spec.discretization_where.line ? spec.discretization_where
+                                                      : spec.root_where,
+                       "discretization: missing 'duration' (s)");
+  CheckEndpoint(spec, *spec.start, "task.start", model);
+  CheckEndpoint(spec, *spec.goal, "task.goal", model);
+  costs::ReachingSpec r;
+  r.model = std::move(model);
+  const std::vector<double> w = spec.Weights();
+  for (std::size_t i = 0; i < spec.costs.size(); ++i) {
+    const CostSpec& c = spec.costs[i];
+    r.terms.push_back({c.name, c.options, w[i], c.reference});
+  }
+  auto endpoint = [](const EndpointSpec& e) {
+    costs::Endpoint out;
+    out.q = e.q;
+    out.position = e.position;
+    out.point = e.point;
+    return out;
+  };
+  r.start = endpoint(*spec.start);
+  r.goal = endpoint(*spec.goal);
+  r.duration = *spec.duration;
+  r.intervals = spec.intervals;
+  r.scheme = spec.scheme;
+  r.regularization = spec.regularization;
+  r.joint_bounds = spec.joint_bounds;
+  r.velocity_bounds = spec.velocity_bounds;
+  return r;
+}
+
+solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {
+  solvers::IpoptSolverOptions o;
+  o.ipopt = spec.solver.ipopt;
+  o.max_iter = spec.solver.max_iter;
+  o.max_cpu_time = spec.solver.max_cpu_time;
+  o.print_level = spec.solver.print_level;
+  return o;
+}
+
+}  // namespace invoc::dsl

@@ -1,0 +1,146 @@
+// Problem files (YAML) → dsl::ProblemSpec → costs::ReachingSpec and solver options.
+//
+// The keys are the contract of DESIGN.md ("The problem file"); their table is
+// dsl/problem_schema.h and every key is documented in docs/dsl.md. A file is validated as a whole
+// before anything is built: unknown keys (with "did you mean"), types, enumerations (with the
+// allowed values), cost-term names and options against the cost registry's tables. Every error a
+// user can cause is a dsl::InputError "FILE:LINE:COL: message".
+//
+//   ProblemSpec spec = LoadProblemFile("examples/reach-minjerk.yaml");
+//   models::ArmModel model = LoadProblemModel(spec);
+//   CheckAgainstModel(spec, model);                     // optional: term options vs. the model
+//   costs::ReachingSpec reaching = MakeReachingSpec(spec, model);
+//   solvers::IpoptSolverOptions solver = MakeSolverOptions(spec);
+#ifndef INVOC_DSL_PROBLEM_LOADER_H_
+#define INVOC_DSL_PROBLEM_LOADER_H_
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/transcription.h"
+#include "costs/cost_registry.h"
+#include "costs/reaching_problem.h"
+#include "dsl/model_loader.h"
+#include "dsl/yaml_error.h"
+#include "models/arm_model.h"
+#include "solvers/ipopt_solver.h"
+
+namespace invoc::dsl {
+
+/// A place in the problem file (1-based; 0: unknown), for errors found after parsing.
+struct Location {
+  int line = 0;
+  int column = 0;
+};
+
+/// Start or goal of the task: joint angles, or a position of a named point.
+struct EndpointSpec {
+  std::vector<double> q;         ///< rad, active joints in model order; empty for a position
+  std::vector<double> position;  ///< m, base frame; empty for joint angles
+  std::string point = "hand";
+  Location where;    ///< the endpoint's map
+  Location values;   ///< the q or position list
+  bool is_position() const { return q.empty(); }
+};
+
+/// One cost term as the file gives it.
+struct CostSpec {
+  std::string name;
+  costs::TermOptions options;     ///< term options, registry defaults filled in
+  std::optional<double> weight;   ///< nullopt: the default 1/n
+  std::optional<double> reference;  ///< nullopt: 'auto'
+  Location where;  ///< the term's key (or list entry)
+};
+
+/// The `source:` block (identify, transfer). Only `tracking` so far.
+struct SourceSpec {
+  std::string kind;      ///< "tracking"
+  std::string file;      ///< path resolved against the problem file's folder
+  std::string format = "csv";
+  Location where;
+};
+
+/// The `identify:` block.
+struct IdentifySpec {
+  std::string method = "kkt";     ///< kkt | nested | nested-gradient
+  std::string distance = "path";  ///< path | time
+  Location where;
+};
+
+/// The `solver:` block.
+struct SolverSpec {
+  std::map<std::string, std::string> ipopt;  ///< passed through as text
+  int max_iter = -1;                         ///< < 0: Ipopt's default
+  double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
+  int print_level = 0;
+};
+
+/// A parsed, validated problem file. Plain values: nothing is built yet.
+struct ProblemSpec {
+  std::string file;       ///< the file as named (for messages)
+  std::string directory;  ///< its folder; relative paths in the file are resolved against it
+  std::string description;
+
+  std::string model;       ///< name or path as written
+  std::string model_path;  ///< resolved model file
+  ParameterOverrides parameters;
+  std::map<std::string, Location> parameter_locations;
+  Location model_where;
+
+  int intervals = 50;
+  core::Scheme scheme = core::Scheme::kTrapezoidal;
+  std::optional<double> duration;  ///< s; required for solve
+  Location discretization_where;
+
+  std::optional<EndpointSpec> start, goal;
+  Location task_where;
+
+  std::vector<CostSpec> costs;
+  double regularization = 1e-6;
+  bool joint_bounds = true;
+  bool velocity_bounds = true;
+  SolverSpec solver;
+  std::optional<SourceSpec> source;
+  std::optional<IdentifySpec> identify;
+
+  Location root_where;
+
+  /// The weight of each term: as given, or 1/n for a term without one.
+  std::vector<double> Weights() const;
+  /// An InputError at a location of this file.
+  InputError ErrorAt(const Location& where, const std::string& message) const;
+};
+
+/// Reads and validates a problem file.
+ProblemSpec LoadProblemFile(const std::string& path,
+                            const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
+
+/// Parses problem YAML text; errors name `file_label`, relative paths resolve against
+/// `directory`.
+ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_label,
+                         const std::string& directory,
+                         const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
+
+/// Loads the model with the file's parameter overrides. An unknown parameter name is an
+/// InputError at its key in the problem file ("did you mean" among the model's parameters);
+/// errors inside the model file name the model file.
+models::ArmModel LoadProblemModel(const ProblemSpec& spec);
+
+/// Checks what needs the model: the number of joint angles of q endpoints, point names, and each
+/// term's options (by building its integrand: a muscle term on a model without muscles, an
+/// unknown point). Throws InputError at the offending place.
+void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
+                       const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
+
+/// The forward problem of a file. Requires `task` (start and goal) and `discretization.duration`
+/// (InputError otherwise) and checks joint-angle counts and point names against the model.
+costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model);
+
+/// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time, ipopt map).
+solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec);
+
+}  // namespace invoc::dsl
+
+#endif  // INVOC_DSL_PROBLEM_LOADER_H_
