@@ -54,7 +54,7 @@ struct ReachingSpec {
   double duration = 1.0;
   int intervals = 50;
   core::Scheme scheme = core::Scheme::kTrapezoidal;
-  double regularization = 1e-6;  ///< ε, relative to each regularised quantity's reference
+  double regularization = 1e-4;  ///< ε, relative to each regularised quantity's reference
   bool joint_bounds = true;      ///< model joint ranges as bounds on q
   bool velocity_bounds = true;   ///< model velocity limits as bounds on q̇
 };
