@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "costs/arm_symbols.h"
+#include "dsl/model_catalog.h"
 #include "dsl/problem_schema.h"
 
 namespace invoc::dsl {
@@ -143,8 +144,13 @@ class ProblemParser {
     const std::string candidate = fs::exists(relative) ? relative : spec->model;
     try {
       spec->model_path = ResolveModelPath(candidate);
-    } catch (const InputError& e) {
-      throw Error(m, "model: " + e.message());
+    } catch (const InputError&) {
+      std::vector<std::string> names;
+      for (const ModelEntry& e : ShippedModels()) names.push_back(e.name);
+      throw Error(m, "model: unknown model '" + spec->model + "'" +
+                         DidYouMean(spec->model, names) + " (no such file in " +
+                         (directory_.empty() ? std::string(".") : directory_) +
+                         "; shipped models: " + Join(names) + ")");
     }
     if (const YAML::Node p = root["parameters"]) {
       if (!p.IsMap()) throw Error(p, "parameters: expected a map of name: number");
