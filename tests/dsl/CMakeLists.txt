@@ -6,3 +6,13 @@ invoc_test_executable(dsl_model_tests
 invoc_test_executable(dsl_problem_tests
   SOURCES problem_loader_test.cc docs_test.cc
   LIBS invoc::dsl)
+
+# `invoc model BAD.yaml` reports FILE:LINE:COL on stderr and exits 2 (DESIGN.md contract).
+if(TARGET invoc)
+  foreach(bad missing-inertia zero-axis moment-arm-row unknown-key nonpositive-mass)
+    add_test(NAME cli_model_bad_${bad}
+             COMMAND sh -c "\"$<TARGET_FILE:invoc>\" model \"${INVOC_ROOT}/tests/data/models/${bad}.yaml\" 2>&1 | grep -q '${bad}.yaml:[0-9]*:[0-9]*: '; test $(\"$<TARGET_FILE:invoc>\" model \"${INVOC_ROOT}/tests/data/models/${bad}.yaml\" >/dev/null 2>&1; echo $?) -eq 2")
+  endforeach()
+  add_test(NAME cli_model_fk_planar
+           COMMAND sh -c "\"$<TARGET_FILE:invoc>\" model planar-2link --fk 0,0 | grep -qx 'hand 0.65000000000000002 0 0'")
+endif()
