@@ -23,13 +23,16 @@ std::vector<Role> RolesOf(const BlockInstance& in) {
 
 }  // namespace
 
-std::shared_ptr<BlockNlp> BuildKktNlp(const BlockNlp& llp, KktLayout* layout) {
+std::shared_ptr<BlockNlp> BuildKktNlp(const BlockNlp& llp, KktLayout* layout,
+                                      int extra_variables, int extra_constraints) {
   if (llp.num_weights() == 0)
     throw std::invalid_argument("KKT reformulation: the lower level has no weighted terms");
   KktLayout lay;
   lay.num_weights = llp.num_weights();
   lay.num_llp_variables = llp.num_variables();
   lay.num_llp_constraints = llp.num_constraints();
+  lay.num_extra_variables = extra_variables;
+  lay.num_extra_constraints = extra_constraints;
   auto kkt = std::make_shared<BlockNlp>(lay.num_variables(), lay.num_constraints());
 
   for (int k = 0; k < llp.num_kinds(); ++k) {
@@ -126,6 +129,10 @@ std::shared_ptr<BlockNlp> BuildKktNlp(const BlockNlp& llp, KktLayout* layout) {
   for (int i = 0; i < lay.num_llp_constraints; ++i)
     rows[lay.constraint_row() + i] = llp.ConstraintName(i);
   rows[lay.simplex_row()] = "simplex";
+  for (int i = 0; i < extra_variables; ++i)
+    names[lay.extra_offset() + i] = "upper[" + std::to_string(i) + "]";
+  for (int i = 0; i < extra_constraints; ++i)
+    rows[lay.extra_row() + i] = "upper[" + std::to_string(i) + "]";
   if (layout) *layout = lay;
   return kkt;
 }

@@ -30,14 +30,18 @@ struct KktLayout {
   int num_weights = 0;
   int num_llp_variables = 0;
   int num_llp_constraints = 0;
+  int num_extra_variables = 0;    ///< upper-level variables (e.g. arc lengths), after λ
+  int num_extra_constraints = 0;  ///< upper-level constraints, after the simplex row
   int weight_offset() const { return 0; }
   int x_offset() const { return num_weights; }
   int lambda_offset() const { return num_weights + num_llp_variables; }
-  int num_variables() const { return num_weights + num_llp_variables + num_llp_constraints; }
+  int extra_offset() const { return lambda_offset() + num_llp_constraints; }
+  int num_variables() const { return extra_offset() + num_extra_variables; }
   int stationarity_row() const { return 0; }
   int constraint_row() const { return num_llp_variables; }
   int simplex_row() const { return num_llp_variables + num_llp_constraints; }
-  int num_constraints() const { return simplex_row() + 1; }
+  int extra_row() const { return simplex_row() + 1; }
+  int num_constraints() const { return extra_row() + num_extra_constraints; }
 };
 
 /// Builds the reformulated problem's blocks (not finalized: the caller adds the upper-level
@@ -45,7 +49,10 @@ struct KktLayout {
 /// free (the llp's own bounds are dropped — DESIGN.md: bounds would make the conditions a
 /// complementarity problem). Throws std::invalid_argument if an llp kind's instances do not share
 /// their output roles.
-std::shared_ptr<BlockNlp> BuildKktNlp(const BlockNlp& llp, KktLayout* layout);
+/// `extra_variables` and `extra_constraints` reserve room for the upper level's own variables
+/// and equality constraints (free, = 0 by default; the caller sets bounds and blocks).
+std::shared_ptr<BlockNlp> BuildKktNlp(const BlockNlp& llp, KktLayout* layout,
+                                      int extra_variables = 0, int extra_constraints = 0);
 
 }  // namespace invoc::core
 

@@ -2,6 +2,7 @@
 # The only folder that includes Ipopt headers; its public headers do not.
 add_library(invoc_solvers
   ipopt_solver.cc
+  bilevel_kkt.cc
 )
 add_library(invoc::solvers ALIAS invoc_solvers)
 target_include_directories(invoc_solvers PUBLIC ${INVOC_ROOT})
