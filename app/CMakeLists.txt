@@ -17,13 +17,8 @@ set(INVOC_APP_SOURCES
   cmd_dtw.cc
   cmd_synth.cc
   cmd_pipeline.cc
+  cmd_model.cc
 )
-# `invoc model` is the models developer's app/cmd_model.cc; a placeholder stands in until it exists.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_model.cc)
-  list(APPEND INVOC_APP_SOURCES cmd_model.cc)
-else()
-  list(APPEND INVOC_APP_SOURCES cmd_model_placeholder.cc)
-endif()
 
 add_executable(invoc ${INVOC_APP_SOURCES})
 target_include_directories(invoc PRIVATE ${INVOC_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/generated)
