@@ -7,3 +7,10 @@ add_test(NAME cli.not_yet_available COMMAND invoc dtw a.csv b.csv)
 set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(cli.not_yet_available PROPERTIES
   PASS_REGULAR_EXPRESSION "invoc dtw: not yet available in this version")
+
+# invoc solve / validate / list end to end (tests/app/solve_cli_test.cc).
+invoc_test_executable(solve_cli_test
+  SOURCES solve_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(solve_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(solve_cli_test invoc)
