@@ -35,3 +35,7 @@ endif()
 # by solve and the later identify/transfer/cluster commands.
 target_sources(invoc PRIVATE result_files.cc svg_plot.cc)
 target_link_libraries(invoc PRIVATE nlohmann_json::nlohmann_json)
+
+# CLI11 and nlohmann-json are header-only and heavy: compile them once for all subcommand files
+# (keeps a fresh build within reach of a 2-core machine).
+target_precompile_headers(invoc PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
