@@ -98,8 +98,9 @@ int RunCheck(const CheckOptions& opts) {
 void RegisterCheckCommand(CommandRegistry& registry) {
   CheckOptions& opts = registry.Options<CheckOptions>();
   CLI::App* cmd = registry.Add(
-      "check", "compare exact derivatives (gradient, Jacobian, Lagrangian Hessian) and sparsity "
-               "patterns with central finite differences",
+      "check",
+      "compare exact derivatives (gradient, Jacobian, Lagrangian Hessian) and sparsity "
+      "patterns with central finite differences",
       [&opts] { return RunCheck(opts); });
   cmd->add_option("FILE", opts.file, "problem file (YAML) [not yet available; use --zoo]");
   cmd->add_flag("--zoo", opts.zoo, "check the built-in Hock-Schittkowski problems");

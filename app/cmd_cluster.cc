@@ -1,4 +1,5 @@
-// invoc cluster: cluster recorded motions (DTW + k-means) and identify the weights of each cluster's barycentre.
+// invoc cluster: cluster recorded motions (DTW + k-means) and identify the weights of each
+// cluster's barycentre.
 #include <string>
 
 #include "app/command.h"
@@ -13,11 +14,16 @@ struct ClusterOptions {
 
 void RegisterClusterCommand(CommandRegistry& registry) {
   ClusterOptions& opts = registry.Options<ClusterOptions>();
-  CLI::App* cmd = registry.AddNotYetAvailable("cluster", "cluster recorded motions (DTW + k-means) and identify the weights of each cluster's barycentre");
+  CLI::App* cmd = registry.AddNotYetAvailable("cluster",
+                                              "cluster recorded motions (DTW + k-means) and "
+                                              "identify the weights of each cluster's barycentre");
   cmd->add_option("FILE", opts.file, "problem file (YAML)")->required();
-  cmd->add_option("--out", opts.out,
-                  "output folder for result.json and trajectory.csv (default: results/<FILE stem>)");
-  cmd->footer("Writes one result per cluster into --out. Exit status: 0 solved, 1 not converged, 2 bad input.");
+  cmd->add_option(
+      "--out", opts.out,
+      "output folder for result.json and trajectory.csv (default: results/<FILE stem>)");
+  cmd->footer(
+      "Writes one result per cluster into --out. Exit status: 0 solved, 1 not converged, 2 bad "
+      "input.");
 }
 
 }  // namespace invoc::app

@@ -13,8 +13,8 @@ struct DtwOptions {
 
 void RegisterDtwCommand(CommandRegistry& registry) {
   DtwOptions& opts = registry.Options<DtwOptions>();
-  CLI::App* cmd = registry.AddNotYetAvailable(
-      "dtw", "print the DTW distance of two trajectory CSV files");
+  CLI::App* cmd =
+      registry.AddNotYetAvailable("dtw", "print the DTW distance of two trajectory CSV files");
   cmd->add_option("A", opts.a, "first trajectory CSV (hand_x,hand_y,hand_z or x,y,z columns)")
       ->required();
   cmd->add_option("B", opts.b, "second trajectory CSV")->required();

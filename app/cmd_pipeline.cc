@@ -17,8 +17,9 @@ void RegisterPipelineCommand(CommandRegistry& registry) {
       "pipeline", "run identify then transfer (source -> weights -> robot motion) from one file");
   cmd->add_option("FILE", opts.file, "pipeline file (YAML)")->required();
   cmd->add_option("--out", opts.out, "output folder (default: results/<FILE stem>)");
-  cmd->footer("Writes each stage's results into --out. Exit status: 0 success, 1 not converged, "
-              "2 bad input.");
+  cmd->footer(
+      "Writes each stage's results into --out. Exit status: 0 success, 1 not converged, "
+      "2 bad input.");
 }
 
 }  // namespace invoc::app

@@ -18,12 +18,11 @@
 #ifndef INVOC_APP_COMMAND_H_
 #define INVOC_APP_COMMAND_H_
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace invoc::app {
 

@@ -75,7 +75,8 @@ std::string DerivativeCheckReport::Summary() const {
   line("jacobian", jacobian);
   line("hessian ", hessian);
   if (pattern_violations > 0)
-    os << "  " << pattern_violations << " finite-difference non-zeros outside the declared pattern\n";
+    os << "  " << pattern_violations
+       << " finite-difference non-zeros outside the declared pattern\n";
   for (const std::string& f : failures) os << "  failed: " << f << '\n';
   return os.str();
 }

@@ -41,9 +41,9 @@ struct DerivativeError {
   double error = 0.0;  ///< |exact − fd| / max(1, |fd|)
   double exact = 0.0;
   double finite_difference = 0.0;
-  int row = -1;        ///< constraint (Jacobian) or Hessian row; −1 for the gradient
-  int col = -1;        ///< variable
-  std::string where;   ///< e.g. "d g[2] / d x[3]", with the Nlp's names
+  int row = -1;       ///< constraint (Jacobian) or Hessian row; −1 for the gradient
+  int col = -1;       ///< variable
+  std::string where;  ///< e.g. "d g[2] / d x[3]", with the Nlp's names
 };
 
 struct DerivativeCheckReport {
@@ -58,8 +58,8 @@ struct DerivativeCheckReport {
   double tolerance = 0.0;
 
   bool ok() const {
-    return pattern_violations == 0 && gradient.error <= tolerance &&
-           jacobian.error <= tolerance && hessian.error <= tolerance;
+    return pattern_violations == 0 && gradient.error <= tolerance && jacobian.error <= tolerance &&
+           hessian.error <= tolerance;
   }
   /// One line per derivative with the worst error and where it is.
   std::string Summary() const;

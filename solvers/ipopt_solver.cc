@@ -3,7 +3,6 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -132,11 +131,13 @@ class NlpAdapter : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
-                          bool init_lambda, Ipopt::Number* lambda) override {
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override {
     if (init_x) {
-      if (!warm_->x.empty()) std::copy(warm_->x.begin(), warm_->x.end(), x);
-      else nlp_->InitialGuess(x);
+      if (!warm_->x.empty())
+        std::copy(warm_->x.begin(), warm_->x.end(), x);
+      else
+        nlp_->InitialGuess(x);
     }
     if (init_z) {
       for (Ipopt::Index i = 0; i < n; ++i) {
@@ -145,7 +146,8 @@ class NlpAdapter : public Ipopt::TNLP {
       }
     }
     if (init_lambda) {
-      for (Ipopt::Index i = 0; i < m; ++i) lambda[i] = warm_->lambda.empty() ? 0.0 : warm_->lambda[i];
+      for (Ipopt::Index i = 0; i < m; ++i)
+        lambda[i] = warm_->lambda.empty() ? 0.0 : warm_->lambda[i];
     }
     return true;
   }
@@ -176,7 +178,8 @@ class NlpAdapter : public Ipopt::TNLP {
                   Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
     if (values == nullptr) {
       const auto& entries = nlp_->JacobianPattern().entries();
-      for (Ipopt::Index k = 0; k < nele_jac; ++k) i_row[k] = entries[k].row, j_col[k] = entries[k].col;
+      for (Ipopt::Index k = 0; k < nele_jac; ++k)
+        i_row[k] = entries[k].row, j_col[k] = entries[k].col;
       return true;
     }
     return Guard([&] {
@@ -190,7 +193,8 @@ class NlpAdapter : public Ipopt::TNLP {
               Ipopt::Index* j_col, Ipopt::Number* values) override {
     if (values == nullptr) {
       const auto& entries = nlp_->HessianPattern().entries();  // lower triangle, row ≥ col
-      for (Ipopt::Index k = 0; k < nele_hess; ++k) i_row[k] = entries[k].row, j_col[k] = entries[k].col;
+      for (Ipopt::Index k = 0; k < nele_hess; ++k)
+        i_row[k] = entries[k].row, j_col[k] = entries[k].col;
       return true;
     }
     return Guard([&] {
@@ -258,8 +262,8 @@ class NlpAdapter : public Ipopt::TNLP {
 
 // Sets an option, typed by Ipopt's registry. Returns false (and fills *error) when the name is
 // unknown or the value does not parse or is rejected.
-bool SetTypedOption(Ipopt::IpoptApplication* app, const std::string& name,
-                    const std::string& value, std::string* error) {
+bool SetTypedOption(Ipopt::IpoptApplication* app, const std::string& name, const std::string& value,
+                    std::string* error) {
   Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
   if (!Ipopt::IsValid(option)) {
     *error = "unknown Ipopt option '" + name + "'";
@@ -294,12 +298,8 @@ bool SetTypedOption(Ipopt::IpoptApplication* app, const std::string& name,
 
 const std::map<std::string, std::string>& IpoptSolver::Defaults() {
   static const std::map<std::string, std::string> defaults = {
-      {"hessian_approximation", "exact"},
-      {"linear_solver", "mumps"},
-      {"mumps_scaling", "0"},
-      {"mumps_permuting_scaling", "0"},
-      {"mumps_pivot_order", "3"},
-      {"mumps_mem_percent", "100"},
+      {"hessian_approximation", "exact"}, {"linear_solver", "mumps"}, {"mumps_scaling", "0"},
+      {"mumps_permuting_scaling", "0"},   {"mumps_pivot_order", "3"}, {"mumps_mem_percent", "100"},
   };
   return defaults;
 }
@@ -352,7 +352,8 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   for (const auto& [name, value] : Defaults())
     if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
   if (options_.max_iter >= 0) app->Options()->SetIntegerValue("max_iter", options_.max_iter);
-  if (options_.max_cpu_time > 0) app->Options()->SetNumericValue("max_cpu_time", options_.max_cpu_time);
+  if (options_.max_cpu_time > 0)
+    app->Options()->SetNumericValue("max_cpu_time", options_.max_cpu_time);
   for (const auto& [name, value] : options_.ipopt)
     if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
   if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
@@ -381,8 +382,10 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   if (!adapter->finalized()) {
     // Ipopt stopped before having a point (e.g. NaN at the initial guess): report the start.
     report.x.assign(n, 0.0);
-    if (!warm.x.empty()) report.x = warm.x;
-    else nlp.InitialGuess(report.x.data());
+    if (!warm.x.empty())
+      report.x = warm.x;
+    else
+      nlp.InitialGuess(report.x.data());
     report.objective = std::nan("");
   }
 

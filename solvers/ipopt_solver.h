@@ -44,12 +44,13 @@ struct SolveReport {
   std::string status;
   std::string message;  ///< one human-readable sentence about the status
   int iterations = 0;
-  double objective = 0.0;        ///< f(x) at the returned point (unscaled)
-  std::vector<double> x;         ///< the returned point
-  std::vector<double> g;         ///< g(x) at the returned point
-  std::vector<double> lambda;    ///< constraint multipliers, sign convention ∇f + J_gᵀλ − z_L + z_U = 0
-  std::vector<double> z_lower;   ///< multipliers of x ≥ x_l (≥ 0)
-  std::vector<double> z_upper;   ///< multipliers of x ≤ x_u (≥ 0)
+  double objective = 0.0;  ///< f(x) at the returned point (unscaled)
+  std::vector<double> x;   ///< the returned point
+  std::vector<double> g;   ///< g(x) at the returned point
+  std::vector<double>
+      lambda;  ///< constraint multipliers, sign convention ∇f + J_gᵀλ − z_L + z_U = 0
+  std::vector<double> z_lower;  ///< multipliers of x ≥ x_l (≥ 0)
+  std::vector<double> z_upper;  ///< multipliers of x ≤ x_u (≥ 0)
   /// max over i of the bound and constraint violations max(g_l − g, g − g_u, x_l − x, x − x_u, 0)
   double constraint_violation = 0.0;
   SolveTiming timing;
@@ -63,9 +64,9 @@ struct SolveReport {
 /// One line of Ipopt's iteration log, handed to a progress callback.
 struct IterationInfo {
   int iteration = 0;
-  double objective = 0.0;  ///< (unscaled) f at the current iterate
-  double inf_pr = 0.0;     ///< primal infeasibility (max constraint violation, scaled problem)
-  double inf_du = 0.0;     ///< dual infeasibility (max of the Lagrangian gradient, scaled)
+  double objective = 0.0;    ///< (unscaled) f at the current iterate
+  double inf_pr = 0.0;       ///< primal infeasibility (max constraint violation, scaled problem)
+  double inf_du = 0.0;       ///< dual infeasibility (max of the Lagrangian gradient, scaled)
   bool restoration = false;  ///< in Ipopt's feasibility-restoration phase
 };
 

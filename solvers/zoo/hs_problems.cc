@@ -109,8 +109,9 @@ ZooProblem Hs006() {
 ZooProblem Hs021() {
   ZooProblem p;
   p.name = "hs021";
-  p.description = "min 0.01 x1^2 + x2^2 - 100  s.t. 10 x1 - x2 >= 10, 2 <= x1 <= 50, "
-                  "-50 <= x2 <= 50";
+  p.description =
+      "min 0.01 x1^2 + x2^2 - 100  s.t. 10 x1 - x2 >= 10, 2 <= x1 <= 50, "
+      "-50 <= x2 <= 50";
   const ExprVector x = Expr::Symbols("x", 2);
   p.spec.x = x;
   p.spec.x_lower = {2, -50};
@@ -147,8 +148,9 @@ ZooProblem Hs039() {
 ZooProblem Hs076() {
   ZooProblem p;
   p.name = "hs076";
-  p.description = "min x1^2 + x2^2/2 + x3^2 + x4^2/2 - x1x3 + x3x4 - x1 - 3x2 + x3 - x4  "
-                  "s.t. three linear inequalities, x >= 0";
+  p.description =
+      "min x1^2 + x2^2/2 + x3^2 + x4^2/2 - x1x3 + x3x4 - x1 - 3x2 + x3 - x4  "
+      "s.t. three linear inequalities, x >= 0";
   const ExprVector x = Expr::Symbols("x", 4);
   p.spec.x = x;
   p.spec.x_lower = {0, 0, 0, 0};
@@ -157,8 +159,7 @@ ZooProblem Hs076() {
   p.spec.objective = square(x[0]) + 0.5 * square(x[1]) + square(x[2]) + 0.5 * square(x[3]) -
                      x[0] * x[2] + x[2] * x[3] - x[0] - 3.0 * x[1] + x[2] - x[3];
   p.spec.constraints = {5.0 - x[0] - 2.0 * x[1] - x[2] - x[3],
-                        4.0 - 3.0 * x[0] - x[1] - 2.0 * x[2] + x[3],
-                        x[1] + 4.0 * x[2] - 1.5};
+                        4.0 - 3.0 * x[0] - x[1] - 2.0 * x[2] + x[3], x[1] + 4.0 * x[2] - 1.5};
   p.spec.g_lower = {0, 0, 0};
   p.spec.g_upper = {kInf, kInf, kInf};
   p.f_star = -103.0 / 22.0;

@@ -42,56 +42,105 @@ struct UnaryCase {
 std::vector<UnaryCase> UnaryCases() {
   const double p = 3.7, q = -2.5;
   return {
-      {"neg", [](const Expr& x) { return -x; }, [](double x) { return -x; },
-       [](double) { return -1.0; }, [](double) { return 0.0; }, [](double) { return 0.0; },
+      {"neg",
+       [](const Expr& x) { return -x; },
+       [](double x) { return -x; },
+       [](double) { return -1.0; },
+       [](double) { return 0.0; },
+       [](double) { return 0.0; },
        {-1.3, 0.4}},
-      {"square", [](const Expr& x) { return square(x); }, [](double x) { return x * x; },
-       [](double x) { return 2 * x; }, [](double) { return 2.0; }, [](double) { return 0.0; },
+      {"square",
+       [](const Expr& x) { return square(x); },
+       [](double x) { return x * x; },
+       [](double x) { return 2 * x; },
+       [](double) { return 2.0; },
+       [](double) { return 0.0; },
        {-1.3, 0.4}},
-      {"sqrt", [](const Expr& x) { return sqrt(x); }, [](double x) { return std::sqrt(x); },
+      {"sqrt",
+       [](const Expr& x) { return sqrt(x); },
+       [](double x) { return std::sqrt(x); },
        [](double x) { return 0.5 / std::sqrt(x); },
        [](double x) { return -0.25 * std::pow(x, -1.5); },
-       [](double x) { return 0.375 * std::pow(x, -2.5); }, {0.4, 2.2}},
-      {"pow3.7", [p](const Expr& x) { return pow(x, p); },
+       [](double x) { return 0.375 * std::pow(x, -2.5); },
+       {0.4, 2.2}},
+      {"pow3.7",
+       [p](const Expr& x) { return pow(x, p); },
        [p](double x) { return std::pow(x, p); },
        [p](double x) { return p * std::pow(x, p - 1); },
        [p](double x) { return p * (p - 1) * std::pow(x, p - 2); },
-       [p](double x) { return p * (p - 1) * (p - 2) * std::pow(x, p - 3); }, {0.4, 1.7}},
-      {"pow-2.5", [q](const Expr& x) { return pow(x, q); },
+       [p](double x) { return p * (p - 1) * (p - 2) * std::pow(x, p - 3); },
+       {0.4, 1.7}},
+      {"pow-2.5",
+       [q](const Expr& x) { return pow(x, q); },
        [q](double x) { return std::pow(x, q); },
        [q](double x) { return q * std::pow(x, q - 1); },
        [q](double x) { return q * (q - 1) * std::pow(x, q - 2); },
-       [q](double x) { return q * (q - 1) * (q - 2) * std::pow(x, q - 3); }, {0.8, 1.7}},
-      {"exp", [](const Expr& x) { return exp(x); }, [](double x) { return std::exp(x); },
-       [](double x) { return std::exp(x); }, [](double x) { return std::exp(x); },
-       [](double x) { return std::exp(x); }, {-1.3, 0.4, 1.1}},
-      {"log", [](const Expr& x) { return log(x); }, [](double x) { return std::log(x); },
-       [](double x) { return 1 / x; }, [](double x) { return -1 / (x * x); },
-       [](double x) { return 2 / (x * x * x); }, {0.6, 2.2}},
-      {"sin", [](const Expr& x) { return sin(x); }, [](double x) { return std::sin(x); },
-       [](double x) { return std::cos(x); }, [](double x) { return -std::sin(x); },
-       [](double x) { return -std::cos(x); }, {-1.3, 0.4, 2.9}},
-      {"cos", [](const Expr& x) { return cos(x); }, [](double x) { return std::cos(x); },
-       [](double x) { return -std::sin(x); }, [](double x) { return -std::cos(x); },
-       [](double x) { return std::sin(x); }, {-1.3, 0.4, 2.9}},
+       [q](double x) { return q * (q - 1) * (q - 2) * std::pow(x, q - 3); },
+       {0.8, 1.7}},
+      {"exp",
+       [](const Expr& x) { return exp(x); },
+       [](double x) { return std::exp(x); },
+       [](double x) { return std::exp(x); },
+       [](double x) { return std::exp(x); },
+       [](double x) { return std::exp(x); },
+       {-1.3, 0.4, 1.1}},
+      {"log",
+       [](const Expr& x) { return log(x); },
+       [](double x) { return std::log(x); },
+       [](double x) { return 1 / x; },
+       [](double x) { return -1 / (x * x); },
+       [](double x) { return 2 / (x * x * x); },
+       {0.6, 2.2}},
+      {"sin",
+       [](const Expr& x) { return sin(x); },
+       [](double x) { return std::sin(x); },
+       [](double x) { return std::cos(x); },
+       [](double x) { return -std::sin(x); },
+       [](double x) { return -std::cos(x); },
+       {-1.3, 0.4, 2.9}},
+      {"cos",
+       [](const Expr& x) { return cos(x); },
+       [](double x) { return std::cos(x); },
+       [](double x) { return -std::sin(x); },
+       [](double x) { return -std::cos(x); },
+       [](double x) { return std::sin(x); },
+       {-1.3, 0.4, 2.9}},
       // tan' = 1 + t², tan'' = 2t(1 + t²), tan''' = 2(1 + t²)(1 + 3t²), t = tan x.
-      {"tan", [](const Expr& x) { return tan(x); }, [](double x) { return std::tan(x); },
+      {"tan",
+       [](const Expr& x) { return tan(x); },
+       [](double x) { return std::tan(x); },
        [](double x) { return 1 + std::pow(std::tan(x), 2); },
-       [](double x) { double t = std::tan(x); return 2 * t * (1 + t * t); },
-       [](double x) { double t = std::tan(x); return 2 * (1 + t * t) * (1 + 3 * t * t); },
+       [](double x) {
+         double t = std::tan(x);
+         return 2 * t * (1 + t * t);
+       },
+       [](double x) {
+         double t = std::tan(x);
+         return 2 * (1 + t * t) * (1 + 3 * t * t);
+       },
        {-0.9, 0.4}},
       // tanh' = 1 − t², tanh'' = −2t(1 − t²), tanh''' = −2(1 − t²)(1 − 3t²), t = tanh x.
-      {"tanh", [](const Expr& x) { return tanh(x); }, [](double x) { return std::tanh(x); },
+      {"tanh",
+       [](const Expr& x) { return tanh(x); },
+       [](double x) { return std::tanh(x); },
        [](double x) { return 1 - std::pow(std::tanh(x), 2); },
-       [](double x) { double t = std::tanh(x); return -2 * t * (1 - t * t); },
-       [](double x) { double t = std::tanh(x); return -2 * (1 - t * t) * (1 - 3 * t * t); },
+       [](double x) {
+         double t = std::tanh(x);
+         return -2 * t * (1 - t * t);
+       },
+       [](double x) {
+         double t = std::tanh(x);
+         return -2 * (1 - t * t) * (1 - 3 * t * t);
+       },
        {-0.9, 0.4, 1.5}},
       // smooth_abs(x) = √(x² + e²) − e: s' = x/s, s'' = e²/s³, s''' = −3x e²/s⁵, s = √(x² + e²).
-      {"smooth_abs", [](const Expr& x) { return smooth_abs(x, 0.5); },
+      {"smooth_abs",
+       [](const Expr& x) { return smooth_abs(x, 0.5); },
        [](double x) { return std::sqrt(x * x + 0.25) - 0.5; },
        [](double x) { return x / std::sqrt(x * x + 0.25); },
        [](double x) { return 0.25 / std::pow(x * x + 0.25, 1.5); },
-       [](double x) { return -0.75 * x / std::pow(x * x + 0.25, 2.5); }, {-0.7, 0.0, 0.3}},
+       [](double x) { return -0.75 * x / std::pow(x * x + 0.25, 2.5); },
+       {-0.7, 0.0, 0.3}},
   };
 }
 
@@ -145,11 +194,17 @@ struct BinaryCase {
 TEST(Derivative, BinaryOperationsMatchClosedFormsAndFiniteDifferences) {
   const std::vector<BinaryCase> cases = {
       {"add", [](const Expr& a, const Expr& b) { return a + b; },
-       [](double, double) { return std::array<double, 5>{1, 1, 0, 0, 0}; }},
+       [](double, double) {
+         return std::array<double, 5>{1, 1, 0, 0, 0};
+       }},
       {"sub", [](const Expr& a, const Expr& b) { return a - b; },
-       [](double, double) { return std::array<double, 5>{1, -1, 0, 0, 0}; }},
+       [](double, double) {
+         return std::array<double, 5>{1, -1, 0, 0, 0};
+       }},
       {"mul", [](const Expr& a, const Expr& b) { return a * b; },
-       [](double a, double b) { return std::array<double, 5>{b, a, 0, 1, 0}; }},
+       [](double a, double b) {
+         return std::array<double, 5>{b, a, 0, 1, 0};
+       }},
       // a/b: ∂a = 1/b, ∂b = −a/b², ∂aa = 0, ∂ab = −1/b², ∂bb = 2a/b³.
       {"div", [](const Expr& a, const Expr& b) { return a / b; },
        [](double a, double b) {
@@ -175,8 +230,8 @@ TEST(Derivative, BinaryOperationsMatchClosedFormsAndFiniteDifferences) {
     for (const Expr& h : {ga[0], ga[1], gb[0], gb[1]})
       for (const Expr& t : Gradient(h, ab)) third.push_back(t);
     for (auto [va, vb] : {std::pair{0.7, -1.3}, {-0.4, 2.1}, {1.5, 0.6}}) {
-      SCOPED_TRACE(std::string(c.name) + " at (" + std::to_string(va) + ", " +
-                   std::to_string(vb) + ")");
+      SCOPED_TRACE(std::string(c.name) + " at (" + std::to_string(va) + ", " + std::to_string(vb) +
+                   ")");
       auto ev = [&](const Expr& e) { return Evaluate(e, ab, {va, vb}); };
       const auto d = c.derivs(va, vb);
       EXPECT_LE(Near(ev(g[0]), d[0]), kClosedFormTol);
@@ -199,7 +254,8 @@ TEST(Derivative, BinaryOperationsMatchClosedFormsAndFiniteDifferences) {
       }
       const Expr* second[4] = {&ga[0], &ga[1], &gb[0], &gb[1]};
       for (int s = 0; s < 4; ++s)
-        for (int j = 0; j < 2; ++j) EXPECT_LE(Near(ev(third[2 * s + j]), fd(*second[s], j)), kFdTol);
+        for (int j = 0; j < 2; ++j)
+          EXPECT_LE(Near(ev(third[2 * s + j]), fd(*second[s], j)), kFdTol);
     }
   }
 }
@@ -207,8 +263,8 @@ TEST(Derivative, BinaryOperationsMatchClosedFormsAndFiniteDifferences) {
 // A composed expression in three variables with every operation, differentiated three times.
 Expr Composed(const ExprVector& x) {
   return sin(x[0] * x[1]) * exp(-square(x[2])) + log(1.0 + square(x[0])) / sqrt(2.0 + x[1]) +
-         atan2(x[1], x[0] + 3.0) * tanh(x[2] - x[0]) + pow(2.5 + cos(x[2]), 1.5) -
-         tan(0.3 * x[1]) + smooth_max(x[0], x[2], 0.1);
+         atan2(x[1], x[0] + 3.0) * tanh(x[2] - x[0]) + pow(2.5 + cos(x[2]), 1.5) - tan(0.3 * x[1]) +
+         smooth_max(x[0], x[2], 0.1);
 }
 
 TEST(Derivative, ComposedExpressionGradientHessianAndThirdOrder) {

@@ -138,8 +138,8 @@ TEST(Function, ConcurrentEvaluationWithSeparateWorkspaces) {
 TEST(Function, RejectsBadInputs) {
   const Expr x = Expr::Symbol("x"), y = Expr::Symbol("y");
   EXPECT_THROW(Function("f", {{x + 1.0}}, {{x}}), std::invalid_argument);  // not a symbol
-  EXPECT_THROW(Function("f", {{x}, {x}}, {{x}}), std::invalid_argument);    // twice
-  EXPECT_THROW(Function("f", {{x}}, {{x * y}}), std::invalid_argument);     // y missing
+  EXPECT_THROW(Function("f", {{x}, {x}}, {{x}}), std::invalid_argument);   // twice
+  EXPECT_THROW(Function("f", {{x}}, {{x * y}}), std::invalid_argument);    // y missing
   const Function fn("f", {{x}}, {{x}});
   EXPECT_THROW(fn({{1.0, 2.0}}), std::invalid_argument);
   EXPECT_THROW(fn({}), std::invalid_argument);

@@ -92,8 +92,8 @@ TEST(IpoptSolver, IterationLimitIsAStatus) {
 TEST(IpoptSolver, OptionsPassThroughTypedByIpoptsRegistry) {
   core::SymbolicNlp nlp(zoo::HockSchittkowskiProblem("rosenbrock").spec);
   IpoptSolverOptions options;
-  options.ipopt["max_iter"] = "2";        // integer option
-  options.ipopt["tol"] = "1e-10";         // numeric option
+  options.ipopt["max_iter"] = "2";            // integer option
+  options.ipopt["tol"] = "1e-10";             // numeric option
   options.ipopt["mu_strategy"] = "adaptive";  // string option
   const SolveReport r = IpoptSolver(options).Solve(nlp);
   EXPECT_EQ(r.status, "maximum_iterations_exceeded");

@@ -44,8 +44,7 @@ class WrappedNlp : public core::Nlp {
     inner_->JacobianValues(x, values);
   }
   const core::Sparsity& HessianPattern() const override { return inner_->HessianPattern(); }
-  void HessianValues(const double* x, double sigma, const double* lambda,
-                     double* values) override {
+  void HessianValues(const double* x, double sigma, const double* lambda, double* values) override {
     ++hessian_calls;
     inner_->HessianValues(x, sigma, lambda, values);
     if (corrupt_hessian) corrupt_hessian(values);
