@@ -1,1 +1,14 @@
-# invoc_problems: see DESIGN.md
+# invoc::problems — problem sources (tracking data, synthetic demonstrations, clusters), their
+# data formats, DTW and clustering. Knows no Ipopt and no YAML (dsl/source_loader parses the
+# `source:` block into the option structs declared here).
+add_library(invoc_problems
+  dtw.cc
+)
+add_library(invoc::problems ALIAS invoc_problems)
+target_include_directories(invoc_problems PUBLIC ${INVOC_ROOT})
+target_link_libraries(invoc_problems PUBLIC invoc::costs invoc::models invoc::core
+                                     PRIVATE Threads::Threads)
+# The DTW inner loop is the hot path (BENCHMARKS.md B3): -O3 vectorises the anti-diagonal loop;
+# -fno-math-errno lets sqrt become a vector instruction (sqrt of a sum of squares never sets
+# errno, so nothing is lost).
+set_source_files_properties(dtw.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

@@ -1,0 +1,3 @@
+invoc_test_executable(problems_tests
+  SOURCES dtw_test.cc
+  LIBS invoc::problems)
