@@ -61,6 +61,46 @@ core::Expr ChebyshevExpr(const core::ExprVector& c, const core::Expr& sigma) {
   return v;
 }
 
+// ‖p(q) − target‖² for the time distance.
+core::Expr TimeDistanceExpr(const models::ArmModel& model, const std::string& point,
+                            const core::ExprVector& q, const core::ExprVector& target) {
+  const core::ExprVector p = models::PointPosition(model, point, q);
+  core::Expr d2(0.0);
+  for (int a = 0; a < 3; ++a) d2 += square(p[a] - target[a]);
+  return d2;
+}
+
+// ‖p(q) − P(S_k / S_N)‖² for the path distance; c holds 3 × nc Chebyshev coefficients.
+core::Expr PathDistanceExpr(const models::ArmModel& model, const std::string& point,
+                            const core::ExprVector& q, const core::Expr& s_k,
+                            const core::Expr& s_n, const core::ExprVector& c) {
+  const int nc = static_cast<int>(c.size()) / 3;
+  const core::ExprVector p = models::PointPosition(model, point, q);
+  core::Expr d2(0.0);
+  for (int a = 0; a < 3; ++a) {
+    const core::ExprVector ca(c.begin() + a * nc, c.begin() + (a + 1) * nc);
+    d2 += square(p[a] - ChebyshevExpr(ca, s_k / s_n));
+  }
+  return d2;
+}
+
+// Smoothed chord √(‖p(q_b) − p(q_a)‖² + ε²).
+core::Expr ChordExpr(const models::ArmModel& model, const std::string& point,
+                     const core::ExprVector& qa, const core::ExprVector& qb) {
+  const core::ExprVector p0 = models::PointPosition(model, point, qa);
+  const core::ExprVector p1 = models::PointPosition(model, point, qb);
+  core::Expr chord2(kChordSmoothing * kChordSmoothing);
+  for (int a = 0; a < 3; ++a) chord2 += square(p1[a] - p0[a]);
+  return sqrt(chord2);
+}
+
+core::ExprVector WithGradient(const core::Expr& f, const core::ExprVector& wrt) {
+  core::ExprVector out{f};
+  const core::ExprVector g = core::Gradient(f, wrt);
+  out.insert(out.end(), g.begin(), g.end());
+  return out;
+}
+
 }  // namespace
 
 Distance ParseDistance(const std::string& name) {
@@ -128,6 +168,110 @@ IdentifyProblem::IdentifyProblem(const IdentifySpec& spec) : spec_(spec) {
     throw std::invalid_argument("identify: model " + spec_.llp.model.name +
                                 " has no 'elbow' point to match");
   FitPathByArcLength(d.hand, spec_.fit_degree, &fit_residual_mm_);
+  BuildDistanceFunctions();
+}
+
+void IdentifyProblem::BuildDistanceFunctions() {
+  const models::ArmModel& model = spec_.llp.model;
+  const core::Transcription& t = reaching_->transcription();
+  const int dof = model.dof(), n = t.intervals();
+  const std::vector<std::string> names = {"hand", "elbow"};
+  for (int p = 0; p < (spec_.use_elbow ? 2 : 1); ++p) {
+    const Path& data = p == 0 ? spec_.data.hand : spec_.data.elbow;
+    PointDistance pd;
+    pd.point = names[p];
+    const core::ExprVector q = core::Expr::Symbols("q_d", dof);
+    if (spec_.distance == Distance::kTime) {
+      const core::ExprVector target = core::Expr::Symbols("target_d", 3);
+      pd.node = core::Function("time_distance", {q, target},
+                               {WithGradient(TimeDistanceExpr(model, names[p], q, target), q)});
+      const auto& td = spec_.data.t;
+      for (int k = 0; k <= n; ++k) {
+        const double tq = td.front() + (td.back() - td.front()) * (static_cast<double>(k) / n);
+        const auto y = Interpolate(td, data, tq);
+        pd.node_params.push_back({y[0], y[1], y[2]});
+      }
+    } else {
+      const auto fit = FitPathByArcLength(data, spec_.fit_degree, nullptr);
+      const int nc = static_cast<int>(fit[0].size());
+      const core::Expr s_k = core::Expr::Symbol("S_kd"), s_n = core::Expr::Symbol("S_Nd");
+      const core::ExprVector c = core::Expr::Symbols("cheb_d", 3 * nc);
+      core::ExprVector vars = q;
+      vars.push_back(s_k);
+      vars.push_back(s_n);
+      pd.node = core::Function(
+          "path_distance", {vars, c},
+          {WithGradient(PathDistanceExpr(model, names[p], q, s_k, s_n, c), vars)});
+      std::vector<double> cvals;
+      for (int a = 0; a < 3; ++a) cvals.insert(cvals.end(), fit[a].begin(), fit[a].end());
+      pd.node_params.assign(n + 1, cvals);
+      const core::ExprVector qa = core::Expr::Symbols("q_ad", dof), qb = core::Expr::Symbols("q_bd", dof);
+      core::ExprVector ab = qa;
+      ab.insert(ab.end(), qb.begin(), qb.end());
+      pd.chord = core::Function("chord", {ab}, {WithGradient(ChordExpr(model, names[p], qa, qb), ab)});
+    }
+    distances_.push_back(std::move(pd));
+  }
+}
+
+double IdentifyProblem::Distance(const std::vector<double>& x,
+                                 std::vector<double>* gradient) const {
+  const core::Transcription& t = reaching_->transcription();
+  const int dof = spec_.llp.model.dof(), n = t.intervals();
+  const double coef = 1e6 / (static_cast<double>(distances_.size()) * (n + 1));
+  if (gradient) gradient->assign(x.size(), 0.0);
+  auto q_of = [&](int k) {
+    std::vector<double> q(dof);
+    for (int i = 0; i < dof; ++i) q[i] = x[t.NodeIndex(k, i)];
+    return q;
+  };
+  auto add_q = [&](int k, const double* g, double scale) {
+    if (!gradient) return;
+    for (int i = 0; i < dof; ++i) (*gradient)[t.NodeIndex(k, i)] += scale * g[i];
+  };
+  double total = 0.0;
+  for (const PointDistance& pd : distances_) {
+    if (spec_.distance == Distance::kTime) {
+      for (int k = 0; k <= n; ++k) {
+        const auto out = pd.node({q_of(k), pd.node_params[k]})[0];
+        total += coef * out[0];
+        add_q(k, out.data() + 1, coef);
+      }
+      continue;
+    }
+    // Path: S_k = Σ_{j<k} c_j; D = coef Σ_k d²(q_k, S_k, S_N).
+    std::vector<std::vector<double>> chord(n);
+    std::vector<double> s(n + 1, 0.0);
+    for (int k = 0; k < n; ++k) {
+      std::vector<double> ab = q_of(k);
+      const auto qb = q_of(k + 1);
+      ab.insert(ab.end(), qb.begin(), qb.end());
+      chord[k] = pd.chord({ab})[0];
+      s[k + 1] = s[k] + chord[k][0];
+    }
+    std::vector<double> g_s(n + 1, 0.0);
+    double g_sn = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      std::vector<double> v = q_of(k);
+      v.push_back(s[k]);
+      v.push_back(s[n]);
+      const auto out = pd.node({v, pd.node_params[k]})[0];
+      total += coef * out[0];
+      add_q(k, out.data() + 1, coef);
+      g_s[k] += coef * out[1 + dof];
+      g_sn += coef * out[2 + dof];
+    }
+    if (!gradient) continue;
+    // ∂D/∂c_j = Σ_{k>j} ∂D/∂S_k + ∂D/∂S_N; then through c_j(q_j, q_{j+1}).
+    double suffix = 0.0;
+    for (int j = n - 1; j >= 0; --j) {
+      suffix += g_s[j + 1];
+      const double dc = suffix + g_sn;
+      add_q(j, chord[j].data() + 1, dc);
+      add_q(j + 1, chord[j].data() + 1 + dof, dc);
+    }
+  }
+  return total;
 }
 
 std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<double>& llp_x,
@@ -183,9 +327,7 @@ void IdentifyProblem::AddTimeDistance(core::BlockNlp* kkt, const std::string& po
   const int dof = model.dof();
   const core::ExprVector q = core::Expr::Symbols("q_dist", dof);
   const core::ExprVector target = core::Expr::Symbols("target", 3);
-  const core::ExprVector p = models::PointPosition(model, point, q);
-  core::Expr d2(0.0);
-  for (int a = 0; a < 3; ++a) d2 += square(p[a] - target[a]);
+  const core::Expr d2 = TimeDistanceExpr(model, point, q, target);
   const int kind = kkt->AddKind(
       std::make_shared<core::BlockKind>("time_distance_" + point, q, target, core::ExprVector{d2}));
   const double T = t.duration();
@@ -214,12 +356,7 @@ void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& po
   const core::ExprVector q = core::Expr::Symbols("q_path", dof);
   const core::Expr s_k = core::Expr::Symbol("S_k"), s_n = core::Expr::Symbol("S_N");
   const core::ExprVector c = core::Expr::Symbols("cheb", 3 * nc);
-  const core::ExprVector p = models::PointPosition(model, point, q);
-  core::Expr d2(0.0);
-  for (int a = 0; a < 3; ++a) {
-    const core::ExprVector ca(c.begin() + a * nc, c.begin() + (a + 1) * nc);
-    d2 += square(p[a] - ChebyshevExpr(ca, s_k / s_n));
-  }
+  const core::Expr d2 = PathDistanceExpr(model, point, q, s_k, s_n, c);
   core::ExprVector vars = q;
   vars.push_back(s_k);
   vars.push_back(s_n);
@@ -241,16 +378,13 @@ void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& po
   // Interval kind: S_{k+1} − S_k − √(‖p(q_{k+1}) − p(q_k)‖² + ε²) = 0.
   const core::ExprVector q0 = core::Expr::Symbols("q_a", dof), q1 = core::Expr::Symbols("q_b", dof);
   const core::Expr sa = core::Expr::Symbol("S_a"), sb = core::Expr::Symbol("S_b");
-  const core::ExprVector p0 = models::PointPosition(model, point, q0);
-  const core::ExprVector p1 = models::PointPosition(model, point, q1);
-  core::Expr chord2(kChordSmoothing * kChordSmoothing);
-  for (int a = 0; a < 3; ++a) chord2 += square(p1[a] - p0[a]);
+  const core::Expr chord = ChordExpr(model, point, q0, q1);
   core::ExprVector ivars = q0;
   ivars.insert(ivars.end(), q1.begin(), q1.end());
   ivars.push_back(sa);
   ivars.push_back(sb);
   const int chord_kind = kkt->AddKind(std::make_shared<core::BlockKind>(
-      "arc_length_" + point, ivars, core::ExprVector{}, core::ExprVector{sb - sa - sqrt(chord2)}));
+      "arc_length_" + point, ivars, core::ExprVector{}, core::ExprVector{sb - sa - chord}));
   for (int k = 0; k < n; ++k) {
     core::BlockInstance in;
     for (int i = 0; i < dof; ++i) in.vars.push_back(layout_.x_offset() + t.NodeIndex(k, i));

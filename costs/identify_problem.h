@@ -66,6 +66,10 @@ class IdentifyProblem {
   /// RMSD (mm) between the recording and a computed motion, under the chosen distance
   /// (computed directly from the motion, independently of the NLP's blocks).
   double RmsdMm(const Motion& motion) const;
+  /// The upper-level objective D(x) — the same mean squared distance (mm²) as the KKT objective
+  /// blocks — of a lower-level solution vector x, and its gradient ∂D/∂x if `gradient` is not
+  /// null. For the nested methods.
+  double Distance(const std::vector<double>& llp_x, std::vector<double>* gradient) const;
   /// Max |residual| (mm) of the smooth fit of the recorded hand path.
   double fit_residual_mm() const { return fit_residual_mm_; }
 
@@ -75,8 +79,18 @@ class IdentifyProblem {
   void AddPathDistance(core::BlockNlp* kkt, const std::string& point,
                        const std::vector<std::array<double, 3>>& data, double coef, int slot);
 
+  // Compiled distance pieces per matched point, for Distance(): node (q[, S_k, S_N]; params) →
+  // (d², ∇d²) and, for the path distance, chord (q_a, q_b) → (c, ∇c).
+  struct PointDistance {
+    std::string point;
+    core::Function node, chord;
+    std::vector<std::vector<double>> node_params;  // per node
+  };
+  void BuildDistanceFunctions();
+
   IdentifySpec spec_;
   std::unique_ptr<ReachingProblem> reaching_;
+  std::vector<PointDistance> distances_;
   core::KktLayout layout_;
   double fit_residual_mm_ = 0.0;
 };

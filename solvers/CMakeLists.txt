@@ -3,10 +3,15 @@
 add_library(invoc_solvers
   ipopt_solver.cc
   bilevel_kkt.cc
+  bilevel_nested.cc
 )
 add_library(invoc::solvers ALIAS invoc_solvers)
 target_include_directories(invoc_solvers PUBLIC ${INVOC_ROOT})
-target_link_libraries(invoc_solvers PUBLIC invoc::core PRIVATE PkgConfig::IPOPT)
+find_library(INVOC_UMFPACK_LIB umfpack REQUIRED)
+find_path(INVOC_SUITESPARSE_INCLUDE suitesparse/umfpack.h REQUIRED)
+target_include_directories(invoc_solvers PRIVATE ${INVOC_SUITESPARSE_INCLUDE})
+target_link_libraries(invoc_solvers PUBLIC invoc::core
+                      PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT ${INVOC_UMFPACK_LIB})
 
 # invoc::zoo — test problems with known answers (Hock–Schittkowski), shared by tests, bench/ and
 # `invoc check --zoo`. Depends on core only.

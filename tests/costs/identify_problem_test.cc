@@ -8,6 +8,7 @@
 
 #include "dsl/model_loader.h"
 #include "solvers/bilevel_kkt.h"
+#include "solvers/bilevel_nested.h"
 
 namespace invoc::costs {
 namespace {
@@ -104,6 +105,113 @@ TEST(IdentifyProblemTest, PathDistanceReproducesTheRecordingOnAnotherGrid) {
   // The computed motion reproduces the recording to well below a millimetre.
   EXPECT_LT(id.rmsd_mm, 0.1);
 }
+
+IdentifySpec SpecFor(const ReachingSpec& llp, const Recording& data, Distance d) {
+  IdentifySpec spec;
+  spec.llp = llp;
+  for (auto& t : spec.llp.terms) t.weight = 1.0 / spec.llp.terms.size();
+  spec.data = data;
+  spec.distance = d;
+  return spec;
+}
+
+class UpperLevelTest : public ::testing::TestWithParam<Distance> {};
+
+TEST_P(UpperLevelTest, DistanceMatchesRmsdAndFiniteDifferences) {
+  const std::vector<double> w = {0.5, 0.3, 0.2};
+  ReachingProblem fwd(PlanarSpec(30, w));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved());
+  IdentifyProblem problem(SpecFor(PlanarSpec(20, w), Record(fwd, r.x), GetParam()));
+  core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  std::vector<double> x(llp.num_variables());
+  llp.InitialGuess(x.data());
+  std::vector<double> grad;
+  const double d = problem.Distance(x, &grad);
+  // The symbolic blocks and the plain numeric RMSD agree: RMSD² = mean squared distance (mm²).
+  const double rmsd = problem.RmsdMm(problem.reaching().Extract(x.data()));
+  EXPECT_NEAR(d, rmsd * rmsd, 1e-9 * d);
+  // Central differences with step 1e-7 rad: the degree-12 Chebyshev fit has large third
+  // derivatives near σ = 1 (T₁₂''' ~ 12⁶), so truncation h²f'''/6 needs the small step;
+  // round-off ~1e-16·D/1e-7 stays below 1e-6 for D ~ 100 mm²; relative 1e-5 is safe.
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<double> xp = x, xm = x;
+    xp[i] += 1e-7;
+    xm[i] -= 1e-7;
+    const double fd = (problem.Distance(xp, nullptr) - problem.Distance(xm, nullptr)) / 2e-7;
+    EXPECT_NEAR(grad[i], fd, 1e-5 * (1.0 + std::abs(fd))) << llp.VariableName(i);
+  }
+}
+
+TEST_P(UpperLevelTest, HypergradientMatchesFiniteDifferencesOfTheOuterObjective) {
+  ReachingProblem fwd(PlanarSpec(30, {0.5, 0.3, 0.2}));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved());
+  IdentifyProblem problem(SpecFor(PlanarSpec(20, {0.4, 0.4, 0.2}), Record(fwd, r.x), GetParam()));
+  core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  const std::vector<double> w = {0.4, 0.4, 0.2};
+  auto outer = [&](const std::vector<double>& wv, std::vector<double>* x, std::vector<double>* l) {
+    llp.SetWeights(wv);
+    const auto s = solvers::IpoptSolver(Tight()).Solve(llp);
+    EXPECT_TRUE(s.solved());
+    if (x) *x = s.x;
+    if (l) *l = s.lambda;
+    return problem.Distance(s.x, nullptr);
+  };
+  std::vector<double> x, lambda, dD_dx, dD_dw;
+  outer(w, &x, &lambda);
+  problem.Distance(x, &dD_dx);
+  std::string error;
+  ASSERT_TRUE(solvers::Hypergradient(llp, x, lambda, dD_dx, &dD_dw, &error)) << error;
+  for (int i = 0; i < 3; ++i) {
+    // Central differences in wᵢ (off the simplex is fine: the llp is defined for any w > 0).
+    // Step 1e-4 with inner solves to 1e-10: truncation ~1e-8·D''', noise ~1e-10/1e-4.
+    std::vector<double> wp = w, wm = w;
+    wp[i] += 1e-4;
+    wm[i] -= 1e-4;
+    const double fd = (outer(wp, nullptr, nullptr) - outer(wm, nullptr, nullptr)) / 2e-4;
+    EXPECT_NEAR(dD_dw[i], fd, 1e-4 * (1.0 + std::abs(fd))) << "weight " << i;
+  }
+}
+
+TEST_P(UpperLevelTest, NestedMethodsAgreeWithKkt) {
+  const std::vector<double> w = {0.5, 0.3, 0.2};
+  ReachingProblem fwd(PlanarSpec(30, w));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved());
+  const Recording data = Record(fwd, r.x);
+  for (bool gradient : {false, true}) {
+    IdentifyProblem problem(SpecFor(PlanarSpec(30, w), data, GetParam()));
+    solvers::NestedOptions opts;
+    opts.use_gradient = gradient;
+    opts.inner = Tight();
+    opts.max_evaluations = gradient ? 100 : 400;
+    const auto res = solvers::SolveNested(
+        problem.reaching().transcription().nlp(),
+        [&](const std::vector<double>& x, std::vector<double>* g) { return problem.Distance(x, g); },
+        {1.0 / 3, 1.0 / 3, 1.0 / 3}, opts);
+    std::printf("%s %s: w = (%.5f, %.5f, %.5f), D = %.3g mm², %d evaluations, %.2f s\n",
+                gradient ? "nested-gradient" : "nested", DistanceName(GetParam()), res.weights[0],
+                res.weights[1], res.weights[2], res.objective, res.evaluations, res.total_s);
+    EXPECT_EQ(res.inner_failures, 0);
+    // On the data's own grid the optimum is w itself with D = 0. With the exact hypergradient
+    // SLSQP gets there to 1e-3. The derivative-free search crawls along the flat valley in which
+    // hand jerk and torque change trade off (BENCHMARKS.md B1): within its budget it gets the
+    // motion to D < 1e-3 mm² (RMSD 0.03 mm) and the well-identified joint-jerk weight to 0.02,
+    // and hand jerk + torque change to 0.02, not each of them.
+    if (gradient) {
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(res.weights[i], w[i], 1e-3) << "weight " << i;
+    } else {
+      EXPECT_LT(res.objective, 1e-3);
+      EXPECT_NEAR(res.weights[1], w[1], 2e-2);
+      EXPECT_NEAR(res.weights[0] + res.weights[2], w[0] + w[2], 2e-2);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Distances, UpperLevelTest,
+                         ::testing::Values(Distance::kTime, Distance::kPath),
+                         [](const auto& info) { return std::string(DistanceName(info.param)); });
 
 }  // namespace
 }  // namespace invoc::costs

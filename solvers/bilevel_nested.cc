@@ -1,0 +1,263 @@
+#include "solvers/bilevel_nested.h"
+
+#include <nlopt.h>
+#include <suitesparse/umfpack.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace invoc::solvers {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+struct Algorithm {
+  const char* name;
+  nlopt_algorithm id;
+  bool gradient;
+  bool equality;  // supports equality constraints
+};
+
+// The algorithms that handle bounds and the simplex equality constraint themselves.
+const Algorithm kAlgorithms[] = {
+    {"LN_COBYLA", NLOPT_LN_COBYLA, false, true},
+    {"LD_SLSQP", NLOPT_LD_SLSQP, true, true},
+    {"LN_AUGLAG", NLOPT_LN_AUGLAG, false, true},
+    {"LD_AUGLAG", NLOPT_LD_AUGLAG, true, true},
+};
+
+const Algorithm* FindAlgorithm(const std::string& name) {
+  for (const Algorithm& a : kAlgorithms)
+    if (name == a.name) return &a;
+  return nullptr;
+}
+
+std::vector<double> ProjectToSimplex(std::vector<double> w) {
+  for (double& v : w) v = std::max(0.0, v);
+  const double s = std::accumulate(w.begin(), w.end(), 0.0);
+  if (s <= 0.0) return std::vector<double>(w.size(), 1.0 / w.size());
+  for (double& v : w) v /= s;
+  return w;
+}
+
+std::string StatusOf(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+      return "solved";
+    case NLOPT_MAXEVAL_REACHED: return "maximum_evaluations_exceeded";
+    case NLOPT_MAXTIME_REACHED: return "maximum_time_exceeded";
+    case NLOPT_ROUNDOFF_LIMITED: return "roundoff_limited";
+    case NLOPT_FORCED_STOP: return "user_requested_stop";
+    case NLOPT_OUT_OF_MEMORY: return "out_of_memory";
+    case NLOPT_INVALID_ARGS: return "invalid_arguments";
+    default: return "failure";
+  }
+}
+
+struct Context {
+  core::BlockNlp* lower;
+  const UpperObjective* upper;
+  const NestedOptions* options;
+  NestedResult* result;
+  WarmStart warm;
+  std::vector<double> best_w;
+  double best = HUGE_VAL;
+  SolveReport best_inner;
+};
+
+double Objective(unsigned n, const double* w, double* grad, void* data) {
+  Context& c = *static_cast<Context*>(data);
+  std::vector<double> weights(w, w + n);
+  c.lower->SetWeights(weights);
+  const auto t0 = Clock::now();
+  SolveReport inner = IpoptSolver(c.options->inner).Solve(*c.lower, c.warm);
+  c.result->inner_s += Seconds(t0);
+  ++c.result->evaluations;
+  const bool ok = inner.solved() || inner.status == "solved_to_acceptable_level";
+  if (!ok) ++c.result->inner_failures;
+  if (ok) c.warm = WarmStart{inner.x, inner.lambda, inner.z_lower, inner.z_upper};
+  std::vector<double> dD_dx;
+  const double value = (*c.upper)(inner.x, grad ? &dD_dx : nullptr);
+  if (grad) {
+    std::vector<double> dD_dw;
+    std::string error;
+    const auto t1 = Clock::now();
+    if (ok && Hypergradient(*c.lower, inner.x, inner.lambda, dD_dx, &dD_dw, &error)) {
+      std::copy(dD_dw.begin(), dD_dw.end(), grad);
+    } else {
+      std::fill(grad, grad + n, 0.0);
+    }
+    c.result->hypergradient_s += Seconds(t1);
+  }
+  if (ok && value < c.best) {
+    c.best = value;
+    c.best_w = weights;
+    c.best_inner = inner;
+  }
+  if (c.options->progress) c.options->progress(c.result->evaluations, weights, value);
+  // A failed inner solve is an expected event: its value stands, counted in inner_failures.
+  return std::isfinite(value) ? value : HUGE_VAL;
+}
+
+double SimplexConstraint(unsigned n, const double* w, double* grad, void*) {
+  if (grad) std::fill(grad, grad + n, 1.0);
+  return std::accumulate(w, w + n, 0.0) - 1.0;
+}
+
+}  // namespace
+
+std::vector<std::string> NloptAlgorithmNames() {
+  std::vector<std::string> names;
+  for (const Algorithm& a : kAlgorithms) names.push_back(a.name);
+  return names;
+}
+
+bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
+                   const std::vector<double>& lambda, const std::vector<double>& dD_dx,
+                   std::vector<double>* dD_dw, std::string* error) {
+  const int n = lower.num_variables(), m = lower.num_constraints();
+  const int dim = n + m;
+  // Triplets of the symmetric KKT matrix [H Jᵀ; J 0].
+  std::vector<SuiteSparse_long> ti, tj;
+  std::vector<double> tx;
+  const auto& hp = lower.HessianPattern();
+  std::vector<double> hv(hp.nnz());
+  lower.HessianValues(x.data(), 1.0, lambda.data(), hv.data());
+  for (std::size_t k = 0; k < hp.nnz(); ++k) {
+    const auto& e = hp.entries()[k];
+    ti.push_back(e.row); tj.push_back(e.col); tx.push_back(hv[k]);
+    if (e.row != e.col) { ti.push_back(e.col); tj.push_back(e.row); tx.push_back(hv[k]); }
+  }
+  const auto& jp = lower.JacobianPattern();
+  std::vector<double> jv(jp.nnz());
+  lower.JacobianValues(x.data(), jv.data());
+  for (std::size_t k = 0; k < jp.nnz(); ++k) {
+    const auto& e = jp.entries()[k];
+    ti.push_back(n + e.row); tj.push_back(e.col); tx.push_back(jv[k]);
+    ti.push_back(e.col); tj.push_back(n + e.row); tx.push_back(jv[k]);
+  }
+  const SuiteSparse_long nz = static_cast<SuiteSparse_long>(tx.size());
+  std::vector<SuiteSparse_long> ap(dim + 1), ai(nz);
+  std::vector<double> ax(nz);
+  if (umfpack_dl_triplet_to_col(dim, dim, nz, ti.data(), tj.data(), tx.data(), ap.data(),
+                                ai.data(), ax.data(), nullptr) != UMFPACK_OK) {
+    if (error) *error = "UMFPACK could not assemble the KKT matrix";
+    return false;
+  }
+  void* symbolic = nullptr;
+  void* numeric = nullptr;
+  int status = umfpack_dl_symbolic(dim, dim, ap.data(), ai.data(), ax.data(), &symbolic,
+                                   nullptr, nullptr);
+  if (status == UMFPACK_OK)
+    status = umfpack_dl_numeric(ap.data(), ai.data(), ax.data(), symbolic, &numeric, nullptr,
+                                nullptr);
+  umfpack_dl_free_symbolic(&symbolic);
+  if (status != UMFPACK_OK) {
+    if (numeric) umfpack_dl_free_numeric(&numeric);
+    if (error)
+      *error = status == UMFPACK_WARNING_singular_matrix
+                   ? "the lower-level KKT matrix is singular at this solution"
+                   : "UMFPACK factorisation failed (status " + std::to_string(status) + ")";
+    return false;
+  }
+  std::vector<double> rhs(dim, 0.0), sol(dim, 0.0);
+  std::copy(dD_dx.begin(), dD_dx.end(), rhs.begin());
+  status = umfpack_dl_solve(UMFPACK_A, ap.data(), ai.data(), ax.data(), sol.data(), rhs.data(),
+                            numeric, nullptr, nullptr);
+  umfpack_dl_free_numeric(&numeric);
+  if (status != UMFPACK_OK) {
+    if (error) *error = "UMFPACK solve failed (status " + std::to_string(status) + ")";
+    return false;
+  }
+  // ∇ₓFᵢ = ∇f(x | w = eᵢ) − ∇f(x | w = 0): the objective is affine in the weights.
+  const std::vector<double> saved = lower.weights();
+  const int nw = lower.num_weights();
+  std::vector<double> base(n), gi(n);
+  lower.SetWeights(std::vector<double>(nw, 0.0));
+  lower.ObjectiveGradient(x.data(), base.data());
+  dD_dw->assign(nw, 0.0);
+  for (int i = 0; i < nw; ++i) {
+    std::vector<double> e(nw, 0.0);
+    e[i] = 1.0;
+    lower.SetWeights(e);
+    lower.ObjectiveGradient(x.data(), gi.data());
+    double dot = 0.0;
+    for (int j = 0; j < n; ++j) dot += sol[j] * (gi[j] - base[j]);
+    (*dD_dw)[i] = -dot;
+  }
+  lower.SetWeights(saved);
+  return true;
+}
+
+NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
+                         const std::vector<double>& w0, const NestedOptions& options) {
+  const auto t0 = Clock::now();
+  NestedResult result;
+  const std::string name =
+      options.algorithm.empty() ? (options.use_gradient ? "LD_SLSQP" : "LN_COBYLA")
+                                : options.algorithm;
+  const Algorithm* alg = FindAlgorithm(name);
+  if (!alg || alg->gradient != options.use_gradient) {
+    result.status = "invalid_algorithm";
+    std::string allowed;
+    for (const Algorithm& a : kAlgorithms)
+      if (a.gradient == options.use_gradient) allowed += (allowed.empty() ? "" : ", ") + std::string(a.name);
+    result.message = "NLopt algorithm '" + name + "' is not available for this method; allowed: " +
+                     allowed;
+    return result;
+  }
+  const unsigned nw = static_cast<unsigned>(lower.num_weights());
+  nlopt_opt opt = nlopt_create(alg->id, nw);
+  nlopt_opt local = nullptr;
+  if (alg->id == NLOPT_LN_AUGLAG || alg->id == NLOPT_LD_AUGLAG) {
+    local = nlopt_create(alg->gradient ? NLOPT_LD_LBFGS : NLOPT_LN_BOBYQA, nw);
+    nlopt_set_xtol_rel(local, options.xtol_rel);
+    nlopt_set_local_optimizer(opt, local);
+  }
+  const std::vector<double> lb(nw, 0.0), ub(nw, 1.0);
+  nlopt_set_lower_bounds(opt, lb.data());
+  nlopt_set_upper_bounds(opt, ub.data());
+  Context ctx{&lower, &upper, &options, &result, {}, {}, HUGE_VAL, {}};
+  nlopt_set_min_objective(opt, Objective, &ctx);
+  nlopt_add_equality_constraint(opt, SimplexConstraint, nullptr, 1e-10);
+  nlopt_set_maxeval(opt, options.max_evaluations);
+  nlopt_set_xtol_rel(opt, options.xtol_rel);
+  nlopt_set_ftol_abs(opt, options.ftol_abs);
+  if (options.max_time_s > 0) nlopt_set_maxtime(opt, options.max_time_s);
+  if (!alg->gradient) {
+    // Initial step of the derivative-free search: a tenth of the simplex.
+    const std::vector<double> dx(nw, 0.1);
+    nlopt_set_initial_step(opt, dx.data());
+  }
+  std::vector<double> w = ProjectToSimplex(w0);
+  double f = 0.0;
+  const nlopt_result r = nlopt_optimize(opt, w.data(), &f);
+  nlopt_destroy(opt);
+  if (local) nlopt_destroy(local);
+  result.status = StatusOf(r);
+  result.message = std::string("NLopt ") + name + ": " + nlopt_result_to_string(r);
+  if (!ctx.best_w.empty()) {
+    // Return the best converged evaluation (NLopt's final point is one of them or equals it).
+    result.weights = ctx.best_w;
+    result.objective = ctx.best;
+    result.inner = ctx.best_inner;
+  } else {
+    result.weights = w;
+    result.objective = f;
+    if (result.status == "solved") result.status = "lower_level_failed";
+  }
+  lower.SetWeights(result.weights);
+  result.total_s = Seconds(t0);
+  return result;
+}
+
+}  // namespace invoc::solvers

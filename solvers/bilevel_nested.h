@@ -1,0 +1,72 @@
+// Nested bilevel methods: an NLopt outer loop over the weight simplex {w ≥ 0, Σw = 1}, the
+// lower level solved by Ipopt inside (warm-started from the previous inner solution).
+//
+//   nested           derivative-free outer loop (default LN_COBYLA)
+//   nested-gradient  gradient-based outer loop (default LD_SLSQP) with the exact hypergradient
+//                    of the implicit function theorem: at the llp solution (x*, λ*),
+//
+//                      [H  Jᵀ] [a]   [∇D(x*)]
+//                      [J  0 ] [b] = [  0   ],     dD/dwᵢ = −aᵀ ∇ₓFᵢ(x*),
+//
+//                    H = ∇²ₓₓL, J = ∇h, Fᵢ the (scaled) integral of term i: one sparse LU
+//                    factorisation (UMFPACK) of the llp KKT matrix per outer iteration.
+#ifndef INVOC_SOLVERS_BILEVEL_NESTED_H_
+#define INVOC_SOLVERS_BILEVEL_NESTED_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/block_nlp.h"
+#include "solvers/ipopt_solver.h"
+
+namespace invoc::solvers {
+
+/// The upper-level objective D(x) of a lower-level solution x; fills ∂D/∂x when `gradient` is
+/// not null.
+using UpperObjective = std::function<double(const std::vector<double>& x,
+                                            std::vector<double>* gradient)>;
+
+struct NestedOptions {
+  bool use_gradient = false;   ///< nested-gradient when true
+  std::string algorithm;       ///< NLopt algorithm name (e.g. "LN_COBYLA"); empty: the default
+  int max_evaluations = 300;   ///< outer objective evaluations
+  double xtol_rel = 1e-8;      ///< relative tolerance on the weights
+  double ftol_abs = 1e-12;     ///< absolute tolerance on D (mm²)
+  double max_time_s = 0.0;     ///< 0: no limit
+  IpoptSolverOptions inner;    ///< lower-level solver options
+  /// Called after each outer evaluation with (evaluation, weights, D).
+  std::function<void(int, const std::vector<double>&, double)> progress;
+};
+
+struct NestedResult {
+  std::string status;   ///< "solved", "maximum_evaluations_exceeded", "maximum_time_exceeded",
+                        ///< "invalid_algorithm", "failure", …
+  std::string message;
+  std::vector<double> weights;
+  double objective = 0.0;        ///< D at the returned weights
+  int evaluations = 0;
+  int inner_failures = 0;        ///< lower-level solves that did not converge
+  SolveReport inner;             ///< the lower-level solve at the returned weights
+  double total_s = 0.0;
+  double inner_s = 0.0;          ///< time in lower-level solves
+  double hypergradient_s = 0.0;  ///< time in the KKT factorisations
+};
+
+/// Runs the nested method from w0 (projected onto the simplex). The lower level's weights are
+/// left at the returned weights. Never throws for solver outcomes.
+NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
+                         const std::vector<double>& w0, const NestedOptions& options);
+
+/// dD/dw at a lower-level solution (x, λ) from ∂D/∂x, by one sparse factorisation of the llp KKT
+/// matrix. Returns false with `error` set if the matrix is singular.
+bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
+                   const std::vector<double>& lambda, const std::vector<double>& dD_dx,
+                   std::vector<double>* dD_dw, std::string* error);
+
+/// The names NLopt algorithms may be given by (for validation and `invoc list`).
+std::vector<std::string> NloptAlgorithmNames();
+
+}  // namespace invoc::solvers
+
+#endif  // INVOC_SOLVERS_BILEVEL_NESTED_H_
