@@ -54,18 +54,38 @@ struct CostSpec {
   Location where;  ///< the term's key (or list entry)
 };
 
+/// The column map of a generic CSV file (`source.tracking.columns`).
+struct ColumnMapSpec {
+  std::string time;                ///< "" : no time column
+  std::vector<std::string> hand;   ///< 3 names
+  std::vector<std::string> elbow;  ///< 3 names, or empty
+  Location where;
+};
+
 /// The `source:` block (identify, transfer). Only `tracking` so far.
 struct SourceSpec {
   std::string kind;      ///< "tracking"
   std::string file;      ///< path resolved against the problem file's folder
   std::string format = "csv";
+  std::optional<ColumnMapSpec> columns;  ///< nullopt: the trajectory.csv column names
+  std::string length_unit = "m";         ///< m | cm | mm (column-mapped files)
+  std::string time_unit = "s";           ///< s | ms (column-mapped files)
+  double rate = 0.0;                     ///< Hz for files without a time column; 0: not given
   Location where;
+  Location file_where;  ///< the `file` value
 };
 
 /// The `identify:` block.
 struct IdentifySpec {
   std::string method = "kkt";     ///< kkt | nested | nested-gradient
   std::string distance = "path";  ///< path | time
+  bool match_elbow = false;
+  std::string nlopt_algorithm;    ///< "" : the method's default
+  int max_evaluations = 300;
+  /// "costs" (the costs' weights), "equal", or "map" (initial_weight_map, others 0).
+  std::string initial_weights = "costs";
+  std::map<std::string, double> initial_weight_map;
+  int path_fit_degree = 12;
   Location where;
 };
 
@@ -98,7 +118,7 @@ struct ProblemSpec {
   Location task_where;
 
   std::vector<CostSpec> costs;
-  double regularization = 1e-6;
+  double regularization = 1e-4;
   bool joint_bounds = true;
   bool velocity_bounds = true;
   SolverSpec solver;
@@ -137,6 +157,10 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
 /// The forward problem of a file. Requires `task` (start and goal) and `discretization.duration`
 /// (InputError otherwise) and checks joint-angle counts and point names against the model.
 costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model);
+
+/// The initial weights of identification (identify.initial_weights, default "costs"),
+/// normalised to sum 1, in the order of `spec.costs`. InputError where they sum to zero.
+std::vector<double> InitialWeights(const ProblemSpec& spec);
 
 /// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time, ipopt map).
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec);

@@ -30,7 +30,7 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "position of `point` (m, model base frame)"},
       {"costs", "map or list", "",
        "required: cost terms, name: options (a map), or a list of names (default options)"},
-      {"regularization", "number", "1e-6",
+      {"regularization", "number", "1e-4",
        "epsilon of the fixed regularisation of the modes no term sees (|jerk|^2, and with "
        "muscles |F|^2 and |dF/dt|^2), relative to each quantity's value on the reference motion; "
        ">= 0"},
@@ -51,11 +51,40 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "required: trajectory file, relative to the problem file's folder"},
       {"source.tracking.format", "string", "csv",
        "file format: csv (trajectory.csv as invoc solve writes it) | tum-kitchen (mm, converted)"},
+      {"source.tracking.columns", "map", "",
+       "csv: a column map for a generic CSV file (time, hand, elbow); absent: the trajectory.csv "
+       "names (t, hand_x/y/z or x/y/z, elbow_x/y/z, q_<joint>)"},
+      {"source.tracking.columns.time", "string", "",
+       "name of the time column; absent: no time column (samples at `rate`)"},
+      {"source.tracking.columns.hand", "list of 3 strings", "",
+       "required in columns: names of the hand x, y, z columns"},
+      {"source.tracking.columns.elbow", "list of 3 strings", "",
+       "names of the elbow x, y, z columns; absent: no elbow"},
+      {"source.tracking.length_unit", "string", "m",
+       "unit of the position columns of a column-mapped file: m | cm | mm (converted to m)"},
+      {"source.tracking.time_unit", "string", "s",
+       "unit of the time column of a column-mapped file: s | ms (converted to s)"},
+      {"source.tracking.rate", "number", "",
+       "sampling rate (Hz) of a file without a time column, > 0"},
       {"identify", "map", "", "identify: how the weights are found"},
       {"identify.method", "string", "kkt", "kkt | nested | nested-gradient"},
       {"identify.distance", "string", "path",
        "distance between recorded and computed hand paths: path (equal arc length) | time "
        "(equal normalised time)"},
+      {"identify.match_elbow", "bool", "false",
+       "also compare elbow positions (the recording needs elbow columns, the model an elbow point)"},
+      {"identify.nlopt_algorithm", "string", "",
+       "nested methods: the NLopt algorithm (LN_COBYLA for nested, LD_SLSQP for "
+       "nested-gradient when absent)"},
+      {"identify.max_evaluations", "integer", "300",
+       "nested methods: the limit of outer objective evaluations, >= 1"},
+      {"identify.initial_weights", "string or map", "costs",
+       "the starting weights: costs (the weights given in costs, 1/n where absent), equal (1/n), "
+       "or a map term: weight over the cost terms (unlisted terms start at 0); normalised to "
+       "sum 1"},
+      {"identify.path_fit_degree", "integer", "12",
+       "distance path: degree of the Chebyshev fit of the recorded path against its arc length, "
+       ">= 3"},
   };
   return schema;
 }
@@ -81,6 +110,14 @@ const std::vector<std::string>& DistanceMetrics() {
 }
 const std::vector<std::string>& SourceKinds() {
   static const std::vector<std::string> v = {"tracking"};
+  return v;
+}
+const std::vector<std::string>& LengthUnits() {
+  static const std::vector<std::string> v = {"m", "cm", "mm"};
+  return v;
+}
+const std::vector<std::string>& TimeUnits() {
+  static const std::vector<std::string> v = {"s", "ms"};
   return v;
 }
 const std::vector<std::string>& TrackingFormats() {

@@ -15,6 +15,5 @@ costs:
   hand_jerk:     { weight: 0.25 }
   joint_jerk:    { weight: 0.45 }
   torque_change: { weight: 0.30 }
-regularization: 1.0e-6
 solver:
   ipopt: { tol: 1.0e-8 }

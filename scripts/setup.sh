@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set-up on a fresh Debian 12 machine, in one command (README.md):
-#   sudo bash scripts/setup.sh
+#   bash scripts/setup.sh      (as root, or as a user with sudo)
 # installs the dependencies (scripts/install-deps.sh), configures and builds invoc in build/ and
 # runs the main example. Run from anywhere; the build goes next to this script's repository.
 set -euo pipefail
@@ -13,5 +13,5 @@ cmake --build build
 if [ -n "${SUDO_UID:-}" ] && [ -n "${SUDO_GID:-}" ]; then
   chown -R "$SUDO_UID:$SUDO_GID" build
 fi
-# The main example: the derivative checker and Ipopt on the Hock–Schittkowski zoo.
-./build/app/invoc check --zoo --solve
+# The main example: the human arm's minimum-hand-jerk reach (BENCHMARKS B2-minjerk).
+./build/app/invoc solve examples/reach-minjerk.yaml --out results/reach-minjerk

@@ -145,7 +145,7 @@ TEST(ProblemLoader, DefaultsWhereKeysAreAbsent) {
                                         "test.yaml", kData);
   EXPECT_EQ(spec.intervals, 10);
   EXPECT_EQ(spec.scheme, core::Scheme::kTrapezoidal);
-  EXPECT_EQ(spec.regularization, 1e-6);
+  EXPECT_EQ(spec.regularization, 1e-4);
   EXPECT_TRUE(spec.joint_bounds);
   EXPECT_TRUE(spec.velocity_bounds);
   EXPECT_EQ(spec.Weights(), std::vector<double>{1.0});
