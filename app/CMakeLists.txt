@@ -39,3 +39,6 @@ target_link_libraries(invoc PRIVATE nlohmann_json::nlohmann_json)
 # CLI11 and nlohmann-json are header-only and heavy: compile them once for all subcommand files
 # (keeps a fresh build within reach of a 2-core machine).
 target_precompile_headers(invoc PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+
+# Problem sources, DTW and clustering: invoc dtw, cluster, synth.
+target_link_libraries(invoc PRIVATE invoc::problems)

@@ -1,25 +1,52 @@
-// invoc dtw: dynamic-time-warping distance of two recorded paths.
+// invoc dtw A.csv B.csv [--window W] [--normalize-start]: the DTW distance of two recorded hand
+// paths (DESIGN.md, "Contracts"): γ(n, m) of the recurrence
+//   γ(i, j) = ‖a_i − b_j‖ + min(γ(i−1, j), γ(i, j−1), γ(i−1, j−1))
+// on the position columns (hand_x,hand_y,hand_z, else x,y,z), no final root, printed alone on
+// stdout with 17 significant digits. Exit status 0, or 2 for bad input (message on stderr).
+#include <cstdio>
+#include <iostream>
 #include <string>
 
 #include "app/command.h"
+#include "problems/dtw.h"
+#include "problems/trajectory_csv.h"
 
 namespace invoc::app {
 namespace {
 struct DtwOptions {
   std::string a, b;
   int window = -1;
+  bool normalize_start = false;
 };
+
+int RunDtw(const DtwOptions& opts) {
+  try {
+    const problems::Trajectory a = problems::ReadTrajectoryCsv(opts.a);
+    const problems::Trajectory b = problems::ReadTrajectoryCsv(opts.b);
+    problems::DtwOptions o;
+    o.window = opts.window;
+    o.normalize_start = opts.normalize_start;
+    std::printf("%.17g\n", problems::Dtw(a.hand, b.hand, o));
+    return kExitSuccess;
+  } catch (const problems::DataError& e) {
+    std::cerr << "invoc dtw: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
 }  // namespace
 
 void RegisterDtwCommand(CommandRegistry& registry) {
   DtwOptions& opts = registry.Options<DtwOptions>();
-  CLI::App* cmd =
-      registry.AddNotYetAvailable("dtw", "print the DTW distance of two trajectory CSV files");
+  CLI::App* cmd = registry.Add("dtw", "print the DTW distance of two trajectory CSV files",
+                               [&opts] { return RunDtw(opts); });
   cmd->add_option("A", opts.a, "first trajectory CSV (hand_x,hand_y,hand_z or x,y,z columns)")
       ->required();
   cmd->add_option("B", opts.b, "second trajectory CSV")->required();
   cmd->add_option("--window", opts.window,
-                  "Sakoe-Chiba band |i - j| <= W, widened by the length difference");
+                  "Sakoe-Chiba band |i - j| <= W, widened by the length difference")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--normalize-start", opts.normalize_start,
+                "subtract each path's first point before comparing");
   cmd->footer(
       "Prints gamma(n, m) of the DTW recurrence with the Euclidean (not squared) local cost on "
       "the position columns, no final root, alone on stdout. Exit status: 0 success, 2 bad input.");

@@ -3,10 +3,10 @@ add_test(NAME cli.version COMMAND invoc --version)
 add_test(NAME cli.help COMMAND invoc --help)
 add_test(NAME cli.check_zoo COMMAND invoc check --zoo --solve)
 add_test(NAME cli.unknown_option COMMAND invoc check --no-such-option)
-add_test(NAME cli.not_yet_available COMMAND invoc dtw a.csv b.csv)
+add_test(NAME cli.not_yet_available COMMAND invoc pipeline p.yaml)
 set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(cli.not_yet_available PROPERTIES
-  PASS_REGULAR_EXPRESSION "invoc dtw: not yet available in this version")
+  PASS_REGULAR_EXPRESSION "invoc pipeline: not yet available in this version")
 
 # invoc solve / validate / list end to end (tests/app/solve_cli_test.cc).
 invoc_test_executable(solve_cli_test

@@ -1,0 +1,216 @@
+#include "problems/tum_kitchen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "problems/csv_reader.h"
+
+namespace invoc::problems {
+namespace {
+
+struct Frame {
+  long instance;
+  double t;
+  Point3 hand, elbow, shoulder, left;
+};
+
+std::array<int, 3> JointColumns(const CsvReader& csv, const std::string& joint) {
+  return {csv.RequireColumn(joint + "X"), csv.RequireColumn(joint + "Y"),
+          csv.RequireColumn(joint + "Z")};
+}
+
+Point3 ReadPoint(const CsvReader& csv, const std::array<int, 3>& c, double scale) {
+  return {scale * csv.Number(c[0]), scale * csv.Number(c[1]), scale * csv.Number(c[2])};
+}
+
+long Instance(const CsvReader& csv, int column) {
+  const double v = csv.Number(column);
+  if (v != std::floor(v))
+    throw DataError(csv.path(), csv.line(), "column 'instance': expected an integer frame number");
+  return static_cast<long>(v);
+}
+
+double Norm(const Point3& a, const Point3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// Runs [first, last] of consecutive frames with flag set.
+std::vector<std::pair<std::size_t, std::size_t>> Runs(const std::vector<char>& flag) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t k = 0; k < flag.size();) {
+    if (!flag[k]) {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    while (e + 1 < flag.size() && flag[e + 1]) ++e;
+    runs.emplace_back(k, e);
+    k = e + 1;
+  }
+  return runs;
+}
+
+std::vector<double> SmoothedSpeed(const std::vector<Frame>& f, int smoothing) {
+  const std::size_t n = f.size();
+  std::vector<double> v(n, 0.0), s(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(n - 1, k + 1);
+    if (b > a && f[b].t > f[a].t) v[k] = Norm(f[b].hand, f[a].hand) / (f[b].t - f[a].t);
+  }
+  const long h = std::max(0, smoothing / 2);
+  for (long k = 0; k < static_cast<long>(n); ++k) {
+    double sum = 0.0;
+    int count = 0;
+    for (long j = std::max(0L, k - h); j <= std::min<long>(n - 1, k + h); ++j, ++count)
+      sum += v[j];
+    s[k] = sum / count;
+  }
+  return s;
+}
+
+}  // namespace
+
+Segmentation ParseSegmentation(const std::string& name) {
+  if (name == "auto") return Segmentation::kAuto;
+  if (name == "labels") return Segmentation::kLabels;
+  if (name == "speed") return Segmentation::kSpeed;
+  throw std::invalid_argument("unknown segmentation '" + name + "' (allowed: auto, labels, speed)");
+}
+
+costs::Recording Resample(const costs::Recording& r, double rate) {
+  if (rate <= 0.0) throw std::invalid_argument("Resample: rate must be > 0");
+  costs::Recording out;
+  if (r.t.empty()) return out;
+  const double t0 = r.t.front(), span = r.t.back() - t0;
+  const bool elbow = !r.elbow.empty();
+  std::size_t seg = 0;
+  // The 1e-9 slack keeps the last sample when span is a multiple of 1/rate up to round-off.
+  for (long k = 0; k / rate <= span + 1e-9; ++k) {
+    const double t = std::min(t0 + k / rate, r.t.back());
+    while (seg + 2 < r.t.size() && r.t[seg + 1] < t) ++seg;
+    const std::size_t nxt = std::min(seg + 1, r.t.size() - 1);
+    const double dt = r.t[nxt] - r.t[seg];
+    const double u = dt > 0 ? std::clamp((t - r.t[seg]) / dt, 0.0, 1.0) : 0.0;
+    auto lerp = [&](const std::vector<std::array<double, 3>>& p) {
+      std::array<double, 3> x;
+      for (int a = 0; a < 3; ++a) x[a] = (1 - u) * p[seg][a] + u * p[nxt][a];
+      return x;
+    };
+    out.t.push_back(t - t0);
+    out.hand.push_back(lerp(r.hand));
+    if (elbow) out.elbow.push_back(lerp(r.elbow));
+  }
+  return out;
+}
+
+std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
+                                           const TumKitchenOptions& o) {
+  namespace fs = std::filesystem;
+  const std::string poses_path = (fs::path(folder) / o.poses_file).string();
+  if (!fs::exists(poses_path))
+    throw DataError(poses_path, 0, "no such file (a TUM Kitchen folder holds poses.csv)");
+  std::vector<Frame> frames;
+  {
+    CsvReader csv(poses_path);
+    const int inst = csv.RequireColumn("instance"), time = csv.RequireColumn("time");
+    const auto hand = JointColumns(csv, o.hand_joint);
+    const auto shoulder = JointColumns(csv, o.shoulder_joint);
+    const bool has_elbow = !o.elbow_joint.empty();
+    const bool has_left = !o.left_shoulder_joint.empty() && !o.heading_deg;
+    std::array<int, 3> elbow{}, left{};
+    if (has_elbow) elbow = JointColumns(csv, o.elbow_joint);
+    if (has_left) left = JointColumns(csv, o.left_shoulder_joint);
+    while (csv.Next()) {
+      Frame f{};
+      f.instance = Instance(csv, inst);
+      f.t = o.time_scale * csv.Number(time);
+      if (!frames.empty() && f.t <= frames.back().t)
+        throw DataError(poses_path, csv.line(), "time does not increase");
+      f.hand = ReadPoint(csv, hand, o.length_scale);
+      f.shoulder = ReadPoint(csv, shoulder, o.length_scale);
+      if (has_elbow) f.elbow = ReadPoint(csv, elbow, o.length_scale);
+      if (has_left) f.left = ReadPoint(csv, left, o.length_scale);
+      frames.push_back(f);
+    }
+    if (frames.size() < 2) throw DataError(poses_path, csv.line(), "fewer than two frames");
+  }
+
+  // Which frames belong to a reach.
+  const std::string labels_path = (fs::path(folder) / o.labels_file).string();
+  Segmentation mode = o.segmentation;
+  if (mode == Segmentation::kAuto)
+    mode = fs::exists(labels_path) ? Segmentation::kLabels : Segmentation::kSpeed;
+  std::vector<char> flag(frames.size(), 0);
+  if (mode == Segmentation::kLabels) {
+    if (!fs::exists(labels_path))
+      throw DataError(labels_path, 0, "no such file (segmentation: labels)");
+    CsvReader csv(labels_path);
+    const int inst = csv.RequireColumn("instance"), col = csv.RequireColumn(o.label_column);
+    const std::string want = ToLower(o.label);
+    std::unordered_set<long> reaching;
+    while (csv.Next())
+      if (ToLower(csv.Text(col)) == want) reaching.insert(Instance(csv, inst));
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      flag[k] = reaching.count(frames[k].instance) > 0;
+  } else {
+    const std::vector<double> v = SmoothedSpeed(frames, o.smoothing);
+    for (std::size_t k = 0; k < frames.size(); ++k) flag[k] = v[k] > o.speed_low;
+    for (const auto& [a, b] : Runs(flag)) {
+      const double peak = *std::max_element(v.begin() + a, v.begin() + b + 1);
+      if (peak < o.speed_high) std::fill(flag.begin() + a, flag.begin() + b + 1, 0);
+    }
+  }
+
+  std::vector<TrackedSegment> out;
+  const bool has_elbow = !o.elbow_joint.empty();
+  for (const auto& [a, b] : Runs(flag)) {
+    if (b == a || frames[b].t - frames[a].t < o.min_duration) continue;
+    TrackedSegment s;
+    s.first_instance = frames[a].instance;
+    s.last_instance = frames[b].instance;
+    s.name = std::to_string(s.first_instance) + "-" + std::to_string(s.last_instance);
+    s.start_time = frames[a].t;
+    // Heading ψ: x_B = y_B × z with y_B the mean horizontal left-minus-right shoulder vector.
+    double psi = 0.0;
+    if (o.heading_deg) {
+      psi = *o.heading_deg * M_PI / 180.0;
+    } else if (!o.left_shoulder_joint.empty()) {
+      double yx = 0.0, yy = 0.0;
+      for (std::size_t k = a; k <= b; ++k) {
+        yx += frames[k].left[0] - frames[k].shoulder[0];
+        yy += frames[k].left[1] - frames[k].shoulder[1];
+      }
+      if (std::hypot(yx, yy) > 0) psi = std::atan2(-yx, yy);  // x_B = (y_y, −y_x, 0)
+    }
+    s.heading_deg = psi * 180.0 / M_PI;
+    const double c = std::cos(psi), sn = std::sin(psi);
+    auto to_base = [&](const Point3& p, const Point3& sh) {
+      const double vx = p[0] - sh[0], vy = p[1] - sh[1], vz = p[2] - sh[2];
+      return Point3{c * vx + sn * vy, -sn * vx + c * vy, vz};
+    };
+    costs::Recording raw, shoulder;
+    for (std::size_t k = a; k <= b; ++k) {
+      raw.t.push_back(frames[k].t);
+      raw.hand.push_back(to_base(frames[k].hand, frames[k].shoulder));
+      if (has_elbow) raw.elbow.push_back(to_base(frames[k].elbow, frames[k].shoulder));
+      shoulder.t.push_back(frames[k].t);
+      shoulder.hand.push_back(frames[k].shoulder);
+    }
+    if (o.rate > 0) {
+      s.recording = Resample(raw, o.rate);
+      s.shoulder = Resample(shoulder, o.rate).hand;
+    } else {
+      s.recording = raw;
+      for (double& t : s.recording.t) t -= frames[a].t;
+      s.shoulder = shoulder.hand;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace invoc::problems
