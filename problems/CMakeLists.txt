@@ -6,6 +6,7 @@ add_library(invoc_problems
   csv_reader.cc
   trajectory_csv.cc
   tum_kitchen.cc
+  clustering.cc
 )
 add_library(invoc::problems ALIAS invoc_problems)
 target_include_directories(invoc_problems PUBLIC ${INVOC_ROOT})
@@ -15,4 +16,3 @@ target_link_libraries(invoc_problems PUBLIC invoc::costs invoc::models invoc::co
 # -fno-math-errno lets sqrt become a vector instruction (sqrt of a sum of squares never sets
 # errno, so nothing is lost).
 set_source_files_properties(dtw.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
-target_sources(invoc_problems PRIVATE robot_source.cc robot_execution.cc)  # transfer: robot source, reference sampling, execution

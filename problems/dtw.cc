@@ -259,4 +259,42 @@ int NearestByDtw(const Path3& query, const std::vector<Path3>& candidates,
   return best;
 }
 
+std::vector<std::pair<int, int>> DtwAlignment(const Path3& a_in, const Path3& b_in,
+                                              const DtwOptions& options, double* distance) {
+  const Path3 a = options.normalize_start ? StartNormalized(a_in) : a_in;
+  const Path3 b = options.normalize_start ? StartNormalized(b_in) : b_in;
+  const long n = a.size(), m = b.size();
+  if (n == 0 || m == 0) {
+    if (distance) *distance = (n == 0 && m == 0) ? 0.0 : kInf;
+    return {};
+  }
+  const long w = EffectiveWindow(options.window, a.size(), b.size());
+  std::vector<double> g((n + 1) * (m + 1), kInf);
+  auto at = [&](long i, long j) -> double& { return g[i * (m + 1) + j]; };
+  at(0, 0) = 0.0;
+  for (long i = 1; i <= n; ++i)
+    for (long j = std::max(1L, i - w); j <= std::min(m, i + w); ++j) {
+      const double dx = a[i - 1][0] - b[j - 1][0], dy = a[i - 1][1] - b[j - 1][1],
+                   dz = a[i - 1][2] - b[j - 1][2];
+      at(i, j) = std::sqrt(dx * dx + dy * dy + dz * dz) +
+                 std::min({at(i - 1, j), at(i, j - 1), at(i - 1, j - 1)});
+    }
+  if (distance) *distance = at(n, m);
+  std::vector<std::pair<int, int>> path;
+  long i = n, j = m;
+  while (i > 0 && j > 0) {
+    path.emplace_back(i - 1, j - 1);
+    const double d = at(i - 1, j - 1), u = at(i - 1, j), l = at(i, j - 1);
+    if (d <= u && d <= l) {
+      --i, --j;
+    } else if (u <= l) {
+      --i;
+    } else {
+      --j;
+    }
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 }  // namespace invoc::problems

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace invoc::problems {
@@ -79,6 +80,13 @@ DistanceMatrix PairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& op
 /// (−1 for no candidates) and writes the distance.
 int NearestByDtw(const Path3& query, const std::vector<Path3>& candidates,
                  const DtwOptions& options, double* distance, int* pruned = nullptr);
+
+/// The optimal warping path of Dtw (same options): the cells (i, j), 0-based, from (0, 0) to
+/// (n−1, m−1), each step one of (1, 0), (0, 1), (1, 1). Full-matrix DP (O(nm) memory), for
+/// barycentre averaging; `distance` receives γ(n, m). Empty for an empty path.
+std::vector<std::pair<int, int>> DtwAlignment(const Path3& a, const Path3& b,
+                                              const DtwOptions& options = {},
+                                              double* distance = nullptr);
 
 /// Subtracts the first point from every point (empty paths unchanged).
 Path3 StartNormalized(const Path3& path);

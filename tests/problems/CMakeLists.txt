@@ -1,5 +1,5 @@
 invoc_test_executable(problems_tests
-  SOURCES dtw_test.cc loaders_test.cc
+  SOURCES dtw_test.cc loaders_test.cc clustering_test.cc
   LIBS invoc::problems)
 
 # invoc dtw end to end (DESIGN.md contract): the distance alone on stdout; exit 2 with
