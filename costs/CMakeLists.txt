@@ -17,6 +17,7 @@ add_library(invoc_costs
   reaching_ik.cc
   reaching_problem.cc
   identify_problem.cc
+  identifiability.cc
 )
 add_library(invoc::costs ALIAS invoc_costs)
 target_include_directories(invoc_costs PUBLIC ${INVOC_ROOT})

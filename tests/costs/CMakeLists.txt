@@ -1,3 +1,13 @@
 invoc_test_executable(costs_tests
   SOURCES reaching_problem_test.cc identify_problem_test.cc
   LIBS invoc::costs invoc::dsl invoc::solvers)
+
+# The identifiability report (costs/identifiability.h).
+invoc_test_executable(identifiability_test
+  SOURCES identifiability_test.cc
+  LIBS invoc::costs invoc::dsl invoc::solvers)
+
+# Synthetic weight recovery on the human arm (KKT), with and without noise.
+invoc_test_executable(identify_human_test
+  SOURCES identify_human_test.cc
+  LIBS invoc::costs invoc::dsl invoc::solvers)
