@@ -7,6 +7,8 @@ add_library(invoc_problems
   trajectory_csv.cc
   tum_kitchen.cc
   clustering.cc
+  tracking_source.cc
+  synthetic.cc
 )
 add_library(invoc::problems ALIAS invoc_problems)
 target_include_directories(invoc_problems PUBLIC ${INVOC_ROOT})

@@ -1,0 +1,366 @@
+#include "dsl/source_loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dsl/model_loader.h"
+#include "dsl/yaml_error.h"
+
+namespace invoc::dsl {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Typed scalar access with errors at the node.
+class Reader {
+ public:
+  Reader(std::string file, std::string directory)
+      : file_(std::move(file)), dir_(std::move(directory)) {}
+
+  const std::string& file() const { return file_; }
+
+  void Keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& ok) {
+    CheckMapKeys(file_, n, where, ok);
+  }
+  double Number(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a number");
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ErrorAt(file_, n, where + ": expected a number, got '" + n.Scalar() + "'");
+    }
+  }
+  double Positive(const YAML::Node& n, const std::string& where) const {
+    const double v = Number(n, where);
+    if (!(v > 0)) throw ErrorAt(file_, n, where + ": must be > 0");
+    return v;
+  }
+  double NonNegative(const YAML::Node& n, const std::string& where) const {
+    const double v = Number(n, where);
+    if (!(v >= 0)) throw ErrorAt(file_, n, where + ": must be >= 0");
+    return v;
+  }
+  int Integer(const YAML::Node& n, const std::string& where) const {
+    const double v = Number(n, where);
+    if (v != static_cast<int>(v)) throw ErrorAt(file_, n, where + ": expected an integer");
+    return static_cast<int>(v);
+  }
+  bool Bool(const YAML::Node& n, const std::string& where) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw ErrorAt(file_, n, where + ": expected true or false");
+    }
+  }
+  std::string String(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a string");
+    return n.Scalar();
+  }
+  std::string Enum(const YAML::Node& n, const std::string& where,
+                   const std::vector<std::string>& allowed) const {
+    const std::string v = String(n, where);
+    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw ErrorAt(file_, n, where + ": unknown value '" + v + "' (allowed: " + list + ")" +
+                                DidYouMean(v, allowed));
+  }
+  std::vector<double> Numbers(const YAML::Node& n, const std::string& where,
+                              std::size_t size = 0) const {
+    if (!n.IsSequence()) throw ErrorAt(file_, n, where + ": expected a list of numbers");
+    if (size && n.size() != size)
+      throw ErrorAt(file_, n, where + ": expected " + std::to_string(size) + " numbers, got " +
+                                  std::to_string(n.size()));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(Number(n[i], where + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+  problems::Point3 Point(const YAML::Node& n, const std::string& where) const {
+    const auto v = Numbers(n, where, 3);
+    return {v[0], v[1], v[2]};
+  }
+  /// A path relative to the file's folder.
+  std::string Path(const YAML::Node& n, const std::string& where, bool must_exist) const {
+    const std::string s = String(n, where);
+    const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(dir_) / s;
+    if (must_exist && !fs::exists(p)) throw ErrorAt(file_, n, where + ": no such file '" + s + "'");
+    return p.lexically_normal().string();
+  }
+
+ private:
+  std::string file_, dir_;
+};
+
+void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& where,
+                         problems::ClusterOptions* o, double* rate, bool allow_tracking) {
+  std::vector<std::string> keys = {"k",      "k_range",        "method",   "window",
+                                   "seed",   "normalize_start", "restarts", "max_iterations",
+                                   "dba_iterations", "threads", "representative_rate"};
+  if (allow_tracking) keys.push_back("tracking");
+  r.Keys(c, where, keys);
+  if (c["k"]) {
+    if (c["k"].IsScalar() && c["k"].Scalar() == "auto") {
+      o->k = 0;
+    } else {
+      o->k = r.Integer(c["k"], where + ".k");
+      if (o->k < 1) throw ErrorAt(r.file(), c["k"], where + ".k: must be >= 1 or 'auto'");
+    }
+  }
+  if (c["k_range"]) {
+    const auto v = r.Numbers(c["k_range"], where + ".k_range", 2);
+    o->k_min = static_cast<int>(v[0]);
+    o->k_max = static_cast<int>(v[1]);
+    if (o->k_min < 2 || o->k_max < o->k_min)
+      throw ErrorAt(r.file(), c["k_range"], where + ".k_range: expected [min, max] with 2 <= min <= max");
+  }
+  if (c["method"])
+    o->method = problems::ParseClusterMethod(
+        r.Enum(c["method"], where + ".method", {"kmeans", "kmedoids"}));
+  if (c["window"]) o->dtw.window = r.Integer(c["window"], where + ".window");
+  if (c["normalize_start"])
+    o->dtw.normalize_start = r.Bool(c["normalize_start"], where + ".normalize_start");
+  if (c["seed"]) o->seed = static_cast<std::uint64_t>(r.NonNegative(c["seed"], where + ".seed"));
+  if (c["restarts"]) o->restarts = r.Integer(c["restarts"], where + ".restarts");
+  if (c["max_iterations"])
+    o->max_iterations = r.Integer(c["max_iterations"], where + ".max_iterations");
+  if (c["dba_iterations"])
+    o->dba_iterations = r.Integer(c["dba_iterations"], where + ".dba_iterations");
+  if (c["threads"]) o->threads = r.Integer(c["threads"], where + ".threads");
+  if (c["representative_rate"])
+    *rate = r.Positive(c["representative_rate"], where + ".representative_rate");
+}
+
+}  // namespace
+
+problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
+                                                    const std::string& directory,
+                                                    const YAML::Node& t) {
+  Reader r(file, directory);
+  const std::string w = "source.tracking";
+  r.Keys(t, w,
+         {"format", "file", "files", "folder", "columns", "unit", "time_scale", "rate", "joints",
+          "heading", "segmentation", "label", "label_column", "speed", "min_duration"});
+  problems::TrackingSourceOptions o;
+  const std::vector<std::string> formats = {"csv", "columns", "tum-kitchen"};
+  std::string format = t["folder"] ? "tum-kitchen" : (t["columns"] ? "columns" : "csv");
+  if (t["format"]) format = r.Enum(t["format"], w + ".format", formats);
+  if (format == "tum-kitchen") {
+    o.format = problems::TrackingFormat::kTumKitchen;
+    const YAML::Node f = RequireKey(file, t, w, "folder");
+    o.folder = r.Path(f, w + ".folder", true);
+    if (!fs::exists(fs::path(o.folder) / "poses.csv"))
+      throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
+    problems::TumKitchenOptions& k = o.tum;
+    if (t["joints"]) {
+      const YAML::Node j = t["joints"];
+      r.Keys(j, w + ".joints", {"hand", "elbow", "shoulder", "left_shoulder"});
+      if (j["hand"]) k.hand_joint = r.String(j["hand"], w + ".joints.hand");
+      if (j["elbow"]) k.elbow_joint = r.String(j["elbow"], w + ".joints.elbow");
+      if (j["shoulder"]) k.shoulder_joint = r.String(j["shoulder"], w + ".joints.shoulder");
+      if (j["left_shoulder"])
+        k.left_shoulder_joint = r.String(j["left_shoulder"], w + ".joints.left_shoulder");
+    }
+    if (t["heading"] && !(t["heading"].IsScalar() && t["heading"].Scalar() == "auto"))
+      k.heading_deg = r.Number(t["heading"], w + ".heading");
+    if (t["unit"]) k.length_scale = problems::LengthScale(r.Enum(t["unit"], w + ".unit", {"m", "cm", "mm"}));
+    if (t["time_scale"]) k.time_scale = r.Positive(t["time_scale"], w + ".time_scale");
+    if (t["segmentation"])
+      k.segmentation = problems::ParseSegmentation(
+          r.Enum(t["segmentation"], w + ".segmentation", {"auto", "labels", "speed"}));
+    if (t["label"]) k.label = r.String(t["label"], w + ".label");
+    if (t["label_column"]) k.label_column = r.String(t["label_column"], w + ".label_column");
+    if (t["speed"]) {
+      const YAML::Node s = t["speed"];
+      r.Keys(s, w + ".speed", {"low", "high", "smoothing"});
+      if (s["low"]) k.speed_low = r.Positive(s["low"], w + ".speed.low");
+      if (s["high"]) k.speed_high = r.Positive(s["high"], w + ".speed.high");
+      if (s["smoothing"]) k.smoothing = r.Integer(s["smoothing"], w + ".speed.smoothing");
+    }
+    if (t["min_duration"]) k.min_duration = r.NonNegative(t["min_duration"], w + ".min_duration");
+    if (t["rate"]) k.rate = r.NonNegative(t["rate"], w + ".rate");
+    return o;
+  }
+  o.format = format == "columns" ? problems::TrackingFormat::kColumns
+                                 : problems::TrackingFormat::kTrajectoryCsv;
+  if (t["file"] && t["files"]) throw ErrorAt(file, t["files"], w + ": give file or files, not both");
+  if (t["file"]) {
+    o.files.push_back(r.Path(t["file"], w + ".file", true));
+  } else {
+    const YAML::Node fs_node = RequireKey(file, t, w, "files");
+    if (!fs_node.IsSequence() || fs_node.size() == 0)
+      throw ErrorAt(file, fs_node, w + ".files: expected a list of CSV files");
+    for (std::size_t i = 0; i < fs_node.size(); ++i)
+      o.files.push_back(r.Path(fs_node[i], w + ".files[" + std::to_string(i) + "]", true));
+  }
+  if (t["rate"]) o.rate = r.NonNegative(t["rate"], w + ".rate");
+  if (o.format == problems::TrackingFormat::kColumns) {
+    const YAML::Node c = RequireKey(file, t, w, "columns");
+    r.Keys(c, w + ".columns", {"t", "hand", "elbow", "delimiter"});
+    auto triple = [&](const YAML::Node& n, const std::string& where) {
+      if (!n.IsSequence() || n.size() != 3)
+        throw ErrorAt(file, n, where + ": expected three column names [x, y, z]");
+      return std::array<std::string, 3>{r.String(n[0], where), r.String(n[1], where),
+                                        r.String(n[2], where)};
+    };
+    o.columns.hand = triple(RequireKey(file, c, w + ".columns", "hand"), w + ".columns.hand");
+    if (c["elbow"]) o.columns.elbow = triple(c["elbow"], w + ".columns.elbow");
+    if (c["t"]) o.columns.time = r.String(c["t"], w + ".columns.t");
+    if (c["delimiter"]) {
+      const std::string d = r.String(c["delimiter"], w + ".columns.delimiter");
+      if (d.size() != 1) throw ErrorAt(file, c["delimiter"], w + ".columns.delimiter: one character");
+      o.columns.delimiter = d[0];
+    }
+    if (t["unit"])
+      o.columns.length_scale = problems::LengthScale(r.Enum(t["unit"], w + ".unit", {"m", "cm", "mm"}));
+    if (t["time_scale"]) o.columns.time_scale = r.Positive(t["time_scale"], w + ".time_scale");
+  } else {
+    for (const char* k : {"unit", "time_scale", "joints", "heading", "segmentation", "label",
+                          "label_column", "speed", "min_duration"})
+      if (t[k])
+        throw ErrorAt(file, t[k], w + "." + k + ": only for format columns or tum-kitchen");
+  }
+  return o;
+}
+
+ClusterFileSpec ParseClusterFile(const std::string& text, const std::string& label,
+                                 const std::string& directory) {
+  const YAML::Node root = LoadYamlString(text, label);
+  Reader r(label, directory);
+  ClusterFileSpec spec;
+  spec.file = label;
+  spec.directory = directory;
+  spec.title = fs::path(label).filename().string();
+  r.Keys(root, "the cluster file", {"title", "description", "source", "cluster", "model"});
+  if (root["title"]) spec.title = r.String(root["title"], "title");
+  const YAML::Node src = RequireKey(label, root, "the cluster file", "source");
+  r.Keys(src, "source", {"tracking", "cluster"});
+  if (src["cluster"]) {
+    if (root["cluster"])
+      throw ErrorAt(label, root["cluster"],
+                    "cluster: the options are already in source.cluster; give them once");
+    const YAML::Node c = src["cluster"];
+    ParseClusterOptions(r, c, "source.cluster", &spec.cluster, &spec.representative_rate, true);
+    spec.tracking =
+        ParseTrackingSource(label, directory, RequireKey(label, c, "source.cluster", "tracking"));
+  } else {
+    spec.tracking =
+        ParseTrackingSource(label, directory, RequireKey(label, src, "source", "tracking"));
+    if (root["cluster"])
+      ParseClusterOptions(r, root["cluster"], "cluster", &spec.cluster,
+                          &spec.representative_rate, false);
+  }
+  return spec;
+}
+
+ClusterFileSpec LoadClusterFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, 0, "cannot read the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseClusterFile(ss.str(), path, fs::path(path).parent_path().string());
+}
+
+SynthFileSpec LoadSynthFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  const std::string dir = fs::path(path).parent_path().string();
+  Reader r(path, dir);
+  SynthFileSpec out;
+  out.file = path;
+  out.directory = dir;
+  problems::SyntheticSpec& s = out.spec;
+  r.Keys(root, "the synthetic file",
+         {"description", "model", "seed", "intervals", "regularization", "tracker", "subjects",
+          "motions", "solver"});
+  const std::string model = root["model"] ? r.String(root["model"], "model") : "human-arm";
+  try {
+    s.model = LoadModel(model);
+  } catch (const InputError& e) {
+    if (e.file() == model || e.line() == 0) throw ErrorAt(path, root["model"], e.message());
+    throw;
+  }
+  if (root["seed"]) s.seed = static_cast<std::uint64_t>(r.NonNegative(root["seed"], "seed"));
+  if (root["intervals"]) s.intervals = r.Integer(root["intervals"], "intervals");
+  if (root["regularization"]) s.regularization = r.Positive(root["regularization"], "regularization");
+  if (const YAML::Node t = root["tracker"]) {
+    r.Keys(t, "tracker", {"rate", "noise_mm", "joints", "shoulder_width"});
+    if (t["rate"]) s.rate = r.Positive(t["rate"], "tracker.rate");
+    if (t["noise_mm"]) s.noise_mm = r.NonNegative(t["noise_mm"], "tracker.noise_mm");
+    if (t["shoulder_width"]) s.shoulder_width = r.Positive(t["shoulder_width"], "tracker.shoulder_width");
+    if (const YAML::Node j = t["joints"]) {
+      r.Keys(j, "tracker.joints", {"hand", "elbow", "shoulder", "left_shoulder"});
+      if (j["hand"]) s.hand_joint = r.String(j["hand"], "tracker.joints.hand");
+      if (j["elbow"]) s.elbow_joint = r.String(j["elbow"], "tracker.joints.elbow");
+      if (j["shoulder"]) s.shoulder_joint = r.String(j["shoulder"], "tracker.joints.shoulder");
+      if (j["left_shoulder"])
+        s.left_shoulder_joint = r.String(j["left_shoulder"], "tracker.joints.left_shoulder");
+    }
+  }
+  const YAML::Node sub = RequireKey(path, root, "the synthetic file", "subjects");
+  r.Keys(sub, "subjects",
+         {"count", "repetitions", "start_q", "start_spread", "goal_spread", "duration_spread",
+          "time_warp", "rest", "shoulder", "position_spread", "heading_spread"});
+  if (sub["count"]) s.subjects = r.Integer(sub["count"], "subjects.count");
+  if (sub["repetitions"]) s.repetitions = r.Integer(sub["repetitions"], "subjects.repetitions");
+  const YAML::Node q = RequireKey(path, sub, "subjects", "start_q");
+  s.start_q = r.Numbers(q, "subjects.start_q");
+  if (static_cast<int>(s.start_q.size()) != s.model.dof())
+    throw ErrorAt(path, q, "subjects.start_q: expected " + std::to_string(s.model.dof()) +
+                               " joint angles (model " + s.model.name + "), got " +
+                               std::to_string(s.start_q.size()));
+  if (sub["start_spread"]) s.start_spread = r.NonNegative(sub["start_spread"], "subjects.start_spread");
+  if (sub["goal_spread"]) s.goal_spread = r.NonNegative(sub["goal_spread"], "subjects.goal_spread");
+  if (sub["duration_spread"]) {
+    s.duration_spread = r.NonNegative(sub["duration_spread"], "subjects.duration_spread");
+    if (s.duration_spread >= 1)
+      throw ErrorAt(path, sub["duration_spread"], "subjects.duration_spread: must be < 1");
+  }
+  if (sub["time_warp"]) {
+    s.time_warp = r.NonNegative(sub["time_warp"], "subjects.time_warp");
+    if (s.time_warp >= 1)
+      throw ErrorAt(path, sub["time_warp"], "subjects.time_warp: must be < 1 (monotone warp)");
+  }
+  if (sub["rest"]) s.rest = r.NonNegative(sub["rest"], "subjects.rest");
+  if (sub["shoulder"]) s.shoulder = r.Point(sub["shoulder"], "subjects.shoulder");
+  if (sub["position_spread"])
+    s.position_spread = r.NonNegative(sub["position_spread"], "subjects.position_spread");
+  if (sub["heading_spread"])
+    s.heading_spread_deg = r.NonNegative(sub["heading_spread"], "subjects.heading_spread");
+  const YAML::Node motions = RequireKey(path, root, "the synthetic file", "motions");
+  if (!motions.IsMap() || motions.size() == 0)
+    throw ErrorAt(path, motions, "motions: expected a map of motion types");
+  const auto& registry = costs::CostRegistry::Builtin();
+  for (const auto& kv : motions) {
+    problems::MotionType m;
+    m.name = kv.first.Scalar();
+    const std::string w = "motions." + m.name;
+    r.Keys(kv.second, w, {"goal", "duration", "weights"});
+    m.goal = r.Point(RequireKey(path, kv.second, w, "goal"), w + ".goal");
+    m.duration = r.Positive(RequireKey(path, kv.second, w, "duration"), w + ".duration");
+    const YAML::Node ws = RequireKey(path, kv.second, w, "weights");
+    if (!ws.IsMap() || ws.size() == 0)
+      throw ErrorAt(path, ws, w + ".weights: expected a map term -> weight");
+    for (const auto& t : ws) {
+      const std::string term = t.first.Scalar();
+      const auto names = registry.Names();
+      if (std::find(names.begin(), names.end(), term) == names.end())
+        throw ErrorAt(path, t.first, w + ".weights: unknown cost term '" + term + "'" +
+                                         DidYouMean(term, names));
+      m.weights.emplace_back(term, r.NonNegative(t.second, w + ".weights." + term));
+    }
+    s.types.push_back(m);
+  }
+  if (const YAML::Node sv = root["solver"]) {
+    r.Keys(sv, "solver", {"ipopt", "max_iter"});
+    if (sv["max_iter"]) out.max_iter = r.Integer(sv["max_iter"], "solver.max_iter");
+    if (sv["ipopt"]) {
+      if (!sv["ipopt"].IsMap()) throw ErrorAt(path, sv["ipopt"], "solver.ipopt: expected a map");
+      for (const auto& kv : sv["ipopt"]) out.ipopt[kv.first.Scalar()] = kv.second.Scalar();
+    }
+  }
+  return out;
+}
+
+}  // namespace invoc::dsl
