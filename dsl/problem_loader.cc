@@ -11,6 +11,7 @@
 #include "costs/arm_symbols.h"
 #include "dsl/model_catalog.h"
 #include "dsl/problem_schema.h"
+#include "dsl/robot_source_loader.h"
 
 namespace invoc::dsl {
 namespace {
@@ -63,6 +64,7 @@ class ProblemParser {
     ParseSolver(root["solver"], &spec);
     ParseSource(root["source"], &spec);
     ParseIdentify(root["identify"], &spec);
+    if (root["transfer"]) spec.transfer = ParseTransferBlock(file_, root["transfer"]);
     return spec;
   }
 
@@ -353,6 +355,11 @@ class ProblemParser {
     SourceSpec src;
     src.kind = kind;
     src.where = LocationOf(kv.first);
+    if (kind == "robot" || kind == "icub") {  // transfer: dsl/robot_source_loader.cc
+      src.robot = ParseRobotSource(file_, directory_, kind, kv.second, registry_, &spec->costs);
+      spec->source = src;
+      return;
+    }
     const YAML::Node t = kv.second;
     Section(t, "source.tracking");
     const YAML::Node f = RequireKey(file_, t, "source.tracking", "file");
@@ -423,6 +430,7 @@ ProblemSpec LoadProblemFile(const std::string& path, const costs::CostRegistry& 
 }
 
 models::ArmModel LoadProblemModel(const ProblemSpec& spec) {
+  if (IsUrdfPath(spec.model_path)) return LoadUrdfRobot(spec);  // dsl/robot_source_loader.h
   if (spec.parameters.empty()) return LoadModelFile(spec.model_path);
   // Check the override names here, so that an unknown one is reported at its key in the
   // problem file rather than in the model file.

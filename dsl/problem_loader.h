@@ -25,6 +25,7 @@
 #include "dsl/model_loader.h"
 #include "dsl/yaml_error.h"
 #include "models/arm_model.h"
+#include "problems/robot_source.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::dsl {
@@ -62,6 +63,27 @@ struct ColumnMapSpec {
   Location where;
 };
 
+/// The `source: robot:` / `source: icub:` block of a transfer file (dsl/robot_source_loader.h).
+struct RobotSourceSpec {
+  problems::RobotSourceOptions options;
+  std::string weights_file;               ///< identify result.json the weights came from, or ""
+  std::string human_model = "human-arm";  ///< for the human reach (default scale)
+  std::string base_link, tip_link, elbow_link;  ///< a URDF robot's chain and elbow link
+  std::map<std::string, Location> where;  ///< option key (RobotSourceError::key) → place
+};
+
+/// The `transfer:` block: duration search, controller and safety margins.
+struct TransferSpec {
+  double rate = 100.0;            ///< Hz, controller rate of the sampled reference
+  double kp = 20.0;               ///< 1/s, P gain of the simulated joint controller
+  double duration_factor = 1.25;  ///< growth of T per round of the duration search
+  double max_duration = 30.0;     ///< s
+  double velocity_margin = 0.01;  ///< accept when peak |q̇|/limit < 1 − margin
+  double joint_margin = 0.1;      ///< deg: the OCP's joint ranges shrunk by this at both ends
+  double settle = 1.0;            ///< s simulated after the reference has stopped
+  Location where;
+};
+
 /// The `source:` block (identify, transfer). Only `tracking` so far.
 struct SourceSpec {
   std::string kind;      ///< "tracking"
@@ -73,6 +95,7 @@ struct SourceSpec {
   double rate = 0.0;                     ///< Hz for files without a time column; 0: not given
   Location where;
   Location file_where;  ///< the `file` value
+  std::optional<RobotSourceSpec> robot;  ///< kinds robot and icub (transfer)
 };
 
 /// The `identify:` block.
@@ -124,6 +147,7 @@ struct ProblemSpec {
   SolverSpec solver;
   std::optional<SourceSpec> source;
   std::optional<IdentifySpec> identify;
+  std::optional<TransferSpec> transfer;
 
   Location root_where;
 

@@ -66,6 +66,45 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "unit of the time column of a column-mapped file: s | ms (converted to s)"},
       {"source.tracking.rate", "number", "",
        "sampling rate (Hz) of a file without a time column, > 0"},
+      {"source.robot", "map", "",
+       "transfer: the robot task (identified weights, start and goal on the robot, or a human "
+       "reach mapped into the robot's workspace)"},
+      {"source.icub", "map", "",
+       "transfer: as source.robot, with the iCub's defaults (human-to-iCub rotation "
+       "diag(-1, -1, 1)); same keys"},
+      {"source.robot.weights", "string or map", "",
+       "an identify result.json whose `weights` replace the costs' weights, or a map term: weight"},
+      {"source.robot.start_q", "list of numbers", "",
+       "robot start posture (rad, active joints); default: the joint zero clamped into the "
+       "ranges, for icub-arm (-30, 30, 0, 45) deg"},
+      {"source.robot.start", "list of 3 numbers", "",
+       "robot start hand position (m, robot base frame); the posture by inverse kinematics"},
+      {"source.robot.goal", "list of 3 numbers", "",
+       "robot goal hand position (m, robot base frame), given directly"},
+      {"source.robot.human", "map", "", "a human reach mapped into the robot's workspace"},
+      {"source.robot.human.file", "string", "",
+       "trajectory CSV (hand_x,hand_y,hand_z or x,y,z; t): first and last hand positions"},
+      {"source.robot.human.start", "list of 3 numbers", "",
+       "human start hand position (m, human frame); overrides the file's first point"},
+      {"source.robot.human.goal", "list of 3 numbers", "",
+       "human goal hand position (m, human frame); overrides the file's last point"},
+      {"source.robot.human.duration", "number", "",
+       "duration of the human reach (s); default: from the file's t column"},
+      {"source.robot.human.reach", "number", "",
+       "human arm reach (m); default: the reach of the human model"},
+      {"source.robot.human.model", "string", "human-arm",
+       "human model whose reach gives the default scale"},
+      {"source.robot.scale", "number or auto", "auto",
+       "s of p_robot = offset + s R p_human; auto: robot reach / human reach"},
+      {"source.robot.offset", "list of 3 numbers or auto", "auto",
+       "offset (m); auto: the mapped human start is the hand of the robot's start posture"},
+      {"source.robot.rotation", "3x3 list of numbers", "identity",
+       "R from the human frame to the robot base frame (rows); icub: diag(-1, -1, 1)"},
+      {"source.robot.point", "string", "hand", "the robot's end-effector point"},
+      {"source.robot.base_link", "string", "", "URDF robot (model: *.urdf): the chain's base link"},
+      {"source.robot.tip_link", "string", "", "URDF robot: the chain's tip link (point hand)"},
+      {"source.robot.elbow_link", "string", "",
+       "URDF robot: the link whose origin is the point elbow (for the default scale)"},
       {"identify", "map", "", "identify: how the weights are found"},
       {"identify.method", "string", "kkt", "kkt | nested | nested-gradient"},
       {"identify.distance", "string", "path",
@@ -85,6 +124,17 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"identify.path_fit_degree", "integer", "12",
        "distance path: degree of the Chebyshev fit of the recorded path against its arc length, "
        ">= 3"},
+      {"transfer", "map", "{}", "transfer: duration search, controller and margins"},
+      {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0"},
+      {"transfer.kp", "number", "20", "P gain (1/s) of the simulated joint controller, > 0"},
+      {"transfer.duration_factor", "number", "1.25",
+       "growth of the duration per round while a velocity limit is active, > 1"},
+      {"transfer.max_duration", "number", "30", "longest duration tried (s)"},
+      {"transfer.velocity_margin", "number", "0.01",
+       "accept a duration when peak |dq/dt| / limit < 1 - margin on the sampled output"},
+      {"transfer.joint_margin", "number", "0.1",
+       "deg: the OCP's joint ranges are the model's shrunk by this at both ends, >= 0"},
+      {"transfer.settle", "number", "1", "s simulated after the reference has stopped, >= 0"},
   };
   return schema;
 }
@@ -109,7 +159,7 @@ const std::vector<std::string>& DistanceMetrics() {
   return v;
 }
 const std::vector<std::string>& SourceKinds() {
-  static const std::vector<std::string> v = {"tracking"};
+  static const std::vector<std::string> v = {"tracking", "robot", "icub"};
   return v;
 }
 const std::vector<std::string>& LengthUnits() {

@@ -29,7 +29,7 @@ std::vector<std::string> SectionKeys(const std::string& path);
 /// Allowed values of the enumerated keys.
 const std::vector<std::string>& IdentifyMethods();    ///< kkt, nested, nested-gradient
 const std::vector<std::string>& DistanceMetrics();    ///< path, time
-const std::vector<std::string>& SourceKinds();        ///< tracking
+const std::vector<std::string>& SourceKinds();        ///< tracking, robot, icub
 const std::vector<std::string>& TrackingFormats();    ///< csv, tum-kitchen
 
 }  // namespace invoc::dsl

@@ -18,3 +18,4 @@ target_link_libraries(invoc_problems PUBLIC invoc::costs invoc::models invoc::co
 # -fno-math-errno lets sqrt become a vector instruction (sqrt of a sum of squares never sets
 # errno, so nothing is lost).
 set_source_files_properties(dtw.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+target_sources(invoc_problems PRIVATE robot_source.cc robot_execution.cc)  # transfer: robot source, reference sampling, execution

@@ -4,6 +4,7 @@ add_library(invoc_solvers
   ipopt_solver.cc
   bilevel_kkt.cc
   bilevel_nested.cc
+  transfer.cc
 )
 add_library(invoc::solvers ALIAS invoc_solvers)
 target_include_directories(invoc_solvers PUBLIC ${INVOC_ROOT})

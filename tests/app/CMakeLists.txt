@@ -14,3 +14,10 @@ invoc_test_executable(solve_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(solve_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(solve_cli_test invoc)
+
+# invoc transfer end to end (tests/app/transfer_cli_test.cc).
+invoc_test_executable(transfer_cli_test
+  SOURCES transfer_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json invoc::dsl invoc::problems)
+target_compile_definitions(transfer_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(transfer_cli_test invoc)

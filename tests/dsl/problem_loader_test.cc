@@ -244,7 +244,7 @@ TEST(ProblemLoaderErrors, EnumerationsListTheAllowedValues) {
   ExpectAt(ParseError("model: planar-2link\ncosts: [hand_jerk]\nidentify: { distance: space }\n"),
            3, 23, "(allowed: path | time)");
   ExpectAt(ParseError("model: planar-2link\ncosts: [hand_jerk]\nsource: { trackng: { file: x } }\n"),
-           3, 11, "source: unknown kind 'trackng' (allowed: tracking); did you mean 'tracking'?");
+           3, 11, "source: unknown kind 'trackng' (allowed: tracking | robot | icub); did you mean 'tracking'?");
   ExpectAt(ParseError("model: planar-2lnk\ncosts: [hand_jerk]\n"), 1, 8,
            "model: unknown model 'planar-2lnk'; did you mean 'planar-2link'?");
 }

@@ -18,3 +18,6 @@ set_tests_properties(cli.dtw_bad_fields PROPERTIES
 add_test(NAME cli.dtw_bad_nan
          COMMAND invoc dtw ${INVOC_DTW_DATA}/bad_nan.csv ${INVOC_DTW_DATA}/a.csv)
 set_tests_properties(cli.dtw_bad_nan PROPERTIES WILL_FAIL TRUE)
+invoc_test_executable(robot_source_tests
+  SOURCES robot_source_test.cc
+  LIBS invoc::problems invoc::dsl)

@@ -1,0 +1,53 @@
+// Transfer files (docs/transfer.md): the `source: robot:` / `source: icub:` block, the
+// `transfer:` block, URDF robots (`model: robot.urdf` with `source.robot.base_link/tip_link`) and
+// identified weights read from an identify result.json (JSON is YAML, so yaml-cpp reads it and
+// its errors carry FILE:LINE:COL like any other).
+#ifndef INVOC_DSL_ROBOT_SOURCE_LOADER_H_
+#define INVOC_DSL_ROBOT_SOURCE_LOADER_H_
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "costs/cost_registry.h"
+#include "costs/reaching_problem.h"
+#include "dsl/problem_loader.h"
+#include "problems/robot_source.h"
+
+namespace invoc::dsl {
+
+/// Parses `source.<kind>` (kind robot or icub). Weights from `weights:` (a result.json path or
+/// a map term: weight) are written into `costs`: a listed term takes its identified weight, an
+/// identified term not listed is added with default options; a listed term without an
+/// identified weight is an error at its key.
+RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& directory,
+                                 const std::string& kind, const YAML::Node& node,
+                                 const costs::CostRegistry& registry,
+                                 std::vector<CostSpec>* costs);
+
+/// Parses the `transfer:` block.
+TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node);
+
+/// True for a path ending in ".urdf".
+bool IsUrdfPath(const std::string& path);
+
+/// The robot of a file whose `model` is a URDF: the chain source.robot.base_link → tip_link,
+/// point `hand` at the tip link's origin and `elbow` at elbow_link's (if given). InputError at
+/// `model` or at the source when the links are missing or wrong.
+models::ArmModel LoadUrdfRobot(const ProblemSpec& spec);
+
+/// The human model named by source.robot.human.model (for its reach).
+models::ArmModel LoadHumanModel(const ProblemSpec& spec);
+
+/// A problems::RobotSourceError placed at the option it names (or the source block).
+InputError RobotSourceErrorAt(const ProblemSpec& spec, const problems::RobotSourceError& e);
+
+/// The robot's forward problem for a resolved task and a duration: the file's terms and
+/// discretisation on `robot`, start q = task.start_q, goal = the task's hand position.
+costs::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,
+                                             const problems::RobotTask& task, double duration);
+
+}  // namespace invoc::dsl
+
+#endif  // INVOC_DSL_ROBOT_SOURCE_LOADER_H_
