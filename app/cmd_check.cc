@@ -1,15 +1,20 @@
 // invoc check: the derivative checker. Compares the exact gradient, constraint Jacobian and
 // Lagrangian Hessian with central finite differences and the declared sparsity patterns
-// (core/derivative_check.h). For now it runs on the built-in Hock–Schittkowski zoo; problem
-// files follow with dsl/.
+// (core/derivative_check.h), on a problem file (its forward NLP and, with --kkt, the KKT
+// reformulation used by identify) or on the built-in Hock–Schittkowski zoo.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
 #include "core/derivative_check.h"
+#include "core/kkt.h"
+#include "costs/reaching_problem.h"
+#include "dsl/problem_loader.h"
+#include "dsl/yaml_error.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/zoo/hs_problems.h"
 
@@ -24,6 +29,7 @@ struct CheckOptions {
   bool progress = false;
   double step = 1e-5;
   double tolerance = 1e-6;
+  bool kkt = false;
 };
 
 // The start x0 shifted by pseudo-random amounts in [0.05, 0.3], to stay off special values (zeros,
@@ -37,13 +43,56 @@ std::vector<double> CheckPoint(const core::Nlp& nlp) {
   return x;
 }
 
-int RunCheck(const CheckOptions& opts) {
-  if (!opts.file.empty()) {
-    std::cerr << "invoc check: problem files are not yet available in this version; use --zoo\n";
+// Checks the forward NLP of a problem file (and its KKT reformulation with --kkt).
+int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& check_options) {
+  std::unique_ptr<costs::ReachingProblem> problem;
+  try {
+    const dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
+    models::ArmModel model = dsl::LoadProblemModel(spec);
+    dsl::CheckAgainstModel(spec, model);
+    costs::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
+    if (opts.kkt) reaching.joint_bounds = reaching.velocity_bounds = false;
+    problem = std::make_unique<costs::ReachingProblem>(reaching);
+  } catch (const dsl::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << opts.file << ": " << e.what() << '\n';
     return kExitBadInput;
   }
+  core::BlockNlp& nlp = problem->transcription().nlp();
+  const std::vector<double> x = CheckPoint(nlp);
+  const core::DerivativeCheckReport r = core::CheckDerivatives(nlp, x.data(), check_options);
+  std::printf("%s forward problem: %d variables, %d constraints: %s\n", opts.file.c_str(),
+              nlp.num_variables(), nlp.num_constraints(), r.ok() ? "ok" : "FAILED");
+  std::cout << r.Summary().substr(r.Summary().find('\n') + 1);
+  bool ok = r.ok();
+  if (opts.kkt) {
+    // The KKT reformulation (third derivatives of the lower level in its Hessian), at the
+    // shifted guess with multipliers 0.1 and the file's weights.
+    core::KktLayout layout;
+    auto kkt = core::BuildKktNlp(nlp, &layout);
+    kkt->Finalize();
+    std::vector<double> y(layout.num_variables(), 0.1);
+    const auto& w = nlp.weights();
+    std::copy(w.begin(), w.end(), y.begin() + layout.weight_offset());
+    std::copy(x.begin(), x.end(), y.begin() + layout.x_offset());
+    const core::DerivativeCheckReport rk = core::CheckDerivatives(*kkt, y.data(), check_options);
+    std::printf("%s KKT reformulation: %d variables, %d constraints: %s\n", opts.file.c_str(),
+                kkt->num_variables(), kkt->num_constraints(), rk.ok() ? "ok" : "FAILED");
+    std::cout << rk.Summary().substr(rk.Summary().find('\n') + 1);
+    ok = ok && rk.ok();
+  }
+  return ok ? kExitSuccess : kExitNotConverged;
+}
+
+int RunCheck(const CheckOptions& opts) {
+  core::DerivativeCheckOptions file_check;
+  file_check.step = opts.step;
+  file_check.tolerance = opts.tolerance;
+  if (!opts.file.empty()) return CheckFile(opts, file_check);
   if (!opts.zoo) {
-    std::cerr << "invoc check: give --zoo (problem files follow in a later version)\n";
+    std::cerr << "invoc check: give a problem FILE or --zoo\n";
     return kExitBadInput;
   }
   std::vector<solvers::zoo::ZooProblem> problems;
@@ -102,7 +151,10 @@ void RegisterCheckCommand(CommandRegistry& registry) {
       "compare exact derivatives (gradient, Jacobian, Lagrangian Hessian) and sparsity "
       "patterns with central finite differences",
       [&opts] { return RunCheck(opts); });
-  cmd->add_option("FILE", opts.file, "problem file (YAML) [not yet available; use --zoo]");
+  cmd->add_option("FILE", opts.file, "problem file (YAML): checks its forward NLP");
+  cmd->add_flag("--kkt", opts.kkt,
+                "with FILE: also check the KKT reformulation used by identify (third "
+                "derivatives of the lower level)");
   cmd->add_flag("--zoo", opts.zoo, "check the built-in Hock-Schittkowski problems");
   cmd->add_option("--problem", opts.problems, "only these zoo problems (hs071, rosenbrock, ...)");
   cmd->add_flag("--solve", opts.solve, "also solve each problem with Ipopt");

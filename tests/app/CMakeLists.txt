@@ -21,3 +21,13 @@ invoc_test_executable(transfer_cli_test
   LIBS nlohmann_json::nlohmann_json invoc::dsl invoc::problems)
 target_compile_definitions(transfer_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(transfer_cli_test invoc)
+
+# invoc check FILE: the derivative checker on a problem file and its KKT reformulation (the
+# checker's own correctness is tested in tests/solvers/derivative_check_test.cc).
+add_test(NAME cli_check_problem_file_and_kkt
+         COMMAND invoc check ${INVOC_ROOT}/examples/planar-reach.yaml --kkt)
+add_test(NAME cli_check_human_arm
+         COMMAND invoc check ${INVOC_ROOT}/examples/reach-mixed.yaml)
+add_test(NAME cli_check_bad_file_exits_2
+         COMMAND bash -c "\"$0\" check \"$1\"; test $? -eq 2" $<TARGET_FILE:invoc>
+                 ${INVOC_ROOT}/tests/data/problems/does-not-exist.yaml)
