@@ -1,33 +1,560 @@
-// invoc identify: solve the inverse problem: the convex combination of cost terms that reproduces a
-// recorded motion.
+// invoc identify FILE [--out DIR] [--method M] [--quiet]: the inverse problem — the convex
+// combination of the file's candidate cost terms whose optimal motion reproduces the recorded
+// motion of `source:` best (DESIGN.md, "Mathematics"). Duration, start and goal come from the
+// recording: the first and last rows of its q_<joint> columns where it has them, else inverse
+// kinematics of its first and last hand (and elbow) positions. Methods: kkt (the paper's
+// single-level reformulation), nested, nested-gradient.
+//
+// Writes into DIR (default results/<FILE stem>/): result.json (the contract keys plus weights,
+// rmsd_mm, initial_weights, single-term RMSDs, the identifiability report, for kkt the
+// stationarity residual and the lower-level range check), trajectory.csv of the identified
+// motion, paths.svg (recorded vs computed paths, Fig. 6) and single_terms.svg (Fig. 7).
+// Exit status 0 solved, 1 not converged (files written), 2 bad input.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "app/command.h"
+#include "app/result_files.h"
+#include "costs/identifiability.h"
+#include "costs/identify_problem.h"
+#include "costs/reaching_problem.h"
+#include "dsl/problem_loader.h"
+#include "models/inverse_kinematics.h"
+#include "problems/trajectory_csv.h"
+#include "solvers/bilevel_kkt.h"
+#include "solvers/bilevel_nested.h"
+#include "solvers/ipopt_solver.h"
 
 namespace invoc::app {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
 struct IdentifyOptions {
   std::string file;
   std::string out;
-  std::string method;
+  std::string method;  ///< "" : identify.method of the file
+  bool quiet = false;
 };
+
+/// Progress lines for every kEvery-th Ipopt iteration of the KKT solve (and the last one).
+constexpr int kEvery = 5;
+
+void PrintIteration(const solvers::IterationInfo& it) {
+  std::printf("%6d%c %15.8e %11.3e %11.3e\n", it.iteration, it.restoration ? 'r' : ' ',
+              it.objective, it.inf_pr, it.inf_du);
+  std::fflush(stdout);
+}
+
+/// The recording of the file's source, and where its start and goal postures come from.
+struct LoadedSource {
+  costs::Recording recording;
+  problems::Trajectory trajectory;
+};
+
+LoadedSource LoadSource(const dsl::ProblemSpec& spec) {
+  const dsl::SourceSpec& src = *spec.source;
+  if (src.format != "csv")
+    throw spec.ErrorAt(src.where, "source.tracking.format: '" + src.format +
+                                      "' is not yet available for identify (use csv)");
+  LoadedSource out;
+  if (src.columns) {
+    problems::ColumnMap map;
+    map.time = src.columns->time;
+    for (int k = 0; k < 3; ++k) map.hand[k] = src.columns->hand[k];
+    if (!src.columns->elbow.empty())
+      for (int k = 0; k < 3; ++k) map.elbow[k] = src.columns->elbow[k];
+    map.length_scale = problems::LengthScale(src.length_unit);
+    map.time_scale = src.time_unit == "ms" ? 1e-3 : 1.0;
+    out.trajectory = problems::ReadMappedCsv(src.file, map);
+  } else {
+    out.trajectory = problems::ReadTrajectoryCsv(src.file);
+  }
+  try {
+    out.recording = out.trajectory.ToRecording(src.rate);
+  } catch (const std::invalid_argument& e) {
+    throw spec.ErrorAt(src.where, "source.tracking: " + std::string(e.what()) +
+                                      " (source.tracking.rate)");
+  }
+  if (out.recording.t.size() < 4)
+    throw spec.ErrorAt(src.file_where, "source.tracking.file: at least 4 samples are needed, " +
+                                           src.file + " has " +
+                                           std::to_string(out.recording.t.size()));
+  return out;
+}
+
+/// Start and goal postures: the file's task, else the recording's joint columns (first and last
+/// rows) where they cover every active joint, else inverse kinematics of the first and last
+/// hand (and elbow) positions, the goal seeded at the start.
+struct Endpoints {
+  std::vector<double> start_q, goal_q;
+  std::string from;  ///< "task", "joint columns", "inverse kinematics"
+  double ik_error_mm = 0.0;
+};
+
+Endpoints ResolveEndpoints(const models::ArmModel& model, const LoadedSource& src) {
+  Endpoints e;
+  const auto joints = model.ActiveJointNames();
+  const problems::Trajectory& tr = src.trajectory;
+  std::vector<int> column(joints.size(), -1);
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    for (std::size_t c = 0; c < tr.joint_names.size(); ++c)
+      if (tr.joint_names[c] == joints[j]) column[j] = static_cast<int>(c);
+  const bool have_q = !tr.q.empty() &&
+                      std::none_of(column.begin(), column.end(), [](int c) { return c < 0; });
+  if (have_q) {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      e.start_q.push_back(tr.q.front()[column[j]]);
+      e.goal_q.push_back(tr.q.back()[column[j]]);
+    }
+    e.from = "joint columns";
+    return e;
+  }
+  std::vector<std::string> points = {"hand"};
+  const costs::Recording& r = src.recording;
+  const bool elbow = !r.elbow.empty() && model.PointIndex("elbow") >= 0;
+  if (elbow) points.push_back("elbow");
+  const models::InverseKinematics ik(model, points);
+  auto targets = [&](std::size_t k) {
+    std::vector<Eigen::Vector3d> t = {Eigen::Vector3d(r.hand[k][0], r.hand[k][1], r.hand[k][2])};
+    if (elbow) t.emplace_back(r.elbow[k][0], r.elbow[k][1], r.elbow[k][2]);
+    return t;
+  };
+  const models::IkResult first = ik.Solve(targets(0));
+  models::IkOptions seeded;
+  seeded.initial_guess = first.q;
+  const models::IkResult last = ik.Solve(targets(r.hand.size() - 1), seeded);
+  e.start_q = first.q;
+  e.goal_q = last.q;
+  e.from = "inverse kinematics";
+  e.ik_error_mm = 1e3 * std::max(first.rms_error, last.rms_error);
+  return e;
+}
+
+/// Joints of the identified motion outside the model's ranges: the KKT lower level has no
+/// bounds (DESIGN.md), so they are checked afterwards.
+std::vector<std::string> RangeCheck(const costs::Motion& m, const models::ArmModel& model) {
+  std::vector<std::string> warnings;
+  const auto names = model.ActiveJointNames();
+  const auto lo = model.LowerLimits(), hi = model.UpperLimits();
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    int first = -1, last = -1;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < m.q.size(); ++k) {
+      const double q = m.q[k][j];
+      const double v = std::max(lo[j] - q, q - hi[j]);
+      if (v > 1e-9) {
+        if (first < 0) first = static_cast<int>(k);
+        last = static_cast<int>(k);
+        worst = std::max(worst, v);
+      }
+    }
+    if (first < 0) continue;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "joint %s leaves its range [%.4g, %.4g] rad at nodes %d-%d (by up to %.3g rad)",
+                  names[j].c_str(), lo[j], hi[j], first, last, worst);
+    warnings.push_back(buf);
+  }
+  return warnings;
+}
+
+nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size() && i < v.size(); ++i)
+    j[names[i]] = std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr);
+  return j;
+}
+
+nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& r) {
+  nlohmann::json j;
+  j["terms"] = r.terms;
+  j["variables"] = r.variables;
+  j["constraints"] = r.constraints;
+  j["constraint_rank"] = r.constraint_rank;
+  j["gradient_norms"] = TermMap(r.terms, r.gradient_norms);
+  j["projected_gradient_norms"] = TermMap(r.terms, r.projected_norms);
+  j["singular_values"] = r.singular_values;
+  j["simplex_singular_values"] = r.simplex_singular_values;
+  j["condition_number"] =
+      std::isfinite(r.condition_number) ? nlohmann::json(r.condition_number) : nlohmann::json(nullptr);
+  j["weak_direction"] = TermMap(r.terms, r.weak_direction);
+  j["cosines"] = r.cosines;
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : r.indistinguishable)
+    pairs.push_back({{"terms", {r.terms[p.a], r.terms[p.b]}}, {"cos", p.cos}, {"reason", p.reason}});
+  j["indistinguishable"] = pairs;
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+int RunIdentify(const IdentifyOptions& opts) {
+  const Clock::time_point t_begin = Clock::now();
+
+  // --- input: the file, the model, the recording, the lower-level spec ----------------------
+  dsl::ProblemSpec spec;
+  models::ArmModel model;
+  LoadedSource source;
+  Endpoints ends;
+  costs::IdentifySpec ispec;
+  std::vector<double> w0;
+  dsl::IdentifySpec id;
+  try {
+    spec = dsl::LoadProblemFile(opts.file);
+    model = dsl::LoadProblemModel(spec);
+    dsl::CheckAgainstModel(spec, model);
+    if (!spec.source)
+      throw spec.ErrorAt(spec.root_where,
+                         "the problem file: identify needs a 'source' (the recorded motion)");
+    id = spec.identify ? *spec.identify : dsl::IdentifySpec{};
+    if (!opts.method.empty()) id.method = opts.method;
+    source = LoadSource(spec);
+    w0 = dsl::InitialWeights(spec);
+
+    dsl::ProblemSpec task = spec;
+    if (!spec.start || !spec.goal) {
+      ends = ResolveEndpoints(model, source);
+      dsl::EndpointSpec start, goal;
+      start.q = ends.start_q;
+      goal.q = ends.goal_q;
+      start.where = goal.where = spec.source->where;
+      start.values = goal.values = spec.source->where;
+      task.start = start;
+      task.goal = goal;
+    } else {
+      ends.from = "task";
+    }
+    const auto& t = source.recording.t;
+    if (!task.duration) task.duration = t.back() - t.front();
+    ispec.llp = dsl::MakeReachingSpec(task, model);
+    for (std::size_t i = 0; i < ispec.llp.terms.size(); ++i) ispec.llp.terms[i].weight = w0[i];
+    ispec.data = source.recording;
+    ispec.distance = costs::ParseDistance(id.distance);
+    ispec.use_elbow = id.match_elbow;
+    ispec.fit_degree = id.path_fit_degree;
+    if (id.match_elbow && source.recording.elbow.empty())
+      throw spec.ErrorAt(id.where, "identify.match_elbow: the recording " + spec.source->file +
+                                       " has no elbow columns");
+  } catch (const dsl::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const problems::DataError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  // --- set-up: the lower level and the distance functions -----------------------------------
+  const Clock::time_point t_setup = Clock::now();
+  std::unique_ptr<costs::IdentifyProblem> problem;
+  try {
+    problem = std::make_unique<costs::IdentifyProblem>(ispec);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const dsl::Location where =
+        what.compare(0, 9, "recording") == 0 ? spec.source->where : spec.root_where;
+    std::cerr << spec.ErrorAt(where, what).what() << "\n";
+    return kExitBadInput;
+  }
+  double setup_s = Seconds(t_setup, Clock::now());
+  costs::ReachingProblem& reaching = problem->reaching();
+  core::BlockNlp& llp = reaching.transcription().nlp();
+  const std::vector<std::string> names = reaching.term_names();
+
+  const solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(spec);
+  if (!opts.quiet) {
+    std::printf("invoc identify %s: model %s, %d intervals (%s), T = %g s, method %s, distance %s"
+                "%s\n",
+                opts.file.c_str(), model.name.c_str(), ispec.llp.intervals,
+                core::SchemeName(ispec.llp.scheme), ispec.llp.duration, id.method.c_str(),
+                id.distance.c_str(), id.match_elbow ? " (hand and elbow)" : "");
+    std::printf("recording: %s, %zu samples; start and goal from %s", spec.source->file.c_str(),
+                source.recording.t.size(), ends.from.c_str());
+    if (ends.from == "inverse kinematics") std::printf(" (error %.3g mm)", ends.ik_error_mm);
+    std::printf("\ninitial weights:");
+    for (std::size_t i = 0; i < names.size(); ++i) std::printf(" %s %.4g", names[i].c_str(), w0[i]);
+    std::printf("\n");
+  }
+
+  // --- solve ---------------------------------------------------------------------------------
+  solvers::SolveReport report;  // the upper-level report (KKT) or a synthesis (nested)
+  std::vector<double> w = w0, x, lambda;
+  nlohmann::json method_json;
+  double solver_s = 0.0, evaluations_s = 0.0;
+  bool converged = false;
+  if (id.method == "kkt") {
+    std::shared_ptr<core::BlockNlp> kkt;
+    double kkt_setup_s = 0.0;
+    solvers::IpoptSolverOptions upper_options = solver_options;
+    solvers::IterationInfo last;
+    bool last_printed = false;
+    if (!opts.quiet) {
+      upper_options.progress = [&last, &last_printed](const solvers::IterationInfo& it) {
+        last = it;
+        last_printed = it.iteration % kEvery == 0;
+        if (last_printed) PrintIteration(it);
+        return true;
+      };
+    }
+    const auto result = solvers::SolveBilevelKkt(
+        llp,
+        [&](const std::vector<double>& lx, const std::vector<double>& ll) {
+          const Clock::time_point t0 = Clock::now();
+          kkt = problem->BuildKkt(lx, ll);
+          kkt_setup_s = Seconds(t0, Clock::now());
+          if (!opts.quiet)
+            std::printf("KKT NLP: %d variables, %d constraints, built in %.4f s\n"
+                        "  iter       objective      inf_pr      inf_du\n",
+                        kkt->num_variables(), kkt->num_constraints(), kkt_setup_s);
+          return std::static_pointer_cast<core::Nlp>(kkt);
+        },
+        solver_options, upper_options);
+    if (!opts.quiet && !last_printed && result.upper.iterations > 0) PrintIteration(last);
+    setup_s += kkt_setup_s;
+    report = result.upper;
+    solver_s = result.lower.timing.solver_s + result.upper.timing.solver_s;
+    evaluations_s =
+        result.lower.timing.function_evaluations_s + result.upper.timing.function_evaluations_s;
+    const core::KktLayout& layout = problem->layout();
+    method_json["lower_level"] = {{"status", result.lower.status},
+                                  {"iterations", result.lower.iterations},
+                                  {"objective", result.lower.objective},
+                                  {"total_s", result.lower.timing.total_s}};
+    method_json["kkt_setup_s"] = kkt_setup_s;
+    if (!report.x.empty() && kkt) {
+      w = problem->Weights(report.x);
+      x = problem->LlpSolution(report.x);
+      lambda.assign(report.x.begin() + layout.lambda_offset(),
+                    report.x.begin() + layout.lambda_offset() + layout.num_llp_constraints);
+      // max |∇ₓL| over the stationarity rows of the KKT NLP at the solution.
+      std::vector<double> g(kkt->num_constraints());
+      kkt->Constraints(report.x.data(), g.data());
+      double residual = 0.0;
+      for (int r = 0; r < layout.num_llp_variables; ++r)
+        residual = std::max(residual, std::abs(g[layout.stationarity_row() + r]));
+      method_json["stationarity_residual"] = residual;
+    } else {
+      x = result.lower.x;
+      method_json["stationarity_residual"] = nullptr;
+    }
+    converged = report.solved();
+  } else {
+    solvers::NestedOptions nopts;
+    nopts.use_gradient = id.method == "nested-gradient";
+    nopts.algorithm = id.nlopt_algorithm;
+    nopts.max_evaluations = id.max_evaluations;
+    nopts.inner = solver_options;
+    if (!opts.quiet) {
+      std::printf("  eval        D (mm²)  weights\n");
+      nopts.progress = [](int k, const std::vector<double>& wk, double d) {
+        std::printf("%6d %14.6e ", k, d);
+        for (double v : wk) std::printf(" %.5f", v);
+        std::printf("\n");
+        std::fflush(stdout);
+      };
+    }
+    const solvers::NestedResult res = solvers::SolveNested(
+        llp, [&](const std::vector<double>& xv, std::vector<double>* g) {
+          return problem->Distance(xv, g);
+        },
+        w0, nopts);
+    if (res.status == "invalid_algorithm") {
+      std::cerr << spec.ErrorAt(id.where, "identify.nlopt_algorithm: " + res.message).what()
+                << "\n";
+      return kExitBadInput;
+    }
+    report = res.inner;
+    report.status = res.status;
+    report.message = res.message;
+    report.iterations = res.evaluations;
+    report.objective = res.objective;
+    if (!res.weights.empty()) w = res.weights;
+    x = res.inner.x;
+    lambda = res.inner.lambda;
+    solver_s = res.inner_s + res.hypergradient_s;
+    evaluations_s = res.inner.timing.function_evaluations_s;
+    method_json["algorithm"] = nopts.algorithm.empty()
+                                   ? (nopts.use_gradient ? "LD_SLSQP" : "LN_COBYLA")
+                                   : nopts.algorithm;
+    method_json["evaluations"] = res.evaluations;
+    method_json["inner_failures"] = res.inner_failures;
+    method_json["inner_s"] = res.inner_s;
+    method_json["hypergradient_s"] = res.hypergradient_s;
+    converged = res.status == "solved" && res.inner_failures == 0;
+  }
+  if (x.empty()) {  // nothing converged: report the initial guess
+    x.resize(llp.num_variables());
+    llp.InitialGuess(x.data());
+  }
+
+  // --- what the solution means ---------------------------------------------------------------
+  const costs::Motion motion = reaching.Extract(x.data());
+  const double rmsd_mm = problem->RmsdMm(motion);
+  const std::vector<std::string> range_warnings = RangeCheck(motion, model);
+
+  const Clock::time_point t_ident = Clock::now();
+  llp.SetWeights(w);
+  costs::IdentifiabilityReport ident;
+  bool ident_ok = true;
+  try {
+    ident = costs::AnalyzeIdentifiability(llp, x, w, names);
+  } catch (const std::exception& e) {
+    ident_ok = false;
+    ident.warnings.push_back(std::string("identifiability report failed: ") + e.what());
+  }
+  const double ident_s = Seconds(t_ident, Clock::now());
+
+  // Each term alone (w = eᵢ): its own forward optimum and that optimum's RMSD (Fig. 7).
+  const Clock::time_point t_single = Clock::now();
+  std::vector<double> single_rmsd(names.size());
+  nlohmann::json single_status = nlohmann::json::object();
+  {
+    solvers::IpoptSolverOptions single_options = solver_options;
+    single_options.progress = nullptr;
+    const solvers::IpoptSolver solver(single_options);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      std::vector<double> e(names.size(), 0.0);
+      e[i] = 1.0;
+      llp.SetWeights(e);
+      const solvers::SolveReport s = solver.Solve(llp);
+      single_rmsd[i] = s.x.empty() ? std::nan("") : problem->RmsdMm(reaching.Extract(s.x.data()));
+      single_status[names[i]] = s.status;
+    }
+    llp.SetWeights(w);
+  }
+  const double single_s = Seconds(t_single, Clock::now());
+
+  ResultTiming timing;
+  timing.setup_s = setup_s;
+  timing.solver_s = solver_s;
+  timing.function_evaluations_s = evaluations_s;
+  timing.total_s = Seconds(t_begin, Clock::now());
+
+  nlohmann::json result = ResultJson(report, names, w, timing);
+  result["timing"]["identifiability_s"] = ident_s;
+  result["timing"]["single_terms_s"] = single_s;
+  result["command"] = "identify";
+  result["file"] = opts.file;
+  result["method"] = id.method;
+  result["distance"] = id.distance;
+  result["match_elbow"] = id.match_elbow;
+  result["rmsd_mm"] = rmsd_mm;
+  result["initial_weights"] = TermMap(names, w0);
+  result["fit_residual_mm"] = problem->fit_residual_mm();
+  result["single_term_rmsd_mm"] = TermMap(names, single_rmsd);
+  result["single_term_status"] = single_status;
+  result["term_values"] = TermMap(names, reaching.NormalizedTermValues(x.data()));
+  result["references"] = TermMap(names, reaching.references());
+  for (auto it = method_json.begin(); it != method_json.end(); ++it) result[it.key()] = *it;
+  result["lower_nlp"] = {{"variables", llp.num_variables()},
+                         {"constraints", llp.num_constraints()},
+                         {"jacobian_nnz", static_cast<long>(llp.JacobianPattern().nnz())},
+                         {"hessian_nnz", static_cast<long>(llp.HessianPattern().nnz())}};
+  if (id.method != "kkt") result["nlp"] = result["lower_nlp"];
+  result["range_check"] = {{"ok", range_warnings.empty()}, {"warnings", range_warnings}};
+  result["identifiability"] = IdentifiabilityJson(ident);
+  if (!ident_ok) result["identifiability"]["status"] = "failed";
+  std::vector<std::string> warnings = range_warnings;
+  warnings.insert(warnings.end(), ident.warnings.begin(), ident.warnings.end());
+  result["warnings"] = warnings;
+  result["model"] = model.name;
+  result["scheme"] = core::SchemeName(ispec.llp.scheme);
+  result["intervals"] = ispec.llp.intervals;
+  result["duration"] = ispec.llp.duration;
+  result["regularization"] = ispec.llp.regularization;
+  result["joint_names"] = model.ActiveJointNames();
+  result["start_q"] = reaching.start_q();
+  result["goal_q"] = reaching.goal_q();
+  result["endpoints_from"] = ends.from;
+  result["recording"] = {{"file", spec.source->file},
+                         {"samples", source.recording.t.size()},
+                         {"elbow", !source.recording.elbow.empty()},
+                         {"duration", source.recording.t.back() - source.recording.t.front()}};
+
+  const fs::path out =
+      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
+  const std::string label = fs::path(opts.file).filename().string();
+  try {
+    WriteFileAtomically(out / "result.json", JsonText(result));
+    WriteFileAtomically(out / "trajectory.csv", TrajectoryCsv(motion, model.ActiveJointNames()));
+    char title[160];
+    std::snprintf(title, sizeof title, "%s: recorded and identified paths (RMSD %.3g mm, %s)",
+                  label.c_str(), rmsd_mm, report.status.c_str());
+    WriteFileAtomically(out / "paths.svg", PathsFigureSvg(source.recording, motion, title));
+    WriteFileAtomically(out / "single_terms.svg",
+                        SingleTermsSvg(names, single_rmsd, rmsd_mm, label));
+  } catch (const std::exception& e) {
+    std::cerr << "invoc identify: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  if (!opts.quiet) {
+    std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
+                report.message.c_str());
+    std::printf("weights:");
+    for (std::size_t i = 0; i < names.size(); ++i) std::printf(" %s %.6f", names[i].c_str(), w[i]);
+    std::printf("\nRMSD: %.4g mm (path fit residual %.3g mm)", rmsd_mm, problem->fit_residual_mm());
+    if (method_json.contains("stationarity_residual") &&
+        method_json["stationarity_residual"].is_number())
+      std::printf("   stationarity residual: %.2e",
+                  method_json["stationarity_residual"].get<double>());
+    std::printf("\nsingle terms (RMSD mm):");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      std::printf(" %s %.4g", names[i].c_str(), single_rmsd[i]);
+    std::printf("\nidentifiability: condition number on the simplex %.3g, weakest direction",
+                ident.condition_number);
+    for (std::size_t i = 0; i < ident.weak_direction.size(); ++i)
+      std::printf(" %s %+.3f", names[i].c_str(), ident.weak_direction[i]);
+    std::printf("\n");
+    for (const std::string& wmsg : warnings) std::printf("warning: %s\n", wmsg.c_str());
+    std::printf("%s: %d   objective: %.10g\n", id.method == "kkt" ? "iterations" : "evaluations",
+                report.iterations, report.objective);
+    std::printf(
+        "time: total %.4f s (setup %.4f s, solver %.4f s, function evaluations %.4f s)\n",
+        timing.total_s, timing.setup_s, timing.solver_s, timing.function_evaluations_s);
+    std::printf("nlp: %d variables, %d constraints, Jacobian nnz %ld, Hessian nnz %ld\n",
+                report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
+                report.nlp.hessian_nnz);
+    std::printf("wrote %s/{result.json, trajectory.csv, paths.svg, single_terms.svg}\n",
+                out.string().c_str());
+  }
+  return converged ? kExitSuccess : kExitNotConverged;
+}
+
 }  // namespace
 
 void RegisterIdentifyCommand(CommandRegistry& registry) {
   IdentifyOptions& opts = registry.Options<IdentifyOptions>();
-  CLI::App* cmd = registry.AddNotYetAvailable("identify",
-                                              "solve the inverse problem: the convex combination "
-                                              "of cost terms that reproduces a recorded motion");
-  cmd->add_option("FILE", opts.file, "problem file (YAML)")->required();
-  cmd->add_option(
-      "--out", opts.out,
-      "output folder for result.json and trajectory.csv (default: results/<FILE stem>)");
+  CLI::App* cmd = registry.Add("identify",
+                               "solve the inverse problem: the convex combination of cost terms "
+                               "that reproduces a recorded motion",
+                               [&opts] { return RunIdentify(opts); });
+  cmd->add_option("FILE", opts.file, "problem file (YAML) with costs, source and identify")
+      ->required();
+  cmd->add_option("--out", opts.out,
+                  "output folder for result.json, trajectory.csv, paths.svg and single_terms.svg "
+                  "(default: results/<FILE stem>)");
   cmd->add_option("--method", opts.method,
                   "bilevel method: kkt | nested | nested-gradient (overrides identify.method)")
       ->check(CLI::IsMember({"kkt", "nested", "nested-gradient"}));
+  cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
-      "Writes result.json (with rmsd_mm and initial_weights) and trajectory.csv into --out. Exit "
-      "status: 0 solved, 1 not converged, 2 bad input.");
+      "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "
+      "identifiability, ...), trajectory.csv, paths.svg and single_terms.svg into --out. Exit "
+      "status: 0 solved, 1 not converged (results still written), 2 bad input.");
 }
 
 }  // namespace invoc::app

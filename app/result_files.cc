@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -148,6 +149,61 @@ std::string HandFigureSvg(const std::vector<std::pair<std::string, costs::Motion
     speed.AddSeries(std::move(s));
   }
   fig.Add(std::move(speed));
+  return fig.Render();
+}
+
+std::string PathsFigureSvg(const costs::Recording& recorded, const costs::Motion& computed,
+                           const std::string& title) {
+  static const char* const kAxis[] = {"x", "y", "z"};
+  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  SvgFigure fig(3, 380, 340);
+  fig.set_title(title);
+  auto add_row = [&](const std::string& point,
+                     const std::vector<std::array<double, 3>>& data) {
+    const auto it = computed.points.find(point);
+    for (const auto& plane : kPlanes) {
+      const int a = plane[0], b = plane[1];
+      LinePlot plot(point + " path, " + kAxis[a] + "–" + kAxis[b],
+                    std::string(kAxis[a]) + " (m)", std::string(kAxis[b]) + " (m)");
+      plot.set_equal_aspect(true);
+      PlotSeries rec;
+      rec.name = "recorded";
+      rec.color = "#333333";
+      rec.dashed = true;
+      for (const auto& p : data) {
+        rec.x.push_back(p[a]);
+        rec.y.push_back(p[b]);
+      }
+      plot.AddSeries(std::move(rec));
+      if (it != computed.points.end()) {
+        PlotSeries comp;
+        comp.name = "computed";
+        comp.color = "#d62728";
+        comp.markers = true;
+        for (const auto& p : it->second) {
+          comp.x.push_back(p[a]);
+          comp.y.push_back(p[b]);
+        }
+        plot.AddSeries(std::move(comp));
+      }
+      fig.Add(std::move(plot));
+    }
+  };
+  add_row("hand", recorded.hand);
+  if (!recorded.elbow.empty() && computed.points.count("elbow")) add_row("elbow", recorded.elbow);
+  return fig.Render();
+}
+
+std::string SingleTermsSvg(const std::vector<std::string>& terms,
+                           const std::vector<double>& rmsd_mm, double identified_rmsd_mm,
+                           const std::string& title) {
+  BarChart chart("RMSD of single terms and the identified combination", "RMSD (mm)");
+  for (std::size_t i = 0; i < terms.size() && i < rmsd_mm.size(); ++i)
+    chart.AddBar(terms[i], rmsd_mm[i], "#1f77b4");
+  chart.AddBar("identified", identified_rmsd_mm, "#d62728");
+  SvgFigure fig(1, std::max(420.0, 90.0 * (terms.size() + 1) + 80.0), 380);
+  fig.set_title(title);
+  fig.Add(std::move(chart));
   return fig.Render();
 }
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "costs/identify_problem.h"
 #include "costs/reaching_problem.h"
 #include "solvers/ipopt_solver.h"
 
@@ -49,6 +50,18 @@ std::vector<double> HandSpeed(const costs::Motion& motion);
 /// speed against time. `motions` pairs a legend label with a motion ("computed", "recorded").
 std::string HandFigureSvg(const std::vector<std::pair<std::string, costs::Motion>>& motions,
                           const std::string& title);
+
+/// paths.svg of `invoc identify` (Fig. 6 of the paper): the recorded and the computed hand path
+/// in the x–y, x–z and y–z planes (equal scales), and the elbow paths in a second row where the
+/// recording has elbow positions and the motion an "elbow" point.
+std::string PathsFigureSvg(const costs::Recording& recorded, const costs::Motion& computed,
+                           const std::string& title);
+
+/// single_terms.svg of `invoc identify` (Fig. 7 of the paper): the RMSD (mm) of each single
+/// term's own optimum (w = eᵢ) next to that of the identified combination (the last bar).
+std::string SingleTermsSvg(const std::vector<std::string>& terms,
+                           const std::vector<double>& rmsd_mm, double identified_rmsd_mm,
+                           const std::string& title);
 
 }  // namespace invoc::app
 

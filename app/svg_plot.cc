@@ -199,6 +199,71 @@ std::string LinePlot::Render(double left, double top, double width, double heigh
   return os.str();
 }
 
+BarChart::BarChart(std::string title, std::string y_label)
+    : title_(std::move(title)), y_label_(std::move(y_label)) {}
+
+void BarChart::AddBar(std::string label, double value, std::string color) {
+  bars_.push_back({std::move(label), value, std::move(color)});
+}
+
+std::string BarChart::Render(double left, double top, double width, double height) const {
+  const double ml = 62, mr = 14, mt = 28, mb = 58;
+  const double pw = std::max(10.0, width - ml - mr), ph = std::max(10.0, height - mt - mb);
+  const double x0 = left + ml, y0 = top + mt;
+  double vmax = 0.0;
+  for (const Bar& b : bars_)
+    if (std::isfinite(b.value)) vmax = std::max(vmax, b.value);
+  if (!(vmax > 0.0)) vmax = 1.0;
+  const auto yt = NiceTicks(0.0, vmax * 1.12, 5);
+  const double ytop = yt.empty() ? vmax * 1.12 : std::max(vmax * 1.12, yt.back());
+  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : ytop;
+  auto py = [&](double v) { return y0 + ph - v / ytop * ph; };
+
+  std::ostringstream os;
+  os << "<g class=\"panel bar-chart\">\n";
+  os << "<rect x=\"" << Num(x0) << "\" y=\"" << Num(y0) << "\" width=\"" << Num(pw)
+     << "\" height=\"" << Num(ph) << "\" fill=\"white\" stroke=\"#333\" stroke-width=\"1\"/>\n";
+  for (double t : yt) {
+    const double y = py(t);
+    os << "<line x1=\"" << Num(x0) << "\" y1=\"" << Num(y) << "\" x2=\"" << Num(x0 + pw)
+       << "\" y2=\"" << Num(y) << "\" stroke=\"#ddd\" stroke-width=\"0.5\"/>\n";
+    os << "<text x=\"" << Num(x0 - 6) << "\" y=\"" << Num(y + 3.5)
+       << "\" text-anchor=\"end\" font-size=\"10\">" << TickLabel(t, ystep) << "</text>\n";
+  }
+  os << "<text x=\"" << Num(x0 + pw / 2) << "\" y=\"" << Num(top + 18)
+     << "\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">" << XmlEscape(title_)
+     << "</text>\n";
+  const double ly = y0 + ph / 2, lx = left + 14;
+  os << "<text x=\"" << Num(lx) << "\" y=\"" << Num(ly) << "\" text-anchor=\"middle\" "
+     << "font-size=\"11\" transform=\"rotate(-90 " << Num(lx) << ' ' << Num(ly) << ")\">"
+     << XmlEscape(y_label_) << "</text>\n";
+  const double slot = bars_.empty() ? pw : pw / bars_.size();
+  for (std::size_t i = 0; i < bars_.size(); ++i) {
+    const Bar& b = bars_[i];
+    const double cx = x0 + slot * (i + 0.5), bw = 0.6 * slot;
+    char value[32];
+    if (std::isfinite(b.value)) {
+      std::snprintf(value, sizeof value, "%.3g", b.value);
+      const double yv = py(b.value);
+      os << "<rect x=\"" << Num(cx - bw / 2) << "\" y=\"" << Num(yv) << "\" width=\"" << Num(bw)
+         << "\" height=\"" << Num(y0 + ph - yv) << "\" fill=\""
+         << (b.color.empty() ? kPalette[0] : b.color) << "\"/>\n";
+      os << "<text x=\"" << Num(cx) << "\" y=\"" << Num(yv - 4)
+         << "\" text-anchor=\"middle\" font-size=\"10\">" << value << "</text>\n";
+    } else {
+      os << "<text x=\"" << Num(cx) << "\" y=\"" << Num(y0 + ph - 4)
+         << "\" text-anchor=\"middle\" font-size=\"10\">n/a</text>\n";
+    }
+    // Category labels slanted, so that long term names fit under narrow bars.
+    const double tx = cx, ty = y0 + ph + 14;
+    os << "<text x=\"" << Num(tx) << "\" y=\"" << Num(ty) << "\" text-anchor=\"end\" "
+       << "font-size=\"10\" transform=\"rotate(-25 " << Num(tx) << ' ' << Num(ty) << ")\">"
+       << XmlEscape(b.label) << "</text>\n";
+  }
+  os << "</g>\n";
+  return os.str();
+}
+
 std::string SvgFigure::Render() const {
   const int cols = std::max(1, columns_);
   const int rows = static_cast<int>((panels_.size() + cols - 1) / cols);
@@ -216,7 +281,9 @@ std::string SvgFigure::Render() const {
   for (std::size_t i = 0; i < panels_.size(); ++i) {
     const double left = (i % cols) * panel_width_;
     const double top = title_h + (i / cols) * panel_height_;
-    os << panels_[i].Render(left, top, panel_width_, panel_height_);
+    os << std::visit(
+        [&](const auto& panel) { return panel.Render(left, top, panel_width_, panel_height_); },
+        panels_[i]);
   }
   os << "</svg>\n";
   return os.str();

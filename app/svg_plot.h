@@ -13,6 +13,7 @@
 #define INVOC_APP_SVG_PLOT_H_
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace invoc::app {
@@ -48,6 +49,32 @@ class LinePlot {
   bool equal_aspect_ = false;
 };
 
+/// A bar chart panel: one bar per category from 0 to its value, the value printed above the
+/// bar (so that a bar too small to see still reads), the category below it. For `invoc
+/// identify`'s single-term RMSD figure (Fig. 7 of the paper).
+class BarChart {
+ public:
+  BarChart(std::string title, std::string y_label);
+
+  /// `color` "" picks the palette's first colour; non-finite values draw no bar ("n/a").
+  void AddBar(std::string label, double value, std::string color = "");
+
+  const std::string& title() const { return title_; }
+  int num_bars() const { return static_cast<int>(bars_.size()); }
+
+  /// The panel as an SVG group of size width × height at (left, top) in the figure.
+  std::string Render(double left, double top, double width, double height) const;
+
+ private:
+  struct Bar {
+    std::string label;
+    double value;
+    std::string color;
+  };
+  std::string title_, y_label_;
+  std::vector<Bar> bars_;
+};
+
 /// Panels in a grid, `columns` per row, each panel_width × panel_height pixels.
 class SvgFigure {
  public:
@@ -55,7 +82,8 @@ class SvgFigure {
       : columns_(columns), panel_width_(panel_width), panel_height_(panel_height) {}
 
   void set_title(std::string title) { title_ = std::move(title); }
-  void Add(LinePlot plot) { panels_.push_back(std::move(plot)); }
+  void Add(LinePlot plot) { panels_.emplace_back(std::move(plot)); }
+  void Add(BarChart chart) { panels_.emplace_back(std::move(chart)); }
 
   /// A complete SVG document.
   std::string Render() const;
@@ -64,7 +92,7 @@ class SvgFigure {
   int columns_;
   double panel_width_, panel_height_;
   std::string title_;
-  std::vector<LinePlot> panels_;
+  std::vector<std::variant<LinePlot, BarChart>> panels_;
 };
 
 /// Tick positions covering [lo, hi] with a step of 1, 2 or 5 × 10ᵏ, about `target` of them.

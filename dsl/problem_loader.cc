@@ -12,6 +12,7 @@
 #include "dsl/model_catalog.h"
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
+#include "solvers/bilevel_nested.h"
 
 namespace invoc::dsl {
 namespace {
@@ -364,10 +365,41 @@ class ProblemParser {
     Section(t, "source.tracking");
     const YAML::Node f = RequireKey(file_, t, "source.tracking", "file");
     src.file = Path(String(f, "source.tracking.file"));
+    src.file_where = LocationOf(f);
     if (!fs::exists(src.file))
       throw Error(f, "source.tracking.file: no such file '" + src.file + "'");
     if (t["format"]) src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
+    if (const YAML::Node c = t["columns"]) {
+      Section(c, "source.tracking.columns");
+      ColumnMapSpec map;
+      map.where = LocationOf(c);
+      if (c["time"]) map.time = String(c["time"], "source.tracking.columns.time");
+      map.hand = Names(RequireKey(file_, c, "source.tracking.columns", "hand"),
+                       "source.tracking.columns.hand", 3);
+      if (c["elbow"]) map.elbow = Names(c["elbow"], "source.tracking.columns.elbow", 3);
+      if (src.format != "csv")
+        throw Error(c, "source.tracking.columns: a column map goes with format csv");
+      src.columns = map;
+    }
+    if (t["length_unit"])
+      src.length_unit = Enum(t["length_unit"], "source.tracking.length_unit", LengthUnits());
+    if (t["time_unit"])
+      src.time_unit = Enum(t["time_unit"], "source.tracking.time_unit", TimeUnits());
+    if (t["rate"]) {
+      src.rate = Number(t["rate"], "source.tracking.rate");
+      if (!(src.rate > 0.0)) throw Error(t["rate"], "source.tracking.rate: must be positive (Hz)");
+    }
     spec->source = src;
+  }
+
+  std::vector<std::string> Names(const YAML::Node& n, const std::string& where, int size) const {
+    const std::string what = "a list of " + std::to_string(size) + " column names";
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size)
+      throw Error(n, where + ": expected " + what);
+    std::vector<std::string> v;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(String(n[i], where + "[" + std::to_string(i) + "]"));
+    return v;
   }
 
   void ParseIdentify(const YAML::Node& i, ProblemSpec* spec) const {
@@ -377,6 +409,41 @@ class ProblemParser {
     id.where = LocationOf(i);
     if (i["method"]) id.method = Enum(i["method"], "identify.method", IdentifyMethods());
     if (i["distance"]) id.distance = Enum(i["distance"], "identify.distance", DistanceMetrics());
+    if (i["match_elbow"]) id.match_elbow = Bool(i["match_elbow"], "identify.match_elbow");
+    if (i["nlopt_algorithm"])
+      id.nlopt_algorithm = Enum(i["nlopt_algorithm"], "identify.nlopt_algorithm",
+                                solvers::NloptAlgorithmNames());
+    if (i["max_evaluations"]) {
+      id.max_evaluations = Integer(i["max_evaluations"], "identify.max_evaluations");
+      if (id.max_evaluations < 1)
+        throw Error(i["max_evaluations"], "identify.max_evaluations: must be at least 1");
+    }
+    if (i["path_fit_degree"]) {
+      id.path_fit_degree = Integer(i["path_fit_degree"], "identify.path_fit_degree");
+      if (id.path_fit_degree < 3 || id.path_fit_degree > 40)
+        throw Error(i["path_fit_degree"], "identify.path_fit_degree: must be in 3..40");
+    }
+    if (const YAML::Node w = i["initial_weights"]) {
+      if (w.IsScalar()) {
+        id.initial_weights = Enum(w, "identify.initial_weights", {"costs", "equal"});
+      } else if (w.IsMap()) {
+        id.initial_weights = "map";
+        std::vector<std::string> names;
+        for (const CostSpec& c : spec->costs) names.push_back(c.name);
+        for (const auto& kv : w) {
+          const std::string name = kv.first.as<std::string>();
+          if (!Contains(names, name))
+            throw Error(kv.first, "identify.initial_weights: '" + name +
+                                      "' is not one of the cost terms (" + Join(names) + ")" +
+                                      DidYouMean(name, names));
+          const double x = Number(kv.second, "identify.initial_weights." + name);
+          if (x < 0.0) throw Error(kv.second, "identify.initial_weights." + name + ": must be >= 0");
+          id.initial_weight_map[name] = x;
+        }
+      } else {
+        throw Error(w, "identify.initial_weights: expected costs, equal, or a map term: weight");
+      }
+    }
     spec->identify = id;
   }
 
@@ -499,6 +566,28 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
   r.joint_bounds = spec.joint_bounds;
   r.velocity_bounds = spec.velocity_bounds;
   return r;
+}
+
+std::vector<double> InitialWeights(const ProblemSpec& spec) {
+  const IdentifySpec id = spec.identify ? *spec.identify : IdentifySpec{};
+  std::vector<double> w;
+  if (id.initial_weights == "equal") {
+    w.assign(spec.costs.size(), 1.0 / spec.costs.size());
+  } else if (id.initial_weights == "map") {
+    for (const CostSpec& c : spec.costs) {
+      const auto it = id.initial_weight_map.find(c.name);
+      w.push_back(it == id.initial_weight_map.end() ? 0.0 : it->second);
+    }
+  } else {
+    w = spec.Weights();
+  }
+  double sum = 0.0;
+  for (double x : w) sum += x;
+  if (!(sum > 0.0))
+    throw spec.ErrorAt(id.where.line ? id.where : spec.root_where,
+                       "identify.initial_weights: the initial weights sum to zero");
+  for (double& x : w) x /= sum;
+  return w;
 }
 
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {

@@ -31,6 +31,8 @@ const std::vector<std::string>& IdentifyMethods();    ///< kkt, nested, nested-g
 const std::vector<std::string>& DistanceMetrics();    ///< path, time
 const std::vector<std::string>& SourceKinds();        ///< tracking, robot, icub
 const std::vector<std::string>& TrackingFormats();    ///< csv, tum-kitchen
+const std::vector<std::string>& LengthUnits();        ///< m, cm, mm
+const std::vector<std::string>& TimeUnits();          ///< s, ms
 
 }  // namespace invoc::dsl
 

@@ -15,6 +15,13 @@ invoc_test_executable(solve_cli_test
 target_compile_definitions(solve_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(solve_cli_test invoc)
 
+# invoc identify end to end (tests/app/identify_cli_test.cc).
+invoc_test_executable(identify_cli_test
+  SOURCES identify_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(identify_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(identify_cli_test invoc)
+
 # invoc transfer end to end (tests/app/transfer_cli_test.cc).
 invoc_test_executable(transfer_cli_test
   SOURCES transfer_cli_test.cc

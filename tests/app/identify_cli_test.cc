@@ -1,0 +1,190 @@
+// `invoc identify` as a user runs it: solve examples/planar-reach.yaml (BENCHMARKS.md B1-forward,
+// N = 50) into a temporary folder, point an identify file at its trajectory.csv, identify the
+// weights back (same grid, exact data) and check the files it writes. Also the exit status 2 of
+// bad input (file:line:col). Runs the built executable (INVOC_EXE).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = INVOC_SOURCE_DIR;
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void Write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+CliRun Invoc(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("\"") + INVOC_EXE + "\" " + args + " >\"" + out.string() +
+                          "\" 2>\"" + err.string() + "\"";
+  const int raw = std::system(cmd.c_str());
+  CliRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+/// The candidate terms of B1 with the benchmark's fixed scales (as examples/planar-reach.yaml):
+/// the weights are then comparable with the forward solve's. Equal initial weights.
+std::string IdentifyFile(const std::string& method) {
+  return "model: planar-2link\n"
+         "discretization: { intervals: 50, scheme: trapezoidal }\n"
+         "source:\n"
+         "  tracking: { file: recorded/trajectory.csv }\n"
+         "costs:\n"
+         "  hand_jerk:     { reference: 25.0 }\n"
+         "  joint_jerk:    { reference: 666.666666666666667 }\n"
+         "  torque_change: { reference: 11.9047619047619048 }\n"
+         "regularization: 0\n"
+         "identify:\n"
+         "  method: " + method + "\n"
+         "  distance: time\n"
+         "  initial_weights: equal\n"
+         "solver:\n"
+         "  ipopt: { tol: 1.0e-10 }\n";
+}
+
+class IdentifyCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("invoc_identify_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const CliRun solve = Invoc("solve \"" + kSource + "/examples/planar-reach.yaml\" --quiet --out \"" +
+                                   (dir_ / "recorded").string() + "\"",
+                               dir_);
+    ASSERT_EQ(solve.status, 0) << solve.out << solve.err;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(IdentifyCli, KktRecoversThePlanarWeightsAndWritesTheFiles) {
+  Write(dir_ / "identify.yaml", IdentifyFile("kkt"));
+  const fs::path out = dir_ / "out";
+  const CliRun r = Invoc("identify \"" + (dir_ / "identify.yaml").string() + "\" --out \"" +
+                             out.string() + "\"",
+                         dir_);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("status: solved"), std::string::npos) << r.out;
+  std::printf("%s", r.out.c_str());
+
+  const nlohmann::json j = nlohmann::json::parse(Slurp(out / "result.json"));
+  for (const char* key :
+       {"status", "objective", "weights", "iterations", "timing", "nlp", "rmsd_mm",
+        "initial_weights", "method", "distance", "fit_residual_mm", "single_term_rmsd_mm",
+        "stationarity_residual", "range_check", "identifiability", "lower_level", "start_q",
+        "goal_q", "duration", "warnings"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"total_s", "setup_s", "solver_s", "function_evaluations_s"})
+    EXPECT_GE(j["timing"][key].get<double>(), 0.0) << key;
+  for (const char* key : {"variables", "constraints", "jacobian_nnz", "hessian_nnz"})
+    EXPECT_GT(j["nlp"][key].get<long>(), 0) << key;
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["method"], "kkt");
+  EXPECT_EQ(j["distance"], "time");
+  EXPECT_EQ(j["endpoints_from"], "joint columns");
+  EXPECT_NEAR(j["duration"].get<double>(), 1.0, 1e-12);
+  // Same grid, same term scales, exact data: the forward solve's weights come back to the
+  // solver tolerances amplified by the conditioning of hand jerk against torque change.
+  EXPECT_NEAR(j["weights"]["hand_jerk"].get<double>(), 0.5, 1e-3);
+  EXPECT_NEAR(j["weights"]["joint_jerk"].get<double>(), 0.3, 1e-3);
+  EXPECT_NEAR(j["weights"]["torque_change"].get<double>(), 0.2, 1e-3);
+  for (const char* t : {"hand_jerk", "joint_jerk", "torque_change"})
+    EXPECT_NEAR(j["initial_weights"][t].get<double>(), 1.0 / 3.0, 1e-12) << t;
+  EXPECT_LT(j["rmsd_mm"].get<double>(), 1e-3);
+  EXPECT_LT(j["stationarity_residual"].get<double>(), 1e-6);
+  // Each term alone reproduces the recording worse than the identified combination.
+  for (const char* t : {"hand_jerk", "joint_jerk", "torque_change"})
+    EXPECT_GT(j["single_term_rmsd_mm"][t].get<double>(), j["rmsd_mm"].get<double>()) << t;
+  const nlohmann::json& id = j["identifiability"];
+  EXPECT_EQ(id["simplex_singular_values"].size(), 2u);
+  EXPECT_TRUE(id["condition_number"].is_number());
+  EXPECT_EQ(id["weak_direction"].size(), 3u);
+
+  for (const char* f : {"trajectory.csv", "paths.svg", "single_terms.svg"}) {
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 200u) << f;
+  }
+  EXPECT_NE(Slurp(out / "paths.svg").find("recorded"), std::string::npos);
+  EXPECT_NE(Slurp(out / "single_terms.svg").find("identified"), std::string::npos);
+  // The identified motion's trajectory.csv has the solve's layout: 51 rows after the header.
+  const std::string csv = Slurp(out / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), Slurp(dir_ / "recorded" / "trajectory.csv")
+                                               .substr(0, csv.find('\n')));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 52);
+}
+
+TEST_F(IdentifyCli, NestedGradientAgreesWithKkt) {
+  Write(dir_ / "identify.yaml", IdentifyFile("nested-gradient"));
+  const fs::path out = dir_ / "out";
+  const CliRun r = Invoc("identify \"" + (dir_ / "identify.yaml").string() + "\" --quiet --out \"" +
+                             out.string() + "\"",
+                         dir_);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j["method"], "nested-gradient");
+  EXPECT_NEAR(j["weights"]["hand_jerk"].get<double>(), 0.5, 2e-3);
+  EXPECT_NEAR(j["weights"]["joint_jerk"].get<double>(), 0.3, 2e-3);
+  EXPECT_NEAR(j["weights"]["torque_change"].get<double>(), 0.2, 2e-3);
+  EXPECT_LT(j["rmsd_mm"].get<double>(), 1e-2);
+  EXPECT_TRUE(j.contains("evaluations"));
+}
+
+TEST_F(IdentifyCli, BadInputExitsWithStatusTwoAndFileLineCol) {
+  // An unknown term in initial_weights: an error at its key.
+  Write(dir_ / "bad.yaml", "model: planar-2link\n"
+                           "source:\n"
+                           "  tracking: { file: recorded/trajectory.csv }\n"
+                           "costs: [hand_jerk, joint_jerk]\n"
+                           "identify:\n"
+                           "  initial_weights: { hand_jerk: 1, torque_chnge: 2 }\n");
+  CliRun r = Invoc("identify \"" + (dir_ / "bad.yaml").string() + "\" --out \"" +
+                       (dir_ / "o").string() + "\"",
+                   dir_);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:6:36:"), std::string::npos) << r.err;
+  // No source: identify needs a recording.
+  Write(dir_ / "nosource.yaml", "model: planar-2link\ncosts: [hand_jerk, joint_jerk]\n");
+  r = Invoc("identify \"" + (dir_ / "nosource.yaml").string() + "\"", dir_);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("needs a 'source'"), std::string::npos) << r.err;
+  // A malformed CSV row: the data file's line.
+  Write(dir_ / "broken.csv", "t,hand_x,hand_y,hand_z\n0,0.1,0.2,0\n0.1,0.1,abc,0\n");
+  Write(dir_ / "broken.yaml", "model: planar-2link\n"
+                              "source: { tracking: { file: broken.csv } }\n"
+                              "costs: [hand_jerk, joint_jerk]\n");
+  r = Invoc("identify \"" + (dir_ / "broken.yaml").string() + "\"", dir_);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("broken.csv:3"), std::string::npos) << r.err;
+}
+
+}  // namespace
