@@ -1,6 +1,6 @@
 invoc_test_executable(problems_tests
-  SOURCES dtw_test.cc loaders_test.cc clustering_test.cc
-  LIBS invoc::problems)
+  SOURCES dtw_test.cc loaders_test.cc clustering_test.cc synthetic_test.cc
+  LIBS invoc::problems invoc::dsl nlohmann_json::nlohmann_json)
 
 # invoc dtw end to end (DESIGN.md contract): the distance alone on stdout; exit 2 with
 # FILE:LINE for a malformed file. a.csv and b.csv are the points (0,0,0), (3,4,0), (6,8,0) and
@@ -18,6 +18,15 @@ set_tests_properties(cli.dtw_bad_fields PROPERTIES
 add_test(NAME cli.dtw_bad_nan
          COMMAND invoc dtw ${INVOC_DTW_DATA}/bad_nan.csv ${INVOC_DTW_DATA}/a.csv)
 set_tests_properties(cli.dtw_bad_nan PROPERTIES WILL_FAIL TRUE)
-invoc_test_executable(robot_source_tests
-  SOURCES robot_source_test.cc
-  LIBS invoc::problems invoc::dsl)
+
+# invoc cluster on the shipped synthetic set: three clusters of four (the set has three motion
+# types of four demonstrations; which is which is checked against ground_truth.json by
+# problems_tests).
+add_test(NAME cli.cluster
+         COMMAND invoc cluster ${INVOC_ROOT}/data/synthetic-kitchen/cluster.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cluster_out)
+set_tests_properties(cli.cluster PROPERTIES
+  PASS_REGULAR_EXPRESSION "12 motions, kmeans, k = 3, silhouette [0-9.]+, sizes 4 4 4")
+add_test(NAME cli.cluster_bad_key COMMAND invoc cluster ${INVOC_ROOT}/tests/data/dtw/bad_cluster.yaml)
+set_tests_properties(cli.cluster_bad_key PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_cluster.yaml:4:3: unknown key 'methd' in cluster; did you mean 'method'")
