@@ -141,19 +141,35 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
   Reader r(file, directory);
   const std::string w = "source.tracking";
   r.Keys(t, w,
-         {"format", "file", "files", "folder", "columns", "unit", "time_scale", "rate", "joints",
-          "heading", "segmentation", "label", "label_column", "speed", "min_duration"});
+         {"format", "file", "files", "folder", "columns", "length_unit", "time_unit", "rate",
+          "joints", "heading", "segmentation", "label", "label_column", "speed", "min_duration"});
   problems::TrackingSourceOptions o;
-  const std::vector<std::string> formats = {"csv", "columns", "tum-kitchen"};
-  std::string format = t["folder"] ? "tum-kitchen" : (t["columns"] ? "columns" : "csv");
+  // The same names as the identify file's source.tracking (docs/dsl.md): format csv (with an
+  // optional column map) or tum-kitchen; length_unit, time_unit, rate.
+  const std::vector<std::string> formats = {"csv", "tum-kitchen"};
+  std::string format = t["folder"] ? "tum-kitchen" : "csv";
   if (t["format"]) format = r.Enum(t["format"], w + ".format", formats);
+  auto time_scale = [&](const YAML::Node& n) {
+    return r.Enum(n, w + ".time_unit", {"s", "ms"}) == "ms" ? 1e-3 : 1.0;
+  };
+  auto length_scale = [&](const YAML::Node& n) {
+    return problems::LengthScale(r.Enum(n, w + ".length_unit", {"m", "cm", "mm"}));
+  };
   if (format == "tum-kitchen") {
     o.format = problems::TrackingFormat::kTumKitchen;
-    const YAML::Node f = RequireKey(file, t, w, "folder");
-    o.folder = r.Path(f, w + ".folder", true);
-    if (!fs::exists(fs::path(o.folder) / "poses.csv"))
-      throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
     problems::TumKitchenOptions& k = o.tum;
+    if (t["folder"] && t["file"])
+      throw ErrorAt(file, t["file"], w + ": give folder or file (its poses.csv), not both");
+    if (t["file"]) {  // the poses file; labels.csv next to it
+      const std::string poses = r.Path(t["file"], w + ".file", true);
+      o.folder = fs::path(poses).parent_path().string();
+      k.poses_file = fs::path(poses).filename().string();
+    } else {
+      const YAML::Node f = RequireKey(file, t, w, "folder");
+      o.folder = r.Path(f, w + ".folder", true);
+      if (!fs::exists(fs::path(o.folder) / "poses.csv"))
+        throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
+    }
     if (t["joints"]) {
       const YAML::Node j = t["joints"];
       r.Keys(j, w + ".joints", {"hand", "elbow", "shoulder", "left_shoulder"});
@@ -165,8 +181,8 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     }
     if (t["heading"] && !(t["heading"].IsScalar() && t["heading"].Scalar() == "auto"))
       k.heading_deg = r.Number(t["heading"], w + ".heading");
-    if (t["unit"]) k.length_scale = problems::LengthScale(r.Enum(t["unit"], w + ".unit", {"m", "cm", "mm"}));
-    if (t["time_scale"]) k.time_scale = r.Positive(t["time_scale"], w + ".time_scale");
+    if (t["length_unit"]) k.length_scale = length_scale(t["length_unit"]);
+    if (t["time_unit"]) k.time_scale = time_scale(t["time_unit"]);
     if (t["segmentation"])
       k.segmentation = problems::ParseSegmentation(
           r.Enum(t["segmentation"], w + ".segmentation", {"auto", "labels", "speed"}));
@@ -183,8 +199,8 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     if (t["rate"]) k.rate = r.NonNegative(t["rate"], w + ".rate");
     return o;
   }
-  o.format = format == "columns" ? problems::TrackingFormat::kColumns
-                                 : problems::TrackingFormat::kTrajectoryCsv;
+  o.format = t["columns"] ? problems::TrackingFormat::kColumns
+                          : problems::TrackingFormat::kTrajectoryCsv;
   if (t["file"] && t["files"]) throw ErrorAt(file, t["files"], w + ": give file or files, not both");
   if (t["file"]) {
     o.files.push_back(r.Path(t["file"], w + ".file", true));
@@ -198,7 +214,7 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
   if (t["rate"]) o.rate = r.NonNegative(t["rate"], w + ".rate");
   if (o.format == problems::TrackingFormat::kColumns) {
     const YAML::Node c = RequireKey(file, t, w, "columns");
-    r.Keys(c, w + ".columns", {"t", "hand", "elbow", "delimiter"});
+    r.Keys(c, w + ".columns", {"time", "hand", "elbow", "delimiter"});
     auto triple = [&](const YAML::Node& n, const std::string& where) {
       if (!n.IsSequence() || n.size() != 3)
         throw ErrorAt(file, n, where + ": expected three column names [x, y, z]");
@@ -207,20 +223,19 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     };
     o.columns.hand = triple(RequireKey(file, c, w + ".columns", "hand"), w + ".columns.hand");
     if (c["elbow"]) o.columns.elbow = triple(c["elbow"], w + ".columns.elbow");
-    if (c["t"]) o.columns.time = r.String(c["t"], w + ".columns.t");
+    if (c["time"]) o.columns.time = r.String(c["time"], w + ".columns.time");
     if (c["delimiter"]) {
       const std::string d = r.String(c["delimiter"], w + ".columns.delimiter");
       if (d.size() != 1) throw ErrorAt(file, c["delimiter"], w + ".columns.delimiter: one character");
       o.columns.delimiter = d[0];
     }
-    if (t["unit"])
-      o.columns.length_scale = problems::LengthScale(r.Enum(t["unit"], w + ".unit", {"m", "cm", "mm"}));
-    if (t["time_scale"]) o.columns.time_scale = r.Positive(t["time_scale"], w + ".time_scale");
+    if (t["length_unit"]) o.columns.length_scale = length_scale(t["length_unit"]);
+    if (t["time_unit"]) o.columns.time_scale = time_scale(t["time_unit"]);
   } else {
-    for (const char* k : {"unit", "time_scale", "joints", "heading", "segmentation", "label",
+    for (const char* k : {"length_unit", "time_unit", "joints", "heading", "segmentation", "label",
                           "label_column", "speed", "min_duration"})
       if (t[k])
-        throw ErrorAt(file, t[k], w + "." + k + ": only for format columns or tum-kitchen");
+        throw ErrorAt(file, t[k], w + "." + k + ": only with a column map or format tum-kitchen");
   }
   return o;
 }
