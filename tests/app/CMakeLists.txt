@@ -22,6 +22,17 @@ invoc_test_executable(identify_cli_test
 target_compile_definitions(identify_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(identify_cli_test invoc)
 
+# invoc sweep (threads, resume, MPI) and invoc sparsity end to end (tests/app/sweep_cli_test.cc).
+invoc_test_executable(sweep_cli_test
+  SOURCES sweep_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+if(INVOC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  # mpirun --allow-run-as-root --oversubscribe -np 2 (CI runs as root on 2 cores).
+  target_compile_definitions(sweep_cli_test PRIVATE INVOC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+add_dependencies(sweep_cli_test invoc)
+
 # invoc transfer end to end (tests/app/transfer_cli_test.cc).
 invoc_test_executable(transfer_cli_test
   SOURCES transfer_cli_test.cc

@@ -1,0 +1,62 @@
+// What an identification starts from, read from an identify file: the validated spec, the model,
+// the recording of `source: tracking:`, the resolved start and goal postures and the
+// costs::IdentifySpec — shared by `invoc identify`, `invoc sweep` and `invoc sparsity`, so that
+// all three identify exactly the same problem from the same file.
+//
+// Duration, start and goal come from the recording where the file does not give them: the
+// recording's time span; the first and last rows of its q_<joint> columns where they cover every
+// active joint, else inverse kinematics of its first and last hand (and elbow) positions, the goal
+// seeded at the start (docs/dsl.md, "Identify files").
+#ifndef INVOC_APP_IDENTIFY_INPUT_H_
+#define INVOC_APP_IDENTIFY_INPUT_H_
+
+#include <string>
+#include <vector>
+
+#include "costs/identify_problem.h"
+#include "costs/reaching_problem.h"
+#include "dsl/problem_loader.h"
+#include "models/arm_model.h"
+#include "problems/trajectory_csv.h"
+
+namespace invoc::app {
+
+/// Start and goal postures and where they came from.
+struct IdentifyEndpoints {
+  std::vector<double> start_q, goal_q;
+  std::string from;  ///< "task", "joint columns", "inverse kinematics"
+  double ik_error_mm = 0.0;
+};
+
+struct IdentifyInput {
+  dsl::ProblemSpec spec;
+  models::ArmModel model;
+  dsl::IdentifySpec identify;          ///< the file's identify block (defaults where absent)
+  costs::Recording recording;
+  problems::Trajectory trajectory;     ///< as read (joint columns, elbow)
+  IdentifyEndpoints endpoints;
+  std::vector<double> initial_weights; ///< identify.initial_weights, normalised
+  costs::IdentifySpec problem;         ///< ready for costs::IdentifyProblem
+};
+
+/// Loads an identify file. `method` overrides identify.method when not empty. Throws
+/// dsl::InputError (FILE:LINE:COL) for the problem file and problems::DataError (FILE:LINE) for
+/// the recording.
+IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& method = "");
+
+/// The recording of a file's `source: tracking:` block (csv, with or without a column map).
+void LoadTrackingSource(const dsl::ProblemSpec& spec, problems::Trajectory* trajectory,
+                        costs::Recording* recording);
+
+/// Start and goal postures from the recording (see the file comment).
+IdentifyEndpoints ResolveIdentifyEndpoints(const models::ArmModel& model,
+                                           const problems::Trajectory& trajectory,
+                                           const costs::Recording& recording);
+
+/// Builds costs::IdentifyProblem, placing a std::invalid_argument it throws at the file's source
+/// (a message about the recording) or root, as a dsl::InputError.
+std::unique_ptr<costs::IdentifyProblem> MakeIdentifyProblem(const IdentifyInput& input);
+
+}  // namespace invoc::app
+
+#endif  // INVOC_APP_IDENTIFY_INPUT_H_

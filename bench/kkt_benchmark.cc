@@ -1,0 +1,201 @@
+// BENCHMARKS.md B1-inverse (planar arm, KKT single level) at N = 25, 50, 100, and B2-inverse
+// (human arm with the benchmark's task, N = 40): derivative set-up, one evaluation of the KKT
+// problem's Lagrangian Hessian, the whole identification, and a sweep run with the set-up
+// shared. Counters carry iterations and the recovered weights, to be read beside the anchors
+// (bench/README.md).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "costs/identify_problem.h"
+#include "costs/reaching_problem.h"
+#include "dsl/model_loader.h"
+#include "solvers/bilevel_kkt.h"
+#include "solvers/ipopt_solver.h"
+
+namespace {
+
+using namespace invoc;
+
+const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_change"};
+
+/// B1: planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s, fixed scales S, no
+/// regularisation.
+costs::ReachingSpec B1Spec(int n, const std::vector<double>& w) {
+  costs::ReachingSpec s;
+  s.model = dsl::LoadModel("planar-2link");
+  const auto& reg = costs::CostRegistry::Builtin();
+  const double ref[] = {1 / 4.0e-2, 1 / 1.5e-3, 1 / 8.4e-2};
+  for (std::size_t i = 0; i < kTerms.size(); ++i)
+    s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], ref[i]});
+  s.start.q = {0.3, 1.9};
+  s.goal.q = {0.9, 1.2};
+  s.duration = 1.0;
+  s.intervals = n;
+  s.regularization = 0.0;
+  s.joint_bounds = s.velocity_bounds = false;
+  return s;
+}
+
+/// B2: human-arm, start q (0.1, 0.1, 0.3, 1.6, 0), goal hand (0.42, −0.05, −0.08), T = 1.1 s.
+costs::ReachingSpec B2Spec(int n, const std::vector<double>& w) {
+  costs::ReachingSpec s;
+  s.model = dsl::LoadModel("human-arm");
+  const auto& reg = costs::CostRegistry::Builtin();
+  for (std::size_t i = 0; i < kTerms.size(); ++i)
+    s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], {}});
+  s.start.q = {0.1, 0.1, 0.3, 1.6, 0.0};
+  s.goal.position = {0.42, -0.05, -0.08};
+  s.duration = 1.1;
+  s.intervals = n;
+  s.joint_bounds = s.velocity_bounds = false;
+  return s;
+}
+
+solvers::IpoptSolverOptions Tol() {
+  solvers::IpoptSolverOptions o;
+  o.ipopt["tol"] = "1e-8";
+  o.max_iter = 500;
+  return o;
+}
+
+/// The recording: the forward optimum's hand path (B1: N = 50, w = (0.5, 0.3, 0.2); B2: N = 40,
+/// w = (0.25, 0.45, 0.30)), computed once.
+const costs::Recording& Data(bool b2) {
+  static std::unique_ptr<costs::Recording> cache[2];
+  auto& c = cache[b2];
+  if (!c) {
+    costs::ReachingProblem fwd(b2 ? B2Spec(40, {0.25, 0.45, 0.30}) : B1Spec(50, {0.5, 0.3, 0.2}));
+    const auto r = solvers::IpoptSolver(Tol()).Solve(fwd.transcription().nlp());
+    const costs::Motion m = fwd.Extract(r.x.data());
+    c = std::make_unique<costs::Recording>();
+    c->t = m.t;
+    for (const auto& v : m.points.at("hand")) c->hand.push_back({v[0], v[1], v[2]});
+  }
+  return *c;
+}
+
+costs::IdentifySpec Spec(bool b2, int n) {
+  costs::IdentifySpec spec;
+  spec.llp = b2 ? B2Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3}) : B1Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  spec.data = Data(b2);
+  spec.distance = costs::Distance::kTime;
+  return spec;
+}
+
+/// Set-up as a user pays it: the lower level (symbols, transcription, compiled node kinds) and
+/// the KKT NLP (its kinds derived and compiled) from the lower level's initial guess.
+struct Built {
+  std::unique_ptr<costs::IdentifyProblem> problem;
+  std::shared_ptr<core::BlockNlp> kkt;
+};
+
+Built Build(bool b2, int n) {
+  Built b;
+  b.problem = std::make_unique<costs::IdentifyProblem>(Spec(b2, n));
+  core::BlockNlp& llp = b.problem->reaching().transcription().nlp();
+  std::vector<double> x0(llp.num_variables());
+  llp.InitialGuess(x0.data());
+  b.kkt = b.problem->BuildKkt(x0, std::vector<double>(llp.num_constraints(), 0.0));
+  return b;
+}
+
+void Setup(benchmark::State& state, bool b2) {
+  const int n = static_cast<int>(state.range(0));
+  Data(b2);
+  for (auto _ : state) {
+    Built b = Build(b2, n);
+    benchmark::DoNotOptimize(b.kkt.get());
+    state.counters["variables"] = b.kkt->num_variables();
+    state.counters["jacobian_nnz"] = static_cast<double>(b.kkt->JacobianPattern().nnz());
+    state.counters["hessian_nnz"] = static_cast<double>(b.kkt->HessianPattern().nnz());
+  }
+}
+
+void Hessian(benchmark::State& state, bool b2) {
+  Built b = Build(b2, static_cast<int>(state.range(0)));
+  core::BlockNlp& k = *b.kkt;
+  std::vector<double> x(k.num_variables()), lambda(k.num_constraints(), 0.5),
+      h(k.HessianPattern().nnz());
+  k.InitialGuess(x.data());
+  for (auto _ : state) {
+    k.HessianValues(x.data(), 1.0, lambda.data(), h.data());
+    benchmark::DoNotOptimize(h.data());
+  }
+  state.counters["hessian_nnz"] = static_cast<double>(h.size());
+}
+
+/// One identification: lower level at w₀, then the KKT solve, through `kkt` (built by `build`).
+void Identify(benchmark::State& state, costs::IdentifyProblem& p,
+              const solvers::KktBuilder& build, bool report) {
+  const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build, Tol(), Tol());
+  if (report) {
+    state.counters["iterations"] = r.upper.iterations;
+    state.counters["lower_iterations"] = r.lower.iterations;
+    state.counters["solved"] = r.upper.solved();
+    state.counters["ipopt_s"] = r.lower.timing.solver_s + r.upper.timing.solver_s;
+    state.counters["functions_s"] =
+        r.lower.timing.function_evaluations_s + r.upper.timing.function_evaluations_s;
+    if (!r.upper.x.empty()) {
+      const auto w = p.Weights(r.upper.x);
+      for (int i = 0; i < 3; ++i) state.counters["w" + std::to_string(i + 1)] = w[i];
+    }
+  }
+}
+
+/// The whole process: set-up and identification.
+void Whole(benchmark::State& state, bool b2) {
+  const int n = static_cast<int>(state.range(0));
+  Data(b2);
+  for (auto _ : state) {
+    auto problem = std::make_unique<costs::IdentifyProblem>(Spec(b2, n));
+    Identify(state, *problem,
+             [&](const std::vector<double>& x, const std::vector<double>& l) {
+               return std::static_pointer_cast<core::Nlp>(problem->BuildKkt(x, l));
+             },
+             true);
+  }
+}
+
+/// A sweep run: the set-up shared, the KKT NLP re-started from the lower level's new solution.
+void SweepRun(benchmark::State& state, bool b2) {
+  Built b = Build(b2, static_cast<int>(state.range(0)));
+  const core::KktLayout& l = b.problem->layout();
+  for (auto _ : state) {
+    Identify(state, *b.problem,
+             [&](const std::vector<double>& x, const std::vector<double>& lam) {
+               auto& x0 = b.kkt->x0();
+               const auto& w = b.problem->reaching().transcription().weights();
+               std::copy(w.begin(), w.end(), x0.begin() + l.weight_offset());
+               std::copy(x.begin(), x.end(), x0.begin() + l.x_offset());
+               std::copy(lam.begin(), lam.end(), x0.begin() + l.lambda_offset());
+               return std::static_pointer_cast<core::Nlp>(b.kkt);
+             },
+             true);
+  }
+}
+
+void BM_B1InverseSetup(benchmark::State& s) { Setup(s, false); }
+void BM_B1InverseHessian(benchmark::State& s) { Hessian(s, false); }
+void BM_B1InverseWhole(benchmark::State& s) { Whole(s, false); }
+void BM_B1InverseSweepRun(benchmark::State& s) { SweepRun(s, false); }
+void BM_B2InverseSetup(benchmark::State& s) { Setup(s, true); }
+void BM_B2InverseHessian(benchmark::State& s) { Hessian(s, true); }
+void BM_B2InverseWhole(benchmark::State& s) { Whole(s, true); }
+void BM_B2InverseSweepRun(benchmark::State& s) { SweepRun(s, true); }
+
+BENCHMARK(BM_B1InverseSetup)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseHessian)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_B1InverseWhole)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseSweepRun)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B2InverseSetup)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseHessian)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_B2InverseWhole)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseSweepRun)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,220 @@
+// invoc sweep and invoc sparsity end to end on the planar arm (tests/data/sweep/planar-sweep.yaml,
+// ~0.1 s per identification): 16 starts on 2 threads give the serial sweep's final weights; a
+// sweep stopped part-way and resumed gives the full result with no run lost or repeated; under
+// `mpirun -np 2` the results equal the threaded ones (skipped when MPI is not built). Runs the
+// built executable (INVOC_EXE).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFile = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/planar-sweep.yaml";
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliRun Shell(const std::string& command, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = command + " >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
+  const int raw = std::system(cmd.c_str());
+  CliRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+std::string Invoc(const std::string& args) {
+  return std::string("\"") + INVOC_EXE + "\" " + args;
+}
+
+/// results.jsonl: run index → its JSON line; fails the test on a duplicate or torn line.
+std::map<int, nlohmann::json> Lines(const fs::path& path) {
+  std::map<int, nlohmann::json> runs;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    EXPECT_TRUE(j.is_object()) << "torn line: " << line;
+    if (!j.is_object()) continue;
+    const int i = j["run"].get<int>();
+    EXPECT_EQ(runs.count(i), 0u) << "run " << i << " repeated";
+    runs[i] = j;
+  }
+  return runs;
+}
+
+/// The final weights of two sweeps agree run by run. Each run is a function of its start alone;
+/// what is left is rounding — BLAS kernels inside MUMPS round differently with the alignment of
+/// their buffers, which depends on the heap's history (measured: at most ~1e-13 apart).
+void ExpectSameRuns(const std::map<int, nlohmann::json>& a, const std::map<int, nlohmann::json>& b,
+                    int count) {
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(count));
+  ASSERT_EQ(b.size(), static_cast<std::size_t>(count));
+  double worst = 0.0;
+  for (int i = 0; i < count; ++i) {
+    ASSERT_TRUE(a.count(i) && b.count(i)) << "run " << i << " missing";
+    EXPECT_EQ(a.at(i)["initial_weights"], b.at(i)["initial_weights"]) << "run " << i;
+    EXPECT_EQ(a.at(i)["status"], b.at(i)["status"]) << "run " << i;
+    const auto wa = a.at(i)["final_weights"].get<std::vector<double>>();
+    const auto wb = b.at(i)["final_weights"].get<std::vector<double>>();
+    ASSERT_EQ(wa.size(), wb.size()) << "run " << i;
+    for (std::size_t j = 0; j < wa.size(); ++j) {
+      EXPECT_NEAR(wa[j], wb[j], 1e-9) << "run " << i << " weight " << j;
+      worst = std::max(worst, std::abs(wa[j] - wb[j]));
+    }
+  }
+  std::printf("largest difference of a final weight: %.3g\n", worst);
+}
+
+class SweepCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fs::temp_directory_path() /
+                         ("invoc_sweep_cli_" + std::to_string(::getpid())));
+    fs::remove_all(*root_);
+    fs::create_directories(*root_);
+    // The reference: 16 runs one after the other.
+    serial_status_ = Shell(Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 1 --out \"" +
+                               (*root_ / "serial").string() + "\""),
+                         *root_)
+                         .status;
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+  static std::map<int, nlohmann::json> Serial() { return Lines(*root_ / "serial/results.jsonl"); }
+  static fs::path* root_;
+  static int serial_status_;
+};
+fs::path* SweepCli::root_ = nullptr;
+int SweepCli::serial_status_ = -1;
+
+TEST_F(SweepCli, TwoJobsGiveTheSerialFinalWeights) {
+  ASSERT_LE(serial_status_, 1);
+  const fs::path out = *root_ / "threads";
+  const CliRun r = Shell(Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" +
+                             out.string() + "\""),
+                       *root_);
+  ASSERT_LE(r.status, 1) << r.err;
+  ExpectSameRuns(Serial(), Lines(out / "results.jsonl"), 16);
+  // The summary: every run accounted for, and the solutions cover the solved runs.
+  const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j["runs"], 16);
+  EXPECT_EQ(j["runs_done"], 16);
+  EXPECT_EQ(j["succeeded"].get<int>() + j["failed"].get<int>(), 16);
+  ASSERT_GE(j["solutions"].size(), 1u);
+  int members = 0;
+  for (const auto& s : j["solutions"]) members += s["count"].get<int>();
+  EXPECT_EQ(members, j["succeeded"].get<int>());
+  for (const char* key : {"status", "objective", "weights", "iterations", "timing", "nlp"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(fs::exists(out / "weights.svg"));
+  // This problem has one solution (N = 50 data on an N = 20 grid: w ≈ (0.583, 0.259, 0.158)),
+  // which every start finds.
+  EXPECT_EQ(j["solutions"].size(), 1u);
+  EXPECT_NEAR(j["weights"]["joint_jerk"].get<double>(), 0.2586, 1e-3);
+  EXPECT_NE(r.err.find("16/16 done"), std::string::npos) << r.err;
+}
+
+TEST_F(SweepCli, StoppedHalfWayAndResumedLosesAndRepeatsNothing) {
+  ASSERT_LE(serial_status_, 1);
+  const fs::path out = *root_ / "resumed";
+  const std::string args =
+      "sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" + out.string() + "\"";
+  const CliRun first = Shell(Invoc(args + " --stop-after 7"), *root_);
+  ASSERT_LE(first.status, 1) << first.err;
+  EXPECT_EQ(Lines(out / "results.jsonl").size(), 7u);
+  const auto partial = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(partial["complete"], false);
+  // As if the process had been killed in the middle of writing a line.
+  {
+    std::ofstream f(out / "results.jsonl", std::ios::app);
+    f << "{\"run\": 12, \"status\": \"solv";
+  }
+  const CliRun second = Shell(Invoc(args + " --resume"), *root_);
+  ASSERT_LE(second.status, 1) << second.err;
+  EXPECT_NE(second.err.find("(7 resumed)"), std::string::npos) << second.err;
+  ExpectSameRuns(Serial(), Lines(out / "results.jsonl"), 16);
+  const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j["complete"], true);
+  EXPECT_EQ(j["resumed"], 7);
+}
+
+TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
+#ifndef INVOC_TEST_MPIEXEC
+  GTEST_SKIP() << "MPI is not built (INVOC_WITH_MPI, libopenmpi-dev): the MPI sweep is skipped";
+#else
+  ASSERT_LE(serial_status_, 1);
+  const fs::path out = *root_ / "mpi";
+  const CliRun r =
+      Shell(std::string(INVOC_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+              Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --out \"" + out.string() + "\""),
+          *root_);
+  ASSERT_LE(r.status, 1) << r.err << r.out;
+  ExpectSameRuns(Serial(), Lines(out / "results.jsonl"), 16);
+  const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j["parallel"]["mode"], "mpi");
+  EXPECT_EQ(j["parallel"]["workers"], 1);
+#endif
+}
+
+TEST(SweepCliInput, BadInitIsBadInput) {
+  const fs::path dir = fs::temp_directory_path();
+  EXPECT_EQ(Shell(Invoc("sweep \"" + kFile + "\" --inits 4 --init corners"), dir).status, 2);
+  EXPECT_EQ(Shell(Invoc("sweep \"" + kFile + "\" --inits 0"), dir).status, 2);
+}
+
+TEST(SparsityCli, TableCsvJsonAndSpyPlots) {
+  const fs::path out = fs::temp_directory_path() /
+                       ("invoc_sparsity_cli_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const CliRun r = Shell(Invoc("sparsity \"" + kFile + "\" --vary intervals=10,20 --vary "
+                             "scheme=trapezoidal,hermite-simpson --out \"" + out.string() + "\""),
+                       out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
+  ASSERT_EQ(j["cases"].size(), 4u);
+  // Trapezoidal B1 at N intervals: 8(N+1) variables, 6N defects + 12 boundary rows.
+  const auto& c = j["cases"][0];
+  EXPECT_EQ(c["intervals"], 10);
+  EXPECT_EQ(c["forward"]["variables"], 88);
+  EXPECT_EQ(c["forward"]["constraints"], 72);
+  // The augmented system: n + m for equality constraints only, nothing fixed.
+  EXPECT_EQ(c["forward"]["kkt_matrix"]["dimension"], 160);
+  for (const auto& o : c["kkt"]["kkt_matrix"]["orderings"])
+    EXPECT_GE(o["nnz_l"].get<long>(), c["kkt"]["kkt_matrix"]["nnz_lower"].get<long>());
+  // CSV: a header and a row per case and problem.
+  std::ifstream csv(out / "sparsity.csv");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 1 + 8);
+  EXPECT_TRUE(fs::exists(out / "spy_kkt_N20_hermite-simpson.svg"));
+  EXPECT_EQ(Shell(Invoc("sparsity \"" + kFile + "\" --vary nodes=3"), out).status, 2);
+  fs::remove_all(out);
+}
+
+}  // namespace
