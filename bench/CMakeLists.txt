@@ -11,3 +11,9 @@ target_link_libraries(dtw_benchmark PRIVATE invoc::problems benchmark::benchmark
 add_executable(kkt_benchmark kkt_benchmark.cc)
 target_link_libraries(kkt_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers
                       benchmark::benchmark)
+
+# BENCHMARKS.md B1-forward (N = 25…200) and B2-minjerk / B2-forward: a program printing the
+# anchor table's columns (not Google Benchmark: each row is a whole process step).
+add_executable(forward_benchmark forward_benchmark.cc)
+target_link_libraries(forward_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers)
+target_compile_definitions(forward_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")

@@ -174,3 +174,53 @@ TEST(ReachingProblemTest, RejectsBadTasks) {
 
 }  // namespace
 }  // namespace invoc::costs
+
+namespace invoc::costs {
+namespace {
+
+// Max distance of a path from the chord between its ends, relative to the chord's length.
+double RelativeCurvature(const std::vector<std::vector<double>>& p) {
+  const auto& a = p.front();
+  const auto& b = p.back();
+  double len2 = 0.0;
+  for (int i = 0; i < 3; ++i) len2 += (b[i] - a[i]) * (b[i] - a[i]);
+  double worst = 0.0;
+  for (const auto& x : p) {
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i) t += (x[i] - a[i]) * (b[i] - a[i]);
+    t /= len2;
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) d2 += std::pow(x[i] - a[i] - t * (b[i] - a[i]), 2);
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  return worst / std::sqrt(len2);
+}
+
+TEST(ReachingProblemTest, TorqueChangeCurvesThePlanarHandPathAndHandJerkDoesNot) {
+  // Uno, Kawato & Suzuki (1989): minimum torque change predicts gently curved hand paths for
+  // planar reaches, minimum hand jerk straight ones. Reach across the workspace (BENCHMARKS.md
+  // B1 postures), each term alone.
+  auto solve = [](const std::string& term) {
+    ReachingSpec s;
+    s.model = dsl::LoadModel("planar-2link");
+    s.terms = {{term, CostRegistry::Builtin().Defaults(term), 1.0, {}}};
+    s.start.q = {0.3, 1.9};
+    s.goal.q = {0.9, 1.2};
+    s.duration = 1.0;
+    s.intervals = 50;
+    ReachingProblem p(s);
+    const auto r = Solve(p);
+    EXPECT_TRUE(r.solved()) << term << "\n" << r.Summary();
+    return RelativeCurvature(p.Extract(r.x.data()).points.at("hand"));
+  };
+  const double jerk = solve("hand_jerk"), torque = solve("torque_change");
+  std::printf("relative curvature: hand_jerk %.2e, torque_change %.2e\n", jerk, torque);
+  // Hand jerk: straight to discretisation accuracy (< 0.1 % of the reach). Torque change: a
+  // visible curve, at least 1 % of the reach, and at least ten times the hand-jerk one.
+  EXPECT_LT(jerk, 1e-3);
+  EXPECT_GT(torque, 1e-2);
+  EXPECT_GT(torque, 10 * jerk);
+}
+
+}  // namespace
+}  // namespace invoc::costs
