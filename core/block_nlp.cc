@@ -142,23 +142,32 @@ void BlockNlp::Bounds(double* x_l, double* x_u, double* g_l, double* g_u) const 
 
 void BlockNlp::InitialGuess(double* x) const { std::copy(x0_.begin(), x0_.end(), x); }
 
+template <typename Consume>
+void BlockNlp::ForEachBatch(KindData& kd, const double* x, bool jacobian, Consume&& consume) {
+  const Function& fn = jacobian ? kd.kind->jacobian_function() : kd.kind->values_function();
+  Workspace& ws = jacobian ? kd.jacobian_ws : kd.values_ws;
+  const int total = static_cast<int>(kd.instances.size());
+  for (int begin = 0; begin < total; begin += ws.batch_capacity()) {
+    const int count = std::min(ws.batch_capacity(), total - begin);
+    Gather(kd, x, begin, count);
+    const double* in[2] = {kd.y.data(), kd.p.data()};
+    double* out = kd.out.data();
+    fn.EvalBatch(count, in, &out, &ws);
+    consume(begin, count, static_cast<const double*>(out));
+  }
+}
+
 double BlockNlp::Objective(const double* x) {
   double f = 0.0;
   for (KindData& kd : kinds_) {
     const int no = kd.kind->num_outputs();
-    const int total = static_cast<int>(kd.instances.size());
-    for (int begin = 0; begin < total; begin += kd.values_ws.batch_capacity()) {
-      const int count = std::min(kd.values_ws.batch_capacity(), total - begin);
-      Gather(kd, x, begin, count);
-      const double* in[2] = {kd.y.data(), kd.p.data()};
-      double* out = kd.out.data();
-      kd.kind->values_function().EvalBatch(count, in, &out, &kd.values_ws);
+    ForEachBatch(kd, x, false, [&](int begin, int count, const double* out) {
       for (int c = 0; c < count; ++c) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (int o = 0; o < no; ++o)
           if (inst.rows[o] < 0) f += Coef(inst, o) * out[static_cast<std::size_t>(c) * no + o];
       }
-    }
+    });
   }
   return f;
 }
@@ -167,20 +176,14 @@ void BlockNlp::Constraints(const double* x, double* g) {
   std::fill_n(g, m_, 0.0);
   for (KindData& kd : kinds_) {
     const int no = kd.kind->num_outputs();
-    const int total = static_cast<int>(kd.instances.size());
-    for (int begin = 0; begin < total; begin += kd.values_ws.batch_capacity()) {
-      const int count = std::min(kd.values_ws.batch_capacity(), total - begin);
-      Gather(kd, x, begin, count);
-      const double* in[2] = {kd.y.data(), kd.p.data()};
-      double* out = kd.out.data();
-      kd.kind->values_function().EvalBatch(count, in, &out, &kd.values_ws);
+    ForEachBatch(kd, x, false, [&](int begin, int count, const double* out) {
       for (int c = 0; c < count; ++c) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (int o = 0; o < no; ++o)
           if (inst.rows[o] >= 0)
             g[inst.rows[o]] += Coef(inst, o) * out[static_cast<std::size_t>(c) * no + o];
       }
-    }
+    });
   }
 }
 
@@ -189,13 +192,7 @@ void BlockNlp::ObjectiveGradient(const double* x, double* grad) {
   for (KindData& kd : kinds_) {
     const auto& jp = kd.kind->jacobian_pattern().entries();
     const std::size_t nnz = jp.size();
-    const int total = static_cast<int>(kd.instances.size());
-    for (int begin = 0; begin < total; begin += kd.jacobian_ws.batch_capacity()) {
-      const int count = std::min(kd.jacobian_ws.batch_capacity(), total - begin);
-      Gather(kd, x, begin, count);
-      const double* in[2] = {kd.y.data(), kd.p.data()};
-      double* out = kd.out.data();
-      kd.kind->jacobian_function().EvalBatch(count, in, &out, &kd.jacobian_ws);
+    ForEachBatch(kd, x, true, [&](int begin, int count, const double* out) {
       for (int c = 0; c < count; ++c) {
         const BlockInstance& inst = kd.instances[begin + c];
         for (std::size_t e = 0; e < nnz; ++e) {
@@ -203,7 +200,7 @@ void BlockNlp::ObjectiveGradient(const double* x, double* grad) {
           if (inst.rows[o] < 0) grad[inst.vars[jp[e].col]] += Coef(inst, o) * out[c * nnz + e];
         }
       }
-    }
+    });
   }
 }
 
@@ -212,20 +209,14 @@ void BlockNlp::JacobianValues(const double* x, double* values) {
   for (KindData& kd : kinds_) {
     const auto& jp = kd.kind->jacobian_pattern().entries();
     const std::size_t nnz = jp.size();
-    const int total = static_cast<int>(kd.instances.size());
-    for (int begin = 0; begin < total; begin += kd.jacobian_ws.batch_capacity()) {
-      const int count = std::min(kd.jacobian_ws.batch_capacity(), total - begin);
-      Gather(kd, x, begin, count);
-      const double* in[2] = {kd.y.data(), kd.p.data()};
-      double* out = kd.out.data();
-      kd.kind->jacobian_function().EvalBatch(count, in, &out, &kd.jacobian_ws);
+    ForEachBatch(kd, x, true, [&](int begin, int count, const double* out) {
       for (int c = 0; c < count; ++c) {
         const BlockInstance& inst = kd.instances[begin + c];
         const long* target = kd.jacobian_target.data() + (begin + c) * nnz;
         for (std::size_t e = 0; e < nnz; ++e)
           if (target[e] >= 0) values[target[e]] += Coef(inst, jp[e].row) * out[c * nnz + e];
       }
-    }
+    });
   }
 }
 
@@ -261,16 +252,11 @@ void BlockNlp::HessianValues(const double* x, double sigma, const double* lambda
 std::vector<std::vector<double>> BlockNlp::BlockOutputs(const double* x) {
   std::vector<std::vector<double>> result;
   for (KindData& kd : kinds_) {
-    const int no = kd.kind->num_outputs();
-    const int total = static_cast<int>(kd.instances.size());
-    std::vector<double> all(static_cast<std::size_t>(total) * no);
-    for (int begin = 0; begin < total; begin += kd.values_ws.batch_capacity()) {
-      const int count = std::min(kd.values_ws.batch_capacity(), total - begin);
-      Gather(kd, x, begin, count);
-      const double* in[2] = {kd.y.data(), kd.p.data()};
-      double* out = all.data() + static_cast<std::size_t>(begin) * no;
-      kd.kind->values_function().EvalBatch(count, in, &out, &kd.values_ws);
-    }
+    const std::size_t no = kd.kind->num_outputs();
+    std::vector<double> all(kd.instances.size() * no);
+    ForEachBatch(kd, x, false, [&](int begin, int count, const double* out) {
+      std::copy(out, out + count * no, all.begin() + begin * no);
+    });
     result.push_back(std::move(all));
   }
   return result;

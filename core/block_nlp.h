@@ -137,6 +137,10 @@ class BlockNlp : public Nlp {
   };
 
   void Gather(KindData& kd, const double* x, int begin, int count);
+  /// Evaluates a kind's values (or Jacobian) tape over all its instances, batch by batch, and
+  /// hands each batch to consume(begin, count, out) with out[c * width + j] for instance begin+c.
+  template <typename Consume>
+  void ForEachBatch(KindData& kd, const double* x, bool jacobian, Consume&& consume);
   /// The effective coefficient of output o of an instance (weights applied).
   double Coef(const BlockInstance& in, int o) const {
     return in.weight_index.empty() || in.weight_index[o] < 0

@@ -1,5 +1,7 @@
 #include "core/expr.h"
 
+#include "core/op_apply.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -266,29 +268,6 @@ Expr smooth_max(const Expr& a, const Expr& b, double eps) {
   return 0.5 * (a + b + sqrt(square(a - b) + eps * eps));
 }
 
-static double ApplyOp(Op op, double a, double b, double value) {
-  switch (op) {
-    case Op::kAdd: return a + b;
-    case Op::kSub: return a - b;
-    case Op::kMul: return a * b;
-    case Op::kDiv: return a / b;
-    case Op::kNeg: return -a;
-    case Op::kSquare: return a * a;
-    case Op::kSqrt: return std::sqrt(a);
-    case Op::kPowConst: return std::pow(a, value);
-    case Op::kExp: return std::exp(a);
-    case Op::kLog: return std::log(a);
-    case Op::kSin: return std::sin(a);
-    case Op::kCos: return std::cos(a);
-    case Op::kTan: return std::tan(a);
-    case Op::kTanh: return std::tanh(a);
-    case Op::kAtan2: return std::atan2(a, b);
-    case Op::kConstant:
-    case Op::kSymbol:
-      break;
-  }
-  throw std::logic_error("ApplyOp on a leaf");
-}
 
 double Evaluate(const Expr& e, const std::vector<Expr>& symbols,
                 const std::vector<double>& values) {
@@ -321,7 +300,7 @@ double Evaluate(const Expr& e, const std::vector<Expr>& symbols,
       ready = false;
     }
     if (!ready) continue;
-    memo[n] = ApplyOp(n->op, memo[n->a], n->b ? memo[n->b] : 0.0, n->value);
+    memo[n] = internal::ApplyOp(n->op, memo[n->a], n->b ? memo[n->b] : 0.0, n->value);
     stack.pop_back();
   }
   return memo[e.node()];

@@ -1,5 +1,7 @@
 #include "core/function.h"
 
+#include "core/op_apply.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,26 +30,7 @@ std::vector<const Node*> ReachableSorted(const std::vector<std::vector<Expr>>& r
   return out;
 }
 
-inline double Apply(Op op, double a, double b, double c) {
-  switch (op) {
-    case Op::kAdd: return a + b;
-    case Op::kSub: return a - b;
-    case Op::kMul: return a * b;
-    case Op::kDiv: return a / b;
-    case Op::kNeg: return -a;
-    case Op::kSquare: return a * a;
-    case Op::kSqrt: return std::sqrt(a);
-    case Op::kPowConst: return std::pow(a, c);
-    case Op::kExp: return std::exp(a);
-    case Op::kLog: return std::log(a);
-    case Op::kSin: return std::sin(a);
-    case Op::kCos: return std::cos(a);
-    case Op::kTan: return std::tan(a);
-    case Op::kTanh: return std::tanh(a);
-    case Op::kAtan2: return std::atan2(a, b);
-    default: return 0.0;
-  }
-}
+using internal::ApplyOp;
 
 }  // namespace
 
@@ -157,7 +140,7 @@ void Function::Eval(const double* const* inputs, double* const* outputs, Workspa
     if (in.op == Op::kSymbol) {
       outputs[in.dst][in.b] = r[in.a];
     } else {
-      r[in.dst] = Apply(in.op, r[in.a], r[in.b], in.c);
+      r[in.dst] = ApplyOp(in.op, r[in.a], r[in.b], in.c);
     }
   }
 }
@@ -194,7 +177,7 @@ void Function::EvalBatch(int count, const double* const* inputs, double* const* 
       case Op::kSquare: for (int k = 0; k < count; ++k) d[k] = a[k] * a[k]; break;
       case Op::kSqrt: for (int k = 0; k < count; ++k) d[k] = std::sqrt(a[k]); break;
       default:
-        for (int k = 0; k < count; ++k) d[k] = Apply(in.op, a[k], b[k], in.c);
+        for (int k = 0; k < count; ++k) d[k] = ApplyOp(in.op, a[k], b[k], in.c);
         break;
     }
   }

@@ -157,10 +157,11 @@ TEST_P(TranscriptionTest, MatchesWholeProblemAssembly) {
   // Structural pattern: the block assembly declares no entry the whole problem lacks — except,
   // for implicit Euler, node 0's integrand block, which is in the pattern with weight β₀ = 0.
   const int nz = t.node_size();
-  for (const auto& e : nlp.HessianPattern().entries())
-    if (!(GetParam() == Scheme::kEuler && e.row < nz && e.col < nz))
-      EXPECT_TRUE(whole.HessianPattern().Contains(e.row, e.col))
+  for (const auto& e : nlp.HessianPattern().entries()) {
+    if (GetParam() == Scheme::kEuler && e.row < nz && e.col < nz) continue;
+    EXPECT_TRUE(whole.HessianPattern().Contains(e.row, e.col))
         << nlp.VariableName(e.row) << " x " << nlp.VariableName(e.col);
+  }
 }
 
 TEST_P(TranscriptionTest, DerivativesMatchFiniteDifferences) {
