@@ -17,6 +17,7 @@ set(INVOC_APP_SOURCES
   cmd_dtw.cc
   cmd_synth.cc
   cmd_pipeline.cc
+  identify_run.cc
   cmd_model.cc
 )
 

@@ -1,6 +1,7 @@
 #include "app/identify_input.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -78,17 +79,30 @@ IdentifyEndpoints ResolveIdentifyEndpoints(const models::ArmModel& model,
 }
 
 IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& method) {
-  IdentifyInput in;
-  in.spec = dsl::LoadProblemFile(file);
-  const dsl::ProblemSpec& spec = in.spec;
-  in.model = dsl::LoadProblemModel(spec);
-  dsl::CheckAgainstModel(spec, in.model);
+  dsl::ProblemSpec spec = dsl::LoadProblemFile(file);
+  models::ArmModel model = dsl::LoadProblemModel(spec);
+  dsl::CheckAgainstModel(spec, model);
   if (!spec.source)
     throw spec.ErrorAt(spec.root_where,
                        "the problem file: identify needs a 'source' (the recorded motion)");
+  problems::Trajectory trajectory;
+  costs::Recording recording;
+  LoadTrackingSource(spec, &trajectory, &recording);
+  return MakeIdentifyInput(std::move(spec), std::move(model), std::move(trajectory),
+                           std::move(recording), method);
+}
+
+IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model,
+                                problems::Trajectory trajectory, costs::Recording recording,
+                                const std::string& method) {
+  IdentifyInput in;
+  in.spec = std::move(problem);
+  in.model = std::move(model);
+  in.trajectory = std::move(trajectory);
+  in.recording = std::move(recording);
+  const dsl::ProblemSpec& spec = in.spec;
   in.identify = spec.identify ? *spec.identify : dsl::IdentifySpec{};
   if (!method.empty()) in.identify.method = method;
-  LoadTrackingSource(spec, &in.trajectory, &in.recording);
   in.initial_weights = dsl::InitialWeights(spec);
 
   dsl::ProblemSpec task = spec;
@@ -97,8 +111,9 @@ IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& meth
     dsl::EndpointSpec start, goal;
     start.q = in.endpoints.start_q;
     goal.q = in.endpoints.goal_q;
-    start.where = goal.where = spec.source->where;
-    start.values = goal.values = spec.source->where;
+    const dsl::Location where = spec.source ? spec.source->where : spec.root_where;
+    start.where = goal.where = where;
+    start.values = goal.values = where;
     task.start = start;
     task.goal = goal;
   } else {
@@ -116,7 +131,8 @@ IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& meth
   ispec.fit_degree = in.identify.path_fit_degree;
   if (in.identify.match_elbow && in.recording.elbow.empty())
     throw spec.ErrorAt(in.identify.where, "identify.match_elbow: the recording " +
-                                              spec.source->file + " has no elbow columns");
+                                              (spec.source ? spec.source->file : "") +
+                                              " has no elbow columns");
   return in;
 }
 
@@ -127,7 +143,7 @@ std::unique_ptr<costs::IdentifyProblem> MakeIdentifyProblem(const IdentifyInput&
     const std::string what = e.what();
     const dsl::ProblemSpec& spec = input.spec;
     const dsl::Location where =
-        what.compare(0, 9, "recording") == 0 ? spec.source->where : spec.root_where;
+        what.compare(0, 9, "recording") == 0 && spec.source ? spec.source->where : spec.root_where;
     throw spec.ErrorAt(where, what);
   }
 }

@@ -44,6 +44,13 @@ struct IdentifyInput {
 /// the recording.
 IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& method = "");
 
+/// The same from a parsed problem file (its `source:` may be absent) and a recording obtained
+/// elsewhere — a cluster's representative in `invoc pipeline`. `trajectory` may be empty (then
+/// start and goal come from inverse kinematics of the recording's first and last samples).
+IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model,
+                                problems::Trajectory trajectory, costs::Recording recording,
+                                const std::string& method = "");
+
 /// The recording of a file's `source: tracking:` block (csv, with or without a column map).
 void LoadTrackingSource(const dsl::ProblemSpec& spec, problems::Trajectory* trajectory,
                         costs::Recording* recording);

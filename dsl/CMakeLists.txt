@@ -17,5 +17,5 @@ target_link_libraries(invoc_dsl PUBLIC invoc::costs invoc::solvers)
 target_sources(invoc_dsl PRIVATE robot_source_loader.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)
 # Problem-source files (cluster and synthetic-set YAML): dsl/source_loader.h.
-target_sources(invoc_dsl PRIVATE source_loader.cc)
+target_sources(invoc_dsl PRIVATE source_loader.cc pipeline_loader.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)

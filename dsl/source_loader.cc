@@ -241,14 +241,17 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
 }
 
 ClusterFileSpec ParseClusterFile(const std::string& text, const std::string& label,
-                                 const std::string& directory) {
+                                 const std::string& directory,
+                                 const std::vector<std::string>& extra_keys) {
   const YAML::Node root = LoadYamlString(text, label);
   Reader r(label, directory);
   ClusterFileSpec spec;
   spec.file = label;
   spec.directory = directory;
   spec.title = fs::path(label).filename().string();
-  r.Keys(root, "the cluster file", {"title", "description", "source", "cluster", "model"});
+  std::vector<std::string> keys = {"title", "description", "source", "cluster", "model"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  r.Keys(root, extra_keys.empty() ? "the cluster file" : "the file", keys);
   if (root["title"]) spec.title = r.String(root["title"], "title");
   const YAML::Node src = RequireKey(label, root, "the cluster file", "source");
   r.Keys(src, "source", {"tracking", "cluster"});

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -43,8 +44,11 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
                                                     const YAML::Node& node);
 
 ClusterFileSpec LoadClusterFile(const std::string& path);
+/// `extra_keys`: further top-level keys to accept (and leave to the caller), e.g. the pipeline
+/// file's `problem` and `ground_truth`.
 ClusterFileSpec ParseClusterFile(const std::string& yaml_text, const std::string& file_label,
-                                 const std::string& directory);
+                                 const std::string& directory,
+                                 const std::vector<std::string>& extra_keys = {});
 
 /// Loads the model too (the file's `model:`, default human-arm).
 SynthFileSpec LoadSynthFile(const std::string& path);

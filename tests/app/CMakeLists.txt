@@ -3,10 +3,7 @@ add_test(NAME cli.version COMMAND invoc --version)
 add_test(NAME cli.help COMMAND invoc --help)
 add_test(NAME cli.check_zoo COMMAND invoc check --zoo --solve)
 add_test(NAME cli.unknown_option COMMAND invoc check --no-such-option)
-add_test(NAME cli.not_yet_available COMMAND invoc pipeline p.yaml)
 set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(cli.not_yet_available PROPERTIES
-  PASS_REGULAR_EXPRESSION "invoc pipeline: not yet available in this version")
 
 # invoc solve / validate / list end to end (tests/app/solve_cli_test.cc).
 invoc_test_executable(solve_cli_test
@@ -49,3 +46,10 @@ add_test(NAME cli_check_human_arm
 add_test(NAME cli_check_bad_file_exits_2
          COMMAND bash -c "\"$0\" check \"$1\"; test $? -eq 2" $<TARGET_FILE:invoc>
                  ${INVOC_ROOT}/tests/data/problems/does-not-exist.yaml)
+
+# invoc pipeline end to end on data/synthetic-kitchen (tests/app/pipeline_cli_test.cc).
+invoc_test_executable(pipeline_cli_test
+  SOURCES pipeline_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(pipeline_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(pipeline_cli_test invoc)
