@@ -4,6 +4,7 @@
 #include "solvers/sparsity_report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -52,7 +53,9 @@ long After(const std::string& text, const std::string& prefix) {
 /// Runs Ipopt for no iteration with its log (print level 5) to a file and reads the counts.
 IpoptCounts CountsFromIpopt(core::Nlp& nlp, const std::string& name) {
   const std::string path =
-      (std::filesystem::temp_directory_path() / ("invoc_sparsity_" + name + ".log")).string();
+      (std::filesystem::temp_directory_path() /
+       ("invoc_sparsity_" + std::to_string(::getpid()) + "_" + name + ".log"))
+          .string();
   std::remove(path.c_str());
   IpoptSolverOptions o;
   o.ipopt["output_file"] = path;

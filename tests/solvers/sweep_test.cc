@@ -4,6 +4,7 @@
 #include "solvers/sweep.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -36,8 +37,12 @@ SweepWorkerFactory Factory() {
   return [](int) { return std::make_unique<FakeWorker>(); };
 }
 
+// Unique per process: CTest runs the parametrised cases of one test at the same time (-j2),
+// and they must not share result files.
 std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("invoc_sweep_test_" + name)).string();
+  return (std::filesystem::temp_directory_path() /
+          ("invoc_sweep_test_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 TEST(SweepStarts, OnTheSimplexAndIndependentOfCount) {
