@@ -1,16 +1,42 @@
 #!/bin/sh
-# The paper's three kitchen motions (cup into an upper cupboard, placemat onto the table/oven,
-# spoon into a drawer) of the synthetic kitchen set (data/synthetic-kitchen) transferred to the
-# iCub right arm. Each *.yaml maps the human reach (start and goal in the human-arm frame) into
-# the iCub's workspace and carries the set's hidden weights. Once `invoc identify` can read the
-# set's segments, put `weights: <identify out>/result.json` under `source.icub` instead (the
-# identified weights replace those in the file; docs/transfer.md).
+# The paper's three kitchen motions — cup into an upper cupboard, placemat onto the table (oven),
+# spoon into a drawer — identified from the synthetic kitchen set (data/synthetic-kitchen) and
+# transferred to the iCub right arm, in one command:
 #
 #   examples/kitchen-transfer/run.sh [INVOC] [OUT]
+#
+# 1. `invoc pipeline examples/kitchen-pipeline.yaml`: TUM-layout tracking data → DTW k-medoids
+#    clusters → KKT identification of each cluster's representative (OUT/pipeline/).
+# 2. For each motion, the cluster whose majority type it is (from OUT/pipeline/summary.md) gives
+#    the identified weights: a copy of <motion>.yaml gets `weights: OUT/pipeline/cluster_<c>/
+#    result.json` under source.icub, which replaces the weights in the file (docs/transfer.md),
+#    and `invoc transfer` solves it on the iCub (OUT/<motion>/).
+#
+# The <motion>.yaml files alone (`invoc transfer examples/kitchen-transfer/cupboard.yaml`) run
+# with the set's hidden weights instead.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 invoc=${1:-invoc}
 out=${2:-results/kitchen-transfer}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+"$invoc" pipeline "$here/../kitchen-pipeline.yaml" --out "$out/pipeline" --quiet
 for motion in cupboard table drawer; do
-  "$invoc" transfer "$here/$motion.yaml" --out "$out/$motion"
+  # Summary rows: | cluster | size | representative | weights | RMSD | status | time | majority type | …
+  cluster=$(awk -F'|' -v m="$motion" '$9 ~ "^ *"m" " {gsub(/ /, "", $2); print $2; exit}' \
+    "$out/pipeline/summary.md")
+  if [ -z "$cluster" ]; then
+    echo "run.sh: no cluster has '$motion' as its majority type; see $out/pipeline/summary.md" >&2
+    exit 1
+  fi
+  weights="$out/pipeline/cluster_$cluster/result.json"
+  # The copy stays beside the original so that its relative paths keep their meaning.
+  file="$here/.$motion-identified.yaml"
+  sed "s|^  icub:\$|  icub:\n    weights: $weights|" "$here/$motion.yaml" > "$file"
+  echo "$motion: cluster $cluster, weights from $weights"
+  status=0
+  "$invoc" transfer "$file" --out "$out/$motion" || status=$?
+  rm -f "$file"
+  [ "$status" -eq 0 ] || exit "$status"
 done
+echo "wrote $out/{pipeline,cupboard,table,drawer}"

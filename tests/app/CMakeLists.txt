@@ -53,3 +53,10 @@ invoc_test_executable(pipeline_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(pipeline_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(pipeline_cli_test invoc)
+
+# The one-command kitchen example: pipeline (identify per cluster) then transfer to the iCub with
+# the identified weights (examples/kitchen-transfer/run.sh).
+add_test(NAME example_kitchen_identify_and_transfer
+         COMMAND sh ${INVOC_ROOT}/examples/kitchen-transfer/run.sh $<TARGET_FILE:invoc>
+                 ${CMAKE_CURRENT_BINARY_DIR}/kitchen-transfer)
+set_tests_properties(example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 300)
