@@ -4,10 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "models/inverse_kinematics.h"
+#include "problems/trajectory_csv.h"
 
 namespace invoc::problems {
 namespace {
@@ -107,57 +106,19 @@ std::vector<double> DefaultStartPosture(const models::ArmModel& model) {
 }
 
 void ReadHumanPath(const std::string& path, HumanReach* reach) {
-  std::ifstream in(path);
-  if (!in) throw RobotSourceError("human.file", path + ": cannot open the file");
-  std::string line;
-  if (!std::getline(in, line)) throw RobotSourceError("human.file", path + ":1: empty file");
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-      while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
-      out.push_back(cell);
-    }
-    return out;
-  };
-  const std::vector<std::string> header = split(line);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  };
-  int cx = column("hand_x"), cy = column("hand_y"), cz = column("hand_z");
-  if (cx < 0 || cy < 0 || cz < 0) cx = column("x"), cy = column("y"), cz = column("z");
-  if (cx < 0 || cy < 0 || cz < 0)
-    throw RobotSourceError("human.file",
-                           path + ":1: expected columns hand_x,hand_y,hand_z (or x,y,z)");
-  const int ct = column("t");
-  reach->t.clear();
-  reach->path.clear();
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size())
-      throw RobotSourceError("human.file", path + ":" + std::to_string(line_no) + ": expected " +
-                                               std::to_string(header.size()) + " fields, got " +
-                                               std::to_string(cells.size()));
-    auto number = [&](int c) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0' || !std::isfinite(v))
-        throw RobotSourceError("human.file", path + ":" + std::to_string(line_no) +
-                                                 ": not a number in column '" + header[c] +
-                                                 "': '" + cells[c] + "'");
-      return v;
-    };
-    reach->path.emplace_back(number(cx), number(cy), number(cz));
-    if (ct >= 0) reach->t.push_back(number(ct));
+  // The human reach is a trajectory.csv (hand_x.. or x,y,z; t optional): the shared reader
+  // locates every error as FILE:LINE; here it is placed at the source key it came from.
+  Trajectory trajectory;
+  try {
+    trajectory = ReadTrajectoryCsv(path);
+  } catch (const DataError& e) {
+    throw RobotSourceError("human.file", e.what());
   }
-  if (reach->path.size() < 2)
+  if (trajectory.hand.size() < 2)
     throw RobotSourceError("human.file", path + ": expected at least two rows of positions");
+  reach->t = std::move(trajectory.t);
+  reach->path.clear();
+  for (const Point3& p : trajectory.hand) reach->path.emplace_back(p[0], p[1], p[2]);
 }
 
 RobotTask ResolveRobotTask(const models::ArmModel& model, const RobotSourceOptions& options,

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "dsl/model_loader.h"
 #include "models/arm_functions.h"
@@ -105,6 +108,29 @@ TEST(RobotSourceTest, TargetsOutsideTheWorkspaceOrTheLimitsAreRejected) {
 
 // q(t) = Σ aᵢ tⁱ of degree 7 and its derivatives at the nodes: the Hermite reference must
 // reproduce it exactly in between (up to rounding).
+TEST(RobotSourceTest, HumanPathFileErrorsNameTheKeyFileAndLine) {
+  // The human reach is read by the shared trajectory.csv reader: positions (hand_x.. or x,y,z)
+  // and an optional t; a malformed row is reported at its line and placed at `human.file`.
+  const std::string dir = ::testing::TempDir();
+  const std::string good = dir + "/human_good.csv", bad = dir + "/human_bad.csv";
+  {
+    std::ofstream(good) << "t,x,y,z\n0,0,0,0\n0.5,0.1,0.2,0.3\n1,0.2,0.4,0.6\n";
+    std::ofstream(bad) << "t,x,y,z\n0,0,0,0\n0.5,0.1,zz,0.3\n";
+  }
+  HumanReach reach;
+  ReadHumanPath(good, &reach);
+  ASSERT_EQ(reach.path.size(), 3u);
+  EXPECT_EQ(reach.t, (std::vector<double>{0, 0.5, 1}));
+  EXPECT_DOUBLE_EQ(reach.path[2].z(), 0.6);
+  try {
+    ReadHumanPath(bad, &reach);
+    FAIL() << "expected RobotSourceError";
+  } catch (const RobotSourceError& e) {
+    EXPECT_EQ(e.key(), "human.file");
+    EXPECT_NE(std::string(e.what()).find("human_bad.csv:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotExecutionTest, HermiteReferenceReproducesDegreeSevenPolynomials) {
   const double a[8] = {0.1, -0.3, 0.7, 0.2, -0.9, 0.4, 0.35, -0.15};
   auto d = [&](int r, double t) {
