@@ -2,6 +2,7 @@
 # The only folder that includes Ipopt headers; its public headers do not.
 add_library(invoc_solvers
   ipopt_solver.cc
+  solve_status.cc
   bilevel_kkt.cc
   bilevel_nested.cc
   sparsity_report.cc

@@ -7,8 +7,8 @@ BilevelKktResult SolveBilevelKkt(core::Nlp& lower, const KktBuilder& build,
                                  const IpoptSolverOptions& upper_options) {
   BilevelKktResult result;
   result.lower = IpoptSolver(lower_options).Solve(lower);
-  if (!result.lower.solved() && result.lower.status != "solved_to_acceptable_level") {
-    result.upper.status = "lower_level_failed";
+  if (!result.lower.converged()) {
+    result.upper.status = status::kLowerLevelFailed;
     result.upper.message = "the lower level did not converge at the initial weights (" +
                            result.lower.status + "); the KKT problem was not attempted";
     return result;

@@ -23,7 +23,8 @@ using KktBuilder = std::function<std::shared_ptr<core::Nlp>(const std::vector<do
                                                             const std::vector<double>& lambda)>;
 
 /// Never throws for solver outcomes: if the lower-level start does not converge, `upper` has
-/// status "lower_level_failed" and the KKT NLP is not attempted.
+/// status "lower_level_failed", no point (x empty: the lower level's last iterate is in
+/// `lower.x`), and the KKT NLP is not attempted.
 BilevelKktResult SolveBilevelKkt(core::Nlp& lower, const KktBuilder& build,
                                  const IpoptSolverOptions& lower_options,
                                  const IpoptSolverOptions& upper_options);

@@ -46,24 +46,9 @@ std::vector<double> ProjectToSimplex(std::vector<double> w) {
   return w;
 }
 
-std::string StatusOf(nlopt_result r) {
-  switch (r) {
-    case NLOPT_SUCCESS:
-    case NLOPT_STOPVAL_REACHED:
-    case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-      return "solved";
-    case NLOPT_MAXEVAL_REACHED: return "maximum_evaluations_exceeded";
-    case NLOPT_MAXTIME_REACHED: return "maximum_time_exceeded";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff_limited";
-    case NLOPT_FORCED_STOP: return "user_requested_stop";
-    case NLOPT_OUT_OF_MEMORY: return "out_of_memory";
-    case NLOPT_INVALID_ARGS: return "invalid_arguments";
-    default: return "failure";
-  }
-}
-
 struct Context {
+  nlopt_opt opt;
+  Clock::time_point started;
   core::BlockNlp* lower;
   const UpperObjective* upper;
   const NestedOptions* options;
@@ -72,17 +57,49 @@ struct Context {
   std::vector<double> best_w;
   double best = HUGE_VAL;
   SolveReport best_inner;
+  std::string error;         ///< the first exception thrown inside an evaluation
+  bool out_of_time = false;  ///< the wall-clock limit stopped the loop inside an evaluation
 };
 
+double Evaluate(Context& c, unsigned n, const double* w, double* grad);
+
+// NLopt is C: an exception must not unwind through it. Record it and force NLopt to stop.
 double Objective(unsigned n, const double* w, double* grad, void* data) {
   Context& c = *static_cast<Context*>(data);
+  try {
+    return Evaluate(c, n, w, grad);
+  } catch (const std::exception& e) {
+    if (c.error.empty()) c.error = e.what();
+  } catch (...) {
+    if (c.error.empty()) c.error = "unknown exception";
+  }
+  nlopt_force_stop(c.opt);
+  if (grad) std::fill(grad, grad + n, 0.0);
+  return HUGE_VAL;
+}
+
+double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
   std::vector<double> weights(w, w + n);
   c.lower->SetWeights(weights);
+  // The wall-clock limit covers the whole loop: NLopt checks it only between evaluations, so
+  // each inner solve gets what is left of it.
+  IpoptSolverOptions inner_options = c.options->inner;
+  if (c.options->max_time_s > 0) {
+    const double left = c.options->max_time_s - Seconds(c.started);
+    if (left <= 0) {
+      c.out_of_time = true;
+      nlopt_force_stop(c.opt);
+      if (grad) std::fill(grad, grad + n, 0.0);
+      return HUGE_VAL;
+    }
+    if (inner_options.max_wall_time <= 0 || inner_options.max_wall_time > left)
+      inner_options.max_wall_time = left;
+  }
   const auto t0 = Clock::now();
-  SolveReport inner = IpoptSolver(c.options->inner).Solve(*c.lower, c.warm);
+  SolveReport inner = IpoptSolver(inner_options).Solve(*c.lower, c.warm);
   c.result->inner_s += Seconds(t0);
   ++c.result->evaluations;
-  const bool ok = inner.solved() || inner.status == "solved_to_acceptable_level";
+  const bool ok = inner.converged();
   if (!ok) ++c.result->inner_failures;
   if (ok) c.warm = WarmStart{inner.x, inner.lambda, inner.z_lower, inner.z_upper};
   std::vector<double> dD_dx;
@@ -207,7 +224,7 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
                                 : options.algorithm;
   const Algorithm* alg = FindAlgorithm(name);
   if (!alg || alg->gradient != options.use_gradient) {
-    result.status = "invalid_algorithm";
+    result.status = status::kInvalidOption;
     std::string allowed;
     for (const Algorithm& a : kAlgorithms)
       if (a.gradient == options.use_gradient) allowed += (allowed.empty() ? "" : ", ") + std::string(a.name);
@@ -226,7 +243,7 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   const std::vector<double> lb(nw, 0.0), ub(nw, 1.0);
   nlopt_set_lower_bounds(opt, lb.data());
   nlopt_set_upper_bounds(opt, ub.data());
-  Context ctx{&lower, &upper, &options, &result, {}, {}, HUGE_VAL, {}};
+  Context ctx{opt, t0, &lower, &upper, &options, &result, {}, {}, HUGE_VAL, {}, {}, false};
   nlopt_set_min_objective(opt, Objective, &ctx);
   nlopt_add_equality_constraint(opt, SimplexConstraint, nullptr, 1e-10);
   nlopt_set_maxeval(opt, options.max_evaluations);
@@ -243,8 +260,17 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   const nlopt_result r = nlopt_optimize(opt, w.data(), &f);
   nlopt_destroy(opt);
   if (local) nlopt_destroy(local);
-  result.status = StatusOf(r);
-  result.message = std::string("NLopt ") + name + ": " + nlopt_result_to_string(r);
+  std::string text;
+  result.status = NloptStatusWord(r, &text);
+  result.message = "NLopt " + name + ": " + text;
+  if (!ctx.error.empty()) {
+    result.status = status::kEvaluationError;
+    result.message += "; an evaluation threw: " + ctx.error;
+  } else if (ctx.out_of_time) {
+    result.status = status::kMaximumTime;
+    result.message = "NLopt " + name + ": the time limit (" + std::to_string(options.max_time_s) +
+                     " s) was reached";
+  }
   if (!ctx.best_w.empty()) {
     // Return the best converged evaluation (NLopt's final point is one of them or equals it).
     result.weights = ctx.best_w;
@@ -253,7 +279,10 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   } else {
     result.weights = w;
     result.objective = f;
-    if (result.status == "solved") result.status = "lower_level_failed";
+    if (result.status == status::kSolved) {
+      result.status = status::kLowerLevelFailed;
+      result.message += "; no lower-level solve converged";
+    }
   }
   lower.SetWeights(result.weights);
   result.total_s = Seconds(t0);

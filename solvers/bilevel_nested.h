@@ -33,16 +33,22 @@ struct NestedOptions {
   int max_evaluations = 300;   ///< outer objective evaluations
   double xtol_rel = 1e-8;      ///< relative tolerance on the weights
   double ftol_abs = 1e-12;     ///< absolute tolerance on D (mm²)
-  double max_time_s = 0.0;     ///< 0: no limit
+  /// Wall-clock limit of the whole outer loop (s); 0: none. NLopt's maxtime, checked between
+  /// evaluations, and each inner solve limited to what is left (status "maximum_time").
+  double max_time_s = 0.0;
   IpoptSolverOptions inner;    ///< lower-level solver options
   /// Called after each outer evaluation with (evaluation, weights, D).
   std::function<void(int, const std::vector<double>&, double)> progress;
 };
 
 struct NestedResult {
-  std::string status;   ///< "solved", "maximum_evaluations_exceeded", "maximum_time_exceeded",
-                        ///< "invalid_algorithm", "failure", …
+  /// A word of solvers/solve_status.h: "solved", "maximum_evaluations", "maximum_time",
+  /// "evaluation_error" (an evaluation threw; NLopt was stopped), "lower_level_failed" (no inner
+  /// solve converged), "invalid_option" (an algorithm the method cannot use), "failed", …
+  std::string status;
   std::string message;
+  /// The best weights found: those of the best evaluation whose inner solve converged (so with
+  /// a limit reached, the best so far), else NLopt's last point.
   std::vector<double> weights;
   double objective = 0.0;        ///< D at the returned weights
   int evaluations = 0;

@@ -25,89 +25,19 @@ bool AllFinite(const double* v, long n) {
   return true;
 }
 
-// Ipopt's ApplicationReturnStatus as a status word and a sentence.
-void DescribeStatus(Ipopt::ApplicationReturnStatus s, std::string* word, std::string* message) {
-  using A = Ipopt::ApplicationReturnStatus;
-  switch (s) {
-    case A::Solve_Succeeded:
-      *word = "solved", *message = "optimal solution found";
-      return;
-    case A::Solved_To_Acceptable_Level:
-      *word = "solved_to_acceptable_level";
-      *message = "solved to the acceptable (not the desired) tolerance";
-      return;
-    case A::Infeasible_Problem_Detected:
-      *word = "infeasible_problem_detected";
-      *message = "the problem appears locally infeasible";
-      return;
-    case A::Search_Direction_Becomes_Too_Small:
-      *word = "search_direction_becomes_too_small";
-      *message = "the search direction became too small";
-      return;
-    case A::Diverging_Iterates:
-      *word = "diverging_iterates", *message = "the iterates diverge";
-      return;
-    case A::User_Requested_Stop:
-      *word = "user_requested_stop", *message = "stopped by the progress callback";
-      return;
-    case A::Feasible_Point_Found:
-      *word = "feasible_point_found", *message = "a feasible point was found";
-      return;
-    case A::Maximum_Iterations_Exceeded:
-      *word = "maximum_iterations_exceeded";
-      *message = "the iteration limit (max_iter) was reached";
-      return;
-    case A::Restoration_Failed:
-      *word = "restoration_failed", *message = "the feasibility restoration phase failed";
-      return;
-    case A::Error_In_Step_Computation:
-      *word = "error_in_step_computation", *message = "error in the step computation";
-      return;
-    case A::Maximum_CpuTime_Exceeded:
-      *word = "maximum_cpu_time_exceeded";
-      *message = "the CPU time limit (max_cpu_time) was reached";
-      return;
-    case A::Not_Enough_Degrees_Of_Freedom:
-      *word = "not_enough_degrees_of_freedom";
-      *message = "more equality constraints than variables";
-      return;
-    case A::Invalid_Problem_Definition:
-      *word = "invalid_problem_definition", *message = "the problem definition is invalid";
-      return;
-    case A::Invalid_Option:
-      *word = "invalid_option", *message = "an Ipopt option is invalid";
-      return;
-    case A::Invalid_Number_Detected:
-      *word = "invalid_number_detected";
-      *message = "a function returned NaN or inf where Ipopt could not recover";
-      return;
-    case A::Unrecoverable_Exception:
-      *word = "unrecoverable_exception", *message = "Ipopt raised an unrecoverable exception";
-      return;
-    case A::NonIpopt_Exception_Thrown:
-      *word = "non_ipopt_exception_thrown", *message = "an exception was thrown inside Ipopt";
-      return;
-    case A::Insufficient_Memory:
-      *word = "insufficient_memory", *message = "not enough memory";
-      return;
-    case A::Internal_Error:
-      *word = "internal_error", *message = "Ipopt internal error";
-      return;
-  }
-  *word = "unknown", *message = "unknown Ipopt status";
-}
-
 /// The TNLP over a core::Nlp. Every callback is timed, guarded against exceptions and checked
 /// for non-finite results; returning false tells Ipopt the evaluation failed at that point.
 class NlpAdapter : public Ipopt::TNLP {
  public:
   NlpAdapter(core::Nlp* nlp, const WarmStart* warm, const ProgressCallback* progress,
-             SolveReport* report)
-      : nlp_(nlp), warm_(warm), progress_(progress), report_(report) {}
+             double max_wall_time, SolveReport* report)
+      : nlp_(nlp), warm_(warm), progress_(progress), max_wall_time_(max_wall_time),
+        report_(report) {}
 
   double callback_seconds() const { return callback_s_; }
   int last_iteration() const { return last_iteration_; }
   const std::string& callback_error() const { return callback_error_; }
+  bool wall_time_exceeded() const { return wall_time_exceeded_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -209,6 +139,10 @@ class NlpAdapter : public Ipopt::TNLP {
                              Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     last_iteration_ = iter;
+    if (max_wall_time_ > 0 && Seconds(started_) > max_wall_time_) {
+      wall_time_exceeded_ = true;
+      return false;
+    }
     if (!progress_ || !*progress_) return true;
     IterationInfo info;
     info.iteration = iter;
@@ -216,7 +150,15 @@ class NlpAdapter : public Ipopt::TNLP {
     info.inf_pr = inf_pr;
     info.inf_du = inf_du;
     info.restoration = mode == Ipopt::RestorationPhaseMode;
-    return (*progress_)(info);
+    // An exception must not unwind through Ipopt's frames: record it and stop the solve.
+    try {
+      return (*progress_)(info);
+    } catch (const std::exception& e) {
+      if (callback_error_.empty()) callback_error_ = std::string("progress callback: ") + e.what();
+    } catch (...) {
+      if (callback_error_.empty()) callback_error_ = "progress callback: unknown exception";
+    }
+    return false;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
@@ -245,6 +187,9 @@ class NlpAdapter : public Ipopt::TNLP {
     } catch (const std::exception& e) {
       if (callback_error_.empty()) callback_error_ = e.what();
       ok = false;
+    } catch (...) {
+      if (callback_error_.empty()) callback_error_ = "unknown exception";
+      ok = false;
     }
     callback_s_ += Seconds(start);
     return ok;
@@ -253,6 +198,9 @@ class NlpAdapter : public Ipopt::TNLP {
   core::Nlp* nlp_;
   const WarmStart* warm_;
   const ProgressCallback* progress_;
+  double max_wall_time_;
+  Clock::time_point started_ = Clock::now();
+  bool wall_time_exceeded_ = false;
   SolveReport* report_;
   double callback_s_ = 0.0;
   int last_iteration_ = 0;
@@ -330,19 +278,23 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   report.nlp.jacobian_nnz = static_cast<long>(nlp.JacobianPattern().nnz());
   report.nlp.hessian_nnz = static_cast<long>(nlp.HessianPattern().nnz());
 
+  // Failures before Ipopt runs return the starting point, so that callers always have a point.
   auto fail = [&](const std::string& status, const std::string& message) {
     report.status = status;
     report.message = message;
+    report.x.assign(n, 0.0);
+    nlp.InitialGuess(report.x.data());
+    report.objective = std::nan("");
     report.timing.total_s = Seconds(start);
     return report;
   };
   if (!warm.x.empty() && static_cast<int>(warm.x.size()) != n)
-    return fail("invalid_problem_definition", "warm start x has the wrong length");
+    return fail(status::kInvalidProblem, "warm start x has the wrong length");
   if (!warm.lambda.empty() && static_cast<int>(warm.lambda.size()) != m)
-    return fail("invalid_problem_definition", "warm start lambda has the wrong length");
+    return fail(status::kInvalidProblem, "warm start lambda has the wrong length");
   if ((!warm.z_lower.empty() && static_cast<int>(warm.z_lower.size()) != n) ||
       (!warm.z_upper.empty() && static_cast<int>(warm.z_upper.size()) != n))
-    return fail("invalid_problem_definition", "warm start z has the wrong length");
+    return fail(status::kInvalidProblem, "warm start z has the wrong length");
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   // Silence Ipopt before Initialize() so that not even the banner prints unless asked.
@@ -350,35 +302,53 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   if (options_.print_level <= 0) app->Options()->SetStringValue("sb", "yes");
   std::string error;
   for (const auto& [name, value] : Defaults())
-    if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
+    if (!SetTypedOption(GetRawPtr(app), name, value, &error))
+      return fail(status::kInvalidOption, error);
   if (options_.max_iter >= 0) app->Options()->SetIntegerValue("max_iter", options_.max_iter);
   if (options_.max_cpu_time > 0)
     app->Options()->SetNumericValue("max_cpu_time", options_.max_cpu_time);
   for (const auto& [name, value] : options_.ipopt)
-    if (!SetTypedOption(GetRawPtr(app), name, value, &error)) return fail("invalid_option", error);
+    if (!SetTypedOption(GetRawPtr(app), name, value, &error))
+      return fail(status::kInvalidOption, error);
   if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
 
   if (app->Initialize() != Ipopt::Solve_Succeeded)
-    return fail("invalid_option", "Ipopt could not be initialised");
+    return fail(status::kInvalidOption, "Ipopt could not be initialised");
 
-  Ipopt::SmartPtr<NlpAdapter> adapter = new NlpAdapter(&nlp, &warm, &options_.progress, &report);
+  Ipopt::SmartPtr<NlpAdapter> adapter =
+      new NlpAdapter(&nlp, &warm, &options_.progress, options_.max_wall_time, &report);
   const auto ipopt_start = Clock::now();
-  Ipopt::ApplicationReturnStatus status;
+  Ipopt::ApplicationReturnStatus code;
   try {
-    status = app->OptimizeTNLP(GetRawPtr(adapter));
+    code = app->OptimizeTNLP(GetRawPtr(adapter));
   } catch (const std::exception& e) {
-    status = Ipopt::NonIpopt_Exception_Thrown;
+    code = Ipopt::NonIpopt_Exception_Thrown;
     error = e.what();
+  } catch (...) {
+    code = Ipopt::NonIpopt_Exception_Thrown;
+    error = "unknown exception";
   }
   const double ipopt_s = Seconds(ipopt_start);
-  DescribeStatus(status, &report.status, &report.message);
-  if (!adapter->callback_error().empty())
-    report.message += "; first error in a callback: " + adapter->callback_error();
-  else if (!error.empty())
+  report.status = IpoptStatusWord(code, &report.message);
+  if (adapter->wall_time_exceeded()) {
+    report.status = status::kMaximumTime;
+    report.message = "the wall-clock limit (" + std::to_string(options_.max_wall_time) +
+                     " s) was reached";
+  } else if (!adapter->callback_error().empty() && !Converged(report.status)) {
+    // A callback threw: that, not Ipopt's reaction to the failed evaluation, is the cause.
+    report.status = status::kEvaluationError;
+    report.message = "an exception in a callback ended the solve (Ipopt: " + report.message +
+                     "): " + adapter->callback_error();
+  } else if (!adapter->callback_error().empty()) {
+    report.message += "; an evaluation threw at a trial point (Ipopt cut the step): " +
+                      adapter->callback_error();
+  } else if (!error.empty()) {
     report.message += ": " + error;
+  }
 
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   report.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();
+  report.last_iterate = adapter->finalized();
   if (!adapter->finalized()) {
     // Ipopt stopped before having a point (e.g. NaN at the initial guess): report the start.
     report.x.assign(n, 0.0);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/nlp.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::solvers {
 
@@ -38,14 +39,19 @@ struct NlpSize {
 
 /// The outcome of one solve.
 struct SolveReport {
-  /// "solved", or Ipopt's status word: "solved_to_acceptable_level",
-  /// "maximum_iterations_exceeded", "maximum_cpu_time_exceeded", "infeasible_problem_detected",
-  /// "restoration_failed", "invalid_number_detected", "user_requested_stop", "invalid_option", ...
+  /// A word of the status vocabulary (solvers/solve_status.h): "solved", "acceptable",
+  /// "maximum_iterations", "maximum_cpu_time", "maximum_time", "restoration_failed",
+  /// "infeasible", "invalid_number", "evaluation_error", "user_stop", "invalid_option", ...
   std::string status;
   std::string message;  ///< one human-readable sentence about the status
   int iterations = 0;
   double objective = 0.0;  ///< f(x) at the returned point (unscaled)
-  std::vector<double> x;   ///< the returned point
+  /// The returned point: Ipopt's last iterate (finalize_solution) whatever the status, or the
+  /// starting point when Ipopt handed back none (see `last_iterate`).
+  std::vector<double> x;
+  /// True when x is the point Ipopt returned; false when Ipopt stopped before it had one (an
+  /// invalid option, or a failure Ipopt does not finalize) and x is the starting point.
+  bool last_iterate = false;
   std::vector<double> g;   ///< g(x) at the returned point
   std::vector<double>
       lambda;  ///< constraint multipliers, sign convention ∇f + J_gᵀλ − z_L + z_U = 0
@@ -56,7 +62,9 @@ struct SolveReport {
   SolveTiming timing;
   NlpSize nlp;
 
-  bool solved() const { return status == "solved"; }
+  bool solved() const { return status == status::kSolved; }
+  /// solved or acceptable (Converged in solvers/solve_status.h).
+  bool converged() const { return Converged(status); }
   /// Several lines: status, iterations, objective, violation, sizes and timing.
   std::string Summary() const;
 };
@@ -70,7 +78,8 @@ struct IterationInfo {
   bool restoration = false;  ///< in Ipopt's feasibility-restoration phase
 };
 
-/// Called once per iteration; return false to stop the solve (status "user_requested_stop").
+/// Called once per iteration; return false to stop the solve (status "user_stop"). An exception
+/// thrown from it stops the solve too, with status "evaluation_error" and its text in message.
 using ProgressCallback = std::function<bool(const IterationInfo&)>;
 
 struct IpoptSolverOptions {
@@ -79,6 +88,9 @@ struct IpoptSolverOptions {
   std::map<std::string, std::string> ipopt;
   int max_iter = -1;           ///< < 0: Ipopt's default (3000)
   double max_cpu_time = -1.0;  ///< seconds; < 0: Ipopt's default (1e6)
+  /// Wall-clock seconds; ≤ 0: none. Ipopt 3.11 has no max_wall_time, so invoc checks it itself
+  /// once per iteration (in intermediate_callback) and stops with status "maximum_time".
+  double max_wall_time = -1.0;
   int print_level = 0;         ///< Ipopt's print_level (0: silent, 5: Ipopt's usual log)
   ProgressCallback progress;   ///< optional
 };
@@ -107,11 +119,12 @@ class IpoptSolver {
 
   const IpoptSolverOptions& options() const { return options_; }
 
-  /// Solves `nlp` from its initial guess (or `warm`). Never throws for solver outcomes; a
-  /// std::exception thrown by the Nlp's callbacks ends the solve with status
-  /// "invalid_number_detected" or Ipopt's status and the exception text in `message`.
-  /// A non-finite value (NaN, inf) returned by a callback is reported to Ipopt as an evaluation
-  /// error, which makes it shorten the step.
+  /// Solves `nlp` from its initial guess (or `warm`). Never throws for solver outcomes: a
+  /// std::exception thrown by the Nlp's functions or the progress callback is caught before it
+  /// reaches Ipopt and ends the solve with status "evaluation_error", the exception text in
+  /// `message`. A non-finite value (NaN, inf) returned by a function is reported to Ipopt as an
+  /// evaluation error: at a trial point Ipopt shortens the step; at the starting point it stops
+  /// with "invalid_number".
   SolveReport Solve(core::Nlp& nlp, const WarmStart& warm = {}) const;
 
   /// The defaults above, as name → value text.

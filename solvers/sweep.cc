@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -18,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solvers/solve_status.h"
 #include "solvers/sweep_ledger.h"
 
 namespace invoc::solvers {
@@ -303,7 +305,7 @@ SweepRun RunOne(SweepWorker& worker, int index, const std::vector<double>& start
     run = worker.Run(index, start);
   } catch (const std::exception& e) {
     run = SweepRun{};
-    run.status = "error";
+    run.status = status::kInternalError;
     run.message = e.what();
   }
   run.index = index;
@@ -357,28 +359,47 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
     bool open = true;
   };
   std::vector<Child> children(jobs);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  for (int t = 0; t < jobs; ++t) {
+  // Forks child t (also to replace one that died: the parent still holds the set-up worker).
+  auto spawn = [&](int t) {
+    std::fflush(stdout);
+    std::fflush(stderr);
     int down[2], up[2];
-    if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error("sweep: pipe failed");
+    if (::pipe(down) != 0) throw std::runtime_error("sweep: pipe failed");
+    if (::pipe(up) != 0) {
+      ::close(down[0]), ::close(down[1]);
+      throw std::runtime_error("sweep: pipe failed");
+    }
     const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("sweep: fork failed");
+    if (pid < 0) {
+      for (int fd : {down[0], down[1], up[0], up[1]}) ::close(fd);
+      throw std::runtime_error("sweep: fork failed");
+    }
     if (pid == 0) {
       ::signal(SIGINT, SIG_DFL);
       ::close(down[1]);
       ::close(up[0]);
-      for (int u = 0; u < t; ++u) {  // the earlier children's pipes are not this child's
-        ::close(children[u].to);
-        ::close(children[u].from);
+      for (int u = 0; u < jobs; ++u) {  // the other children's pipes are not this child's
+        if (u == t) continue;
+        if (children[u].to >= 0) ::close(children[u].to);
+        if (children[u].open && children[u].from >= 0) ::close(children[u].from);
       }
       ChildMain(worker, starts, t, down[0], up[1]);
     }
     ::close(down[0]);
     ::close(up[1]);
+    children[t] = Child{};
     children[t].pid = pid;
     children[t].to = down[1];
     children[t].from = up[0];
+  };
+  // A child that dies leaves a pipe without a reader: writing to it must fail with EPIPE (then
+  // the run is recorded as crashed), not kill this process with SIGPIPE.
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+  for (int t = 0; t < jobs; ++t) {
+    children[t].open = false;  // not yet forked: no pipes of its to close in the others
+    spawn(t);
   }
   std::size_t next = 0;
   auto hand_out = [&](Child& c) {
@@ -418,24 +439,38 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
         ::close(c.from);
         if (c.to >= 0) ::close(c.to);
         c.to = -1;
-        int status = 0;
-        ::waitpid(c.pid, &status, 0);
+        int wstatus = 0;
+        ::waitpid(c.pid, &wstatus, 0);
         c.pid = -1;
         if (c.running >= 0) {  // it died inside a run: record that run as failed
           SweepRun run;
           run.index = c.running;
           run.initial_weights = starts[c.running];
-          run.status = "error";
-          run.message = WIFSIGNALED(status)
+          run.status = status::kWorkerCrashed;
+          run.message = WIFSIGNALED(wstatus)
                             ? "the worker process died (signal " +
-                                  std::to_string(WTERMSIG(status)) + ")"
-                            : "the worker process exited";
+                                  std::to_string(WTERMSIG(wstatus)) + ", " +
+                                  strsignal(WTERMSIG(wstatus)) + ") during this run"
+                            : "the worker process exited (status " +
+                                  std::to_string(WEXITSTATUS(wstatus)) + ") during this run";
           run.worker = static_cast<int>(&c - children.data());
           c.running = -1;
           try {
             ledger.Finished(run);
           } catch (...) {
             if (!failure) failure = std::current_exception();
+            next = pending.size();
+          }
+          // The other runs go on: a new child takes this one's place while runs are left.
+          if (next < pending.size()) {
+            const int t = static_cast<int>(&c - children.data());
+            try {
+              spawn(t);
+              hand_out(children[t]);
+            } catch (...) {
+              if (!failure) failure = std::current_exception();
+              next = pending.size();
+            }
           }
         }
         continue;
@@ -459,6 +494,7 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
   }
   for (Child& c : children)
     if (c.pid > 0) ::waitpid(c.pid, nullptr, 0);
+  ::sigaction(SIGPIPE, &previous, nullptr);
   if (failure) std::rethrow_exception(failure);
 }
 

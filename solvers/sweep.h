@@ -49,7 +49,9 @@ struct SweepRun {
   int index = -1;
   std::vector<double> initial_weights;
   std::vector<double> final_weights;  ///< empty when the run produced no point
-  std::string status;                 ///< "solved", the solver's status word, or "error"
+  /// A word of solvers/solve_status.h: the solver's, "internal_error" (the worker threw), or
+  /// "worker_crashed" (its process died during the run; the other runs go on).
+  std::string status;
   std::string message;
   bool success = false;
   int iterations = 0;
@@ -69,7 +71,7 @@ class SweepWorker {
  public:
   virtual ~SweepWorker() = default;
   /// Identification from `start`. Should not throw for solver outcomes; an exception is
-  /// recorded as status "error" with its message.
+  /// recorded as status "internal_error" with its message.
   virtual SweepRun Run(int index, const std::vector<double>& start) = 0;
 };
 /// Makes the worker of thread (or rank) `worker`. Called one at a time (under a lock): workers

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/solve_status.h"
 #include "solvers/sweep.h"
 #include "solvers/sweep_ledger.h"
 
@@ -79,7 +80,7 @@ void Work(const std::vector<std::vector<double>>& starts, const SweepWorkerFacto
       run = worker->Run(index, starts[index]);
     } catch (const std::exception& e) {
       run = SweepRun{};
-      run.status = "error";
+      run.status = status::kInternalError;
       run.message = e.what();
     }
     run.index = index;

@@ -83,7 +83,7 @@ TEST(IpoptSolver, IterationLimitIsAStatus) {
   IpoptSolverOptions options;
   options.max_iter = 3;  // Rosenbrock from (−1.2, 1) needs about 20
   const SolveReport r = IpoptSolver(options).Solve(nlp);
-  EXPECT_EQ(r.status, "maximum_iterations_exceeded");
+  EXPECT_EQ(r.status, "maximum_iterations");
   EXPECT_EQ(r.iterations, 3);
   EXPECT_FALSE(r.solved());
   EXPECT_EQ(r.x.size(), 2u);
@@ -96,7 +96,7 @@ TEST(IpoptSolver, OptionsPassThroughTypedByIpoptsRegistry) {
   options.ipopt["tol"] = "1e-10";             // numeric option
   options.ipopt["mu_strategy"] = "adaptive";  // string option
   const SolveReport r = IpoptSolver(options).Solve(nlp);
-  EXPECT_EQ(r.status, "maximum_iterations_exceeded");
+  EXPECT_EQ(r.status, "maximum_iterations");
   EXPECT_EQ(r.iterations, 2);
 }
 
@@ -154,7 +154,7 @@ TEST(IpoptSolver, ProgressCallbackSeesEveryIterationAndCanStop) {
 
   options.progress = [](const IterationInfo& info) { return info.iteration < 2; };
   const SolveReport stopped = IpoptSolver(options).Solve(nlp);
-  EXPECT_EQ(stopped.status, "user_requested_stop");
+  EXPECT_EQ(stopped.status, "user_stop");
   EXPECT_EQ(stopped.iterations, 2);
 }
 
@@ -178,7 +178,7 @@ TEST(IpoptSolver, WarmStartOfTheWrongLengthIsAStatus) {
   core::SymbolicNlp nlp(zoo::HockSchittkowskiProblem("hs071").spec);
   WarmStart warm;
   warm.x = {1.0, 2.0};
-  EXPECT_EQ(IpoptSolver().Solve(nlp, warm).status, "invalid_problem_definition");
+  EXPECT_EQ(IpoptSolver().Solve(nlp, warm).status, "invalid_problem");
 }
 
 TEST(IpoptSolver, NanDuringTheSolveMakesIpoptShortenTheStep) {

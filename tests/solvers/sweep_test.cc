@@ -4,6 +4,7 @@
 #include "solvers/sweep.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,7 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <thread>
+
+#include "solvers/solve_status.h"
 
 namespace invoc::solvers {
 namespace {
@@ -24,7 +28,7 @@ class FakeWorker : public SweepWorker {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     SweepRun r;
     r.success = index % 7 != 5;
-    r.status = r.success ? "solved" : "maximum_iterations_exceeded";
+    r.status = r.success ? "solved" : "maximum_iterations";
     r.final_weights = w[0] >= 0.5 ? std::vector<double>{0.8, 0.2, 0.0}
                                   : std::vector<double>{0.1 + 1e-6 * w[1], 0.3, 0.6 - 1e-6 * w[1]};
     r.objective = w[0] >= 0.5 ? 1.0 : 2.0;
@@ -167,6 +171,50 @@ TEST(RunSweep, StoppedAndResumedLosesAndRepeatsNothing) {
   // Resuming with another seed's starts is refused.
   const auto other = SweepStarts(SweepInit::kRandom, 3, 25, 12);
   EXPECT_THROW(RunSweep(other, Factory(), o), std::runtime_error);
+}
+
+/// A worker whose process dies in some runs: SIGKILL in run 3 (as the OOM killer or a user would),
+/// _exit(3) in run 6, an exception in run 8. The others behave like FakeWorker.
+class CrashingWorker : public FakeWorker {
+ public:
+  SweepRun Run(int index, const std::vector<double>& w) override {
+    if (index == 3) ::raise(SIGKILL);
+    if (index == 6) ::_exit(3);
+    if (index == 8) throw std::runtime_error("no memory for the KKT matrix");
+    return FakeWorker::Run(index, w);
+  }
+};
+
+TEST(RunSweep, ACrashedWorkerIsRecordedAndTheOtherRunsGoOn) {
+  const auto starts = SweepStarts(SweepInit::kRandom, 3, 14, 7);
+  SweepOptions o;
+  o.results_path = TempPath("crash.jsonl");
+  o.jobs = 2;  // runs 3 and 6 kill their processes: replacements must take the runs left
+  const SweepOutcome out =
+      RunSweep(starts, [](int) { return std::make_unique<CrashingWorker>(); }, o);
+  ASSERT_EQ(out.runs.size(), 14u);
+  for (const SweepRun& r : out.runs) {
+    SCOPED_TRACE("run " + std::to_string(r.index));
+    if (r.index == 3) {
+      EXPECT_EQ(r.status, status::kWorkerCrashed);
+      EXPECT_NE(r.message.find("signal 9"), std::string::npos) << r.message;
+      EXPECT_FALSE(r.success);
+    } else if (r.index == 6) {
+      EXPECT_EQ(r.status, status::kWorkerCrashed);
+      EXPECT_NE(r.message.find("exited (status 3)"), std::string::npos) << r.message;
+    } else if (r.index == 8) {
+      EXPECT_EQ(r.status, status::kInternalError);
+      EXPECT_NE(r.message.find("KKT matrix"), std::string::npos);
+    } else {
+      EXPECT_EQ(r.status, r.index % 7 == 5 ? "maximum_iterations" : "solved");
+      EXPECT_EQ(r.initial_weights, starts[r.index]);
+    }
+  }
+  // The results file (the sweep's table) holds the same 14 runs, the crashed ones included.
+  const auto lines = ReadSweepResults(o.results_path);
+  ASSERT_EQ(lines.size(), 14u);
+  EXPECT_EQ(lines[3].status, status::kWorkerCrashed);
+  std::remove(o.results_path.c_str());
 }
 
 TEST(ClusterSweepSolutions, TwoBasinsAndTheFailures) {
