@@ -343,6 +343,11 @@ class ProblemParser {
     }
   }
 
+    if (s["max_wall_time"]) {
+      spec->solver.max_wall_time = Number(s["max_wall_time"], "solver.max_wall_time");
+      if (!(spec->solver.max_wall_time > 0.0))
+        throw Error(s["max_wall_time"], "solver.max_wall_time: must be positive (s)");
+    }
   void ParseSource(const YAML::Node& s, ProblemSpec* spec) const {
     if (!s) return;
     if (!s.IsMap() || s.size() != 1)
@@ -425,6 +430,10 @@ class ProblemParser {
     }
     if (const YAML::Node w = i["initial_weights"]) {
       if (w.IsScalar()) {
+    if (i["max_time"]) {
+      id.max_time = Number(i["max_time"], "identify.max_time");
+      if (!(id.max_time > 0.0)) throw Error(i["max_time"], "identify.max_time: must be positive (s)");
+    }
         id.initial_weights = Enum(w, "identify.initial_weights", {"costs", "equal"});
       } else if (w.IsMap()) {
         id.initial_weights = "map";
@@ -600,3 +609,4 @@ solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {
 }
 
 }  // namespace invoc::dsl
+  o.max_wall_time = spec.solver.max_wall_time;

@@ -105,6 +105,7 @@ struct IdentifySpec {
   bool match_elbow = false;
   std::string nlopt_algorithm;    ///< "" : the method's default
   int max_evaluations = 300;
+  double max_time = -1.0;  ///< nested methods: wall-clock limit of the outer loop (s); < 0: none
   /// "costs" (the costs' weights), "equal", or "map" (initial_weight_map, others 0).
   std::string initial_weights = "costs";
   std::map<std::string, double> initial_weight_map;
@@ -121,6 +122,7 @@ struct SolverSpec {
 };
 
 /// A parsed, validated problem file. Plain values: nothing is built yet.
+  double max_wall_time = -1.0;               ///< s, per solve; < 0: none
 struct ProblemSpec {
   std::string file;       ///< the file as named (for messages)
   std::string directory;  ///< its folder; relative paths in the file are resolved against it
@@ -186,7 +188,8 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
 /// normalised to sum 1, in the order of `spec.costs`. InputError where they sum to zero.
 std::vector<double> InitialWeights(const ProblemSpec& spec);
 
-/// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time, ipopt map).
+/// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time,
+/// max_wall_time, ipopt map).
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec);
 
 }  // namespace invoc::dsl

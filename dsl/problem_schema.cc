@@ -43,6 +43,8 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "obj_scaling_factor, mumps_pivot_order, ...)"},
       {"solver.max_iter", "integer", "3000", "iteration limit (Ipopt's max_iter)"},
       {"solver.max_cpu_time", "number", "1e6", "CPU-time limit in seconds (Ipopt's max_cpu_time)"},
+      {"solver.max_wall_time", "number", "",
+       "wall-clock limit of each solve in seconds (checked by invoc once per Ipopt iteration)"},
       {"solver.print_level", "integer", "0", "Ipopt's own log level (0 silent ... 12)"},
       {"source", "map", "",
        "identify and transfer: where the recorded motion comes from; exactly one kind"},
@@ -117,6 +119,8 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "nested-gradient when absent)"},
       {"identify.max_evaluations", "integer", "300",
        "nested methods: the limit of outer objective evaluations, >= 1"},
+      {"identify.max_time", "number", "",
+       "nested methods: wall-clock limit of the whole outer loop in seconds (NLopt's maxtime)"},
       {"identify.initial_weights", "string or map", "costs",
        "the starting weights: costs (the weights given in costs, 1/n where absent), equal (1/n), "
        "or a map term: weight over the cost terms (unlisted terms start at 0); normalised to "
