@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/solve_limits.h"
 #include "core/derivative_check.h"
 #include "core/kkt.h"
 #include "costs/reaching_problem.h"
@@ -30,6 +31,7 @@ struct CheckOptions {
   double step = 1e-5;
   double tolerance = 1e-6;
   bool kkt = false;
+  SolveLimits limits;  ///< with --solve
 };
 
 // The start x0 shifted by pseudo-random amounts in [0.05, 0.3], to stay off special values (zeros,
@@ -124,6 +126,7 @@ int RunCheck(const CheckOptions& opts) {
 
     if (opts.solve) {
       solvers::IpoptSolverOptions solver_options;
+      ApplySolveLimits(opts.limits, &solver_options);
       if (opts.progress) {
         solver_options.progress = [](const solvers::IterationInfo& it) {
           std::printf("    iter %3d  f %+.8e  inf_pr %.2e  inf_du %.2e%s\n", it.iteration,
@@ -159,6 +162,7 @@ void RegisterCheckCommand(CommandRegistry& registry) {
   cmd->add_option("--problem", opts.problems, "only these zoo problems (hs071, rosenbrock, ...)");
   cmd->add_flag("--solve", opts.solve, "also solve each problem with Ipopt");
   cmd->add_flag("--progress", opts.progress, "with --solve: print one line per Ipopt iteration");
+  AddSolveLimitOptions(cmd, &opts.limits, false);
   cmd->add_option("--step", opts.step, "relative finite-difference step h (default 1e-5)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance", opts.tolerance,

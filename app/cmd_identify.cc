@@ -9,7 +9,8 @@
 // rmsd_mm, initial_weights, single-term RMSDs, the identifiability report, for kkt the
 // stationarity residual and the lower-level range check), trajectory.csv of the identified
 // motion, paths.svg (recorded vs computed paths, Fig. 6) and single_terms.svg (Fig. 7).
-// Exit status 0 solved, 1 not converged (files written), 2 bad input.#include <chrono>
+// Exit status 0 solved, 1 not converged (files written, from the last iterate), 2 bad input.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "app/command.h"
 #include "app/identify_input.h"
 #include "app/identify_run.h"
+#include "app/solve_limits.h"
 #include "dsl/yaml_error.h"
 #include "problems/trajectory_csv.h"
 
@@ -31,6 +33,7 @@ struct IdentifyOptions {
   std::string out;
   std::string method;  ///< "" : identify.method of the file
   bool quiet = false;
+  SolveLimits limits;
 };
 
 int RunIdentify(const IdentifyOptions& opts) {
@@ -40,7 +43,9 @@ int RunIdentify(const IdentifyOptions& opts) {
   ro.quiet = opts.quiet;
   ro.out = opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   try {
-    const IdentifyInput input = LoadIdentifyInput(opts.file, opts.method);
+    IdentifyInput input = LoadIdentifyInput(opts.file, opts.method);
+    ApplySolveLimits(opts.limits, &input.spec);
+    ApplySolveLimits(opts.limits, &input.identify);
     ro.recording_name = input.spec.source->file;
     const IdentifyRunSummary s = RunIdentification(input, ro);
     return s.converged ? kExitSuccess : kExitNotConverged;
@@ -72,6 +77,7 @@ void RegisterIdentifyCommand(CommandRegistry& registry) {
   cmd->add_option("--method", opts.method,
                   "bilevel method: kkt | nested | nested-gradient (overrides identify.method)")
       ->check(CLI::IsMember({"kkt", "nested", "nested-gradient"}));
+  AddSolveLimitOptions(cmd, &opts.limits, true);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "

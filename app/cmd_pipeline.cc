@@ -27,10 +27,12 @@
 #include "app/identify_input.h"
 #include "app/identify_run.h"
 #include "app/result_files.h"
+#include "app/solve_limits.h"
 #include "dsl/pipeline_loader.h"
 #include "dsl/yaml_error.h"
 #include "problems/clustering.h"
 #include "problems/tracking_source.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::app {
 namespace {
@@ -43,6 +45,7 @@ struct PipelineOptions {
   std::string out;
   int threads = 0;
   bool quiet = false;
+  SolveLimits limits;
 };
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
@@ -100,6 +103,7 @@ int RunPipeline(const PipelineOptions& opts) {
   const bool loaded = [&] {
     try {
       spec = dsl::LoadPipelineFile(opts.file);
+      ApplySolveLimits(opts.limits, &spec.problem);
       model = dsl::LoadProblemModel(spec.problem);
       dsl::CheckAgainstModel(spec.problem, model);
       if (!spec.ground_truth.empty()) truth = ReadGroundTruth(spec.ground_truth);
@@ -164,6 +168,7 @@ int RunPipeline(const PipelineOptions& opts) {
   // --- identify each representative -------------------------------------------------------------
   nlohmann::json clusters = nlohmann::json::array();
   bool all_converged = true;
+  int failed_clusters = 0, input_errors = 0;
   std::vector<std::string> terms;
   std::ostringstream rows;
   for (int c = 0; c < cl.k; ++c) {
@@ -178,17 +183,33 @@ int RunPipeline(const PipelineOptions& opts) {
     ro.out = out / name;
     ro.quiet = true;
     ro.started = Clock::now();
+    // A cluster that cannot be identified (its representative out of reach, a folder that
+    // cannot be written, …) is recorded with its status and message; the others go on.
     IdentifyRunSummary s;
+    std::string error;
     try {
       const IdentifyInput input =
           MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, reps[c]);
       s = RunIdentification(input, ro);
     } catch (const dsl::InputError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const std::runtime_error& e) {
-      std::cerr << "invoc pipeline: " << name << ": " << e.what() << "\n";
-      return kExitBadInput;
+      error = e.what();
+      s.status = solvers::status::kInvalidProblem;
+    } catch (const std::exception& e) {
+      error = e.what();
+      s.status = solvers::status::kInternalError;
+    }
+    if (!error.empty()) {
+      ++failed_clusters;
+      input_errors += s.status == solvers::status::kInvalidProblem;
+      std::cerr << "invoc pipeline: " << name << ": " << error << "\n";
+      s.rmsd_mm = std::nan("");
+      try {
+        WriteFileAtomically(out / name / "result.json",
+                            JsonText({{"command", "identify"}, {"file", ro.file},
+                                      {"status", s.status}, {"message", error}}));
+      } catch (const std::exception& e) {
+        std::cerr << "invoc pipeline: " << name << ": " << e.what() << "\n";
+      }
     }
     if (terms.empty()) terms = s.terms;
     all_converged = all_converged && s.converged;
@@ -210,6 +231,7 @@ int RunPipeline(const PipelineOptions& opts) {
     j["weights"] = w;
     j["rmsd_mm"] = s.rmsd_mm;
     j["status"] = s.status;
+    if (!error.empty()) j["message"] = error;
     j["converged"] = s.converged;
     j["iterations"] = s.iterations;
     j["time_s"] = s.total_s;
@@ -223,7 +245,7 @@ int RunPipeline(const PipelineOptions& opts) {
       j["type_fraction"] = static_cast<double>(most) / cl.sizes[c];
       type_cell = best + " (" + std::to_string(most) + "/" + std::to_string(cl.sizes[c]) + ")";
       const auto tw = truth.weights.find(best);
-      if (tw != truth.weights.end()) {
+      if (tw != truth.weights.end() && error.empty()) {
         nlohmann::json hidden = nlohmann::json::object();
         double l1 = 0.0;
         for (std::size_t i = 0; i < s.terms.size(); ++i) {
@@ -262,7 +284,9 @@ int RunPipeline(const PipelineOptions& opts) {
   result["command"] = "pipeline";
   result["file"] = opts.file;
   result["title"] = spec.title;
-  result["status"] = all_converged ? "solved" : "not_converged";
+  result["status"] = all_converged                ? "solved"
+                     : failed_clusters == cl.k ? "failed"
+                                               : "not_converged";
   result["problem"] = spec.problem_file;
   result["method"] = problems::ClusterMethodName(copts.method);
   result["identify_method"] =
@@ -301,6 +325,8 @@ int RunPipeline(const PipelineOptions& opts) {
   if (!opts.quiet)
     std::printf("wrote %s/{clusters.csv, result.json, summary.md, cluster_<c>/} (%.1f s)\n",
                 out.string().c_str(), Seconds(t0, Clock::now()));
+  // Every cluster rejected as bad input: the input is bad (2); otherwise 1 when any failed.
+  if (input_errors == cl.k) return kExitBadInput;
   return all_converged ? kExitSuccess : kExitNotConverged;
 }
 
@@ -314,11 +340,13 @@ void RegisterPipelineCommand(CommandRegistry& registry) {
   cmd->add_option("FILE", opts.file, "pipeline file (YAML, docs/sources.md)")->required();
   cmd->add_option("--out", opts.out, "output folder (default: results/<FILE stem>)");
   cmd->add_option("--threads", opts.threads, "threads of the DTW matrix (default: all cores)");
+  AddSolveLimitOptions(cmd, &opts.limits, true);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes clusters.csv, result.json, summary.md and cluster_<c>/ (the identify outputs) into "
-      "--out. Exit status: 0 every cluster identified, 1 some not converged (files written), 2 "
-      "bad input.");
+      "--out; a cluster that fails is recorded with its status and the others go on. Exit "
+      "status: 0 every cluster identified, 1 some not converged or failed (files written), 2 "
+      "bad input (also when every cluster was rejected as bad input).");
 }
 
 }  // namespace invoc::app

@@ -1,7 +1,8 @@
-// invoc solve FILE [--out DIR] [--quiet]: the forward problem — the optimal reaching motion of the
+// invoc solve FILE [--out DIR] [--max-iter N] [--max-time S] [--quiet]: the forward problem — the optimal reaching motion of the
 // file's arm for the file's cost weights. Writes result.json, trajectory.csv and hand.svg into
-// DIR (default results/<FILE stem>/). Exit status 0 solved, 1 not converged (files written),
-// 2 bad input.
+// DIR (default results/<FILE stem>/), also when the solver fails: then from its last iterate, with
+// the status word (solvers/solve_status.h) in result.json. Exit status 0 solved, 1 not converged
+// (files written), 2 bad input or a file that cannot be written.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include "app/command.h"
 #include "app/result_files.h"
+#include "app/solve_limits.h"
 #include "costs/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "solvers/ipopt_solver.h"
@@ -28,6 +30,7 @@ struct SolveOptions {
   std::string file;
   std::string out;
   bool quiet = false;
+  SolveLimits limits;
 };
 
 /// Progress lines are printed for every kEvery-th Ipopt iteration (and the last one).
@@ -61,6 +64,7 @@ int RunSolve(const SolveOptions& opts) {
   costs::ReachingSpec reaching;
   try {
     spec = dsl::LoadProblemFile(opts.file);
+    ApplySolveLimits(opts.limits, &spec);
     models::ArmModel model = dsl::LoadProblemModel(spec);
     dsl::CheckAgainstModel(spec, model);
     reaching = dsl::MakeReachingSpec(spec, std::move(model));
@@ -121,7 +125,7 @@ int RunSolve(const SolveOptions& opts) {
   result["start_q"] = Array(problem->start_q());
   result["goal_q"] = Array(problem->goal_q());
   nlohmann::json term_values = nlohmann::json::object(), references = nlohmann::json::object();
-  // A solve that failed before its first iterate returns no point: report the initial guess.
+  // The solver's last iterate; the initial guess where it returned none (report.last_iterate).
   std::vector<double> x = report.x;
   if (x.empty()) {
     core::Nlp& nlp = problem->transcription().nlp();
@@ -181,10 +185,12 @@ void RegisterSolveCommand(CommandRegistry& registry) {
   cmd->add_option("--out", opts.out,
                   "output folder for result.json, trajectory.csv and hand.svg (default: "
                   "results/<FILE stem>)");
+  AddSolveLimitOptions(cmd, &opts.limits, false);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
-      "Writes result.json, trajectory.csv and hand.svg into --out. Exit status: 0 solved, 1 the "
-      "solver did not converge (results still written), 2 bad input.");
+      "Writes result.json, trajectory.csv and hand.svg into --out (from the last iterate when the "
+      "solver fails; result.json's status says why). Exit status: 0 solved, 1 the solver did not "
+      "converge (results still written), 2 bad input or an output that cannot be written.");
 }
 
 }  // namespace invoc::app

@@ -27,6 +27,7 @@
 #include "app/command.h"
 #include "app/identify_input.h"
 #include "app/result_files.h"
+#include "app/solve_limits.h"
 #include "app/svg_plot.h"
 #include "costs/identify_problem.h"
 #include "solvers/bilevel_kkt.h"
@@ -51,6 +52,7 @@ struct SweepCommandOptions {
   double cluster_tolerance = 1e-3;
   int stop_after = -1;
   bool quiet = false;
+  SolveLimits limits;
 };
 
 /// One worker: its own IdentifyProblem and, for kkt, its own KKT NLP, built once and re-started
@@ -103,6 +105,7 @@ class IdentifySweepWorker : public solvers::SweepWorker {
       nopts.use_gradient = input_.identify.method == "nested-gradient";
       nopts.algorithm = input_.identify.nlopt_algorithm;
       nopts.max_evaluations = input_.identify.max_evaluations;
+      nopts.max_time_s = input_.identify.max_time > 0 ? input_.identify.max_time : 0.0;
       nopts.inner = options_;
       const solvers::NestedResult res = solvers::SolveNested(
           llp(),
@@ -217,6 +220,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   try {
     init = solvers::ParseSweepInit(opts.init);
     input = LoadIdentifyInput(opts.file);
+    ApplySolveLimits(opts.limits, &input.spec);
+    ApplySolveLimits(opts.limits, &input.identify);
     starts = solvers::SweepStarts(init, static_cast<int>(input.spec.costs.size()), opts.inits,
                                   opts.seed);
   } catch (const dsl::InputError& e) {
@@ -430,11 +435,13 @@ void RegisterSweepCommand(CommandRegistry& registry) {
   cmd->add_option("--stop-after", opts.stop_after,
                   "start at most K new runs, then stop (testing --resume)")
       ->check(CLI::NonNegativeNumber);
+  AddSolveLimitOptions(cmd, &opts.limits, true);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Under `mpirun -np K invoc sweep …` rank 0 hands out runs to ranks 1…K−1 and writes the "
-      "files; the results equal the threaded run's. Exit status: 0 all runs solved, 1 some did "
-      "not converge (files written), 2 bad input.");
+      "files; the results equal the threaded run's. A run whose worker process dies is recorded "
+      "with status worker_crashed and the sweep goes on. Exit status: 0 all runs solved, 1 some "
+      "did not converge or crashed (files written), 2 bad input.");
 }
 
 }  // namespace invoc::app

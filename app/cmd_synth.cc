@@ -53,7 +53,7 @@ int RunSynth(const SynthOptions& opts) {
     if (!opts.quiet)
       std::printf("  solve %d: %s, %d iterations, %.3f s\n", solves, r.status.c_str(),
                   r.iterations, r.timing.total_s);
-    return r.solved() || r.status == "solved_to_acceptable_level" ? r.x : std::vector<double>{};
+    return r.converged() ? r.x : std::vector<double>{};
   };
   problems::SyntheticSet set;
   try {

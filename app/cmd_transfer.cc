@@ -16,6 +16,7 @@
 
 #include "app/command.h"
 #include "app/result_files.h"
+#include "app/solve_limits.h"
 #include "app/svg_plot.h"
 #include "costs/reaching_problem.h"
 #include "dsl/problem_loader.h"
@@ -39,6 +40,7 @@ struct TransferOptions {
   std::string file;
   std::string out;
   bool quiet = false;
+  SolveLimits limits;
 };
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; }
@@ -139,6 +141,7 @@ int RunTransfer(const TransferOptions& opts) {
   double initial_duration = 0.0;
   try {
     spec = dsl::LoadProblemFile(opts.file);
+    ApplySolveLimits(opts.limits, &spec);
     if (!spec.source || !spec.source->robot)
       throw spec.ErrorAt(spec.root_where,
                          "the problem file: invoc transfer needs a robot source (source: robot: "
@@ -419,6 +422,7 @@ void RegisterTransferCommand(CommandRegistry& registry) {
       ->required();
   cmd->add_option("--out", opts.out,
                   "output folder (default: results/<FILE stem>)");
+  AddSolveLimitOptions(cmd, &opts.limits, false);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json, trajectory.csv (nodes), reference_<rate>hz.csv, execution.csv and "

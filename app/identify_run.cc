@@ -195,6 +195,7 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
     nopts.use_gradient = id.method == "nested-gradient";
     nopts.algorithm = id.nlopt_algorithm;
     nopts.max_evaluations = id.max_evaluations;
+    nopts.max_time_s = id.max_time > 0 ? id.max_time : 0.0;
     nopts.inner = solver_options;
     if (!ro.quiet) {
       std::printf("  eval        D (mm²)  weights\n");
@@ -210,7 +211,7 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
           return problem->Distance(xv, g);
         },
         w0, nopts);
-    if (res.status == "invalid_algorithm")
+    if (res.status == solvers::status::kInvalidOption && res.evaluations == 0)
       throw spec.ErrorAt(id.where, "identify.nlopt_algorithm: " + res.message);
     report = res.inner;
     report.status = res.status;

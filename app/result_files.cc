@@ -1,11 +1,15 @@
 #include "app/result_files.h"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -26,24 +30,62 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 }  // namespace
 
+namespace {
+
+/// Removes `<name>.tmp.<pid>` siblings of `path` left by writers that were killed (their pid is
+/// no longer a process). A live pid's temporary is another writer's and is left alone.
+void RemoveStaleTemporaries(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(digits.c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
+
+}  // namespace
+
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
-                                   ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
+                             ec.message());
+  RemoveStaleTemporaries(path);
   fs::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << contents;
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
+  // write(2) and fsync(2) rather than a stream: a reader after a crash of the machine, not only
+  // of the process, must find the old file or the whole new one (the rename is atomic, and the
+  // data is on disk before it).
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  int error = 0;
+  while (done < contents.size()) {
+    const ssize_t k = ::write(fd, contents.data() + done, contents.size() - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      error = k < 0 ? errno : EIO;
+      break;
     }
+    done += static_cast<std::size_t>(k);
+  }
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(error));
   }
   fs::rename(tmp, path, ec);
   if (ec) {
@@ -66,6 +108,9 @@ nlohmann::json ResultJson(const solvers::SolveReport& report,
     w[term_names[i]] = weights[i];
   j["weights"] = w;
   j["iterations"] = report.iterations;
+  // Which point the trajectory files show: the solver's last iterate (the solution when solved),
+  // or the initial guess when the solver returned none.
+  j["point"] = report.last_iterate ? "last_iterate" : "initial_guess";
   j["timing"] = {{"total_s", timing.total_s},
                  {"setup_s", timing.setup_s},
                  {"solver_s", timing.solver_s},

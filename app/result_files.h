@@ -17,8 +17,11 @@
 
 namespace invoc::app {
 
-/// Writes `contents` to `path` via `path.tmp.<pid>` in the same folder and a rename; creates the
-/// folder. Throws std::runtime_error naming the path on failure (the temporary is removed).
+/// Writes `contents` to `path` via `path.tmp.<pid>` in the same folder (written, fsync'd) and a
+/// rename, so that a reader — or the next run after a kill — finds the previous complete file or
+/// the new complete one, never a part. Creates the folder. Removes the temporaries of `path`
+/// that killed writers left (their pid no longer runs). Throws std::runtime_error naming the
+/// path and the system's reason on failure (the temporary is removed).
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
 
 /// The wall-clock split of a command run (s).
@@ -29,8 +32,9 @@ struct ResultTiming {
   double function_evaluations_s = 0.0;
 };
 
-/// The contract keys of result.json: status, message, objective, weights (term → value),
-/// iterations, timing, nlp, constraint_violation. Commands add their own keys to it.
+/// The contract keys of result.json: status (a word of solvers/solve_status.h), message,
+/// objective, weights (term → value), iterations, point ("last_iterate" or "initial_guess"),
+/// timing, nlp, constraint_violation. Commands add their own keys to it.
 nlohmann::json ResultJson(const solvers::SolveReport& report,
                           const std::vector<std::string>& term_names,
                           const std::vector<double>& weights, const ResultTiming& timing);

@@ -60,3 +60,18 @@ add_test(NAME example_kitchen_identify_and_transfer
          COMMAND sh ${INVOC_ROOT}/examples/kitchen-transfer/run.sh $<TARGET_FILE:invoc>
                  ${CMAKE_CURRENT_BINARY_DIR}/kitchen-transfer)
 set_tests_properties(example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 300)
+
+# Solver failures and atomic results end to end (issue 9): limits, infeasible and NaN problems,
+# unwritable outputs, nested evaluation limits (failure_cli_test.cc); SIGKILL at random moments
+# during `invoc solve` (atomic_write_cli_test.cc). Both use the shared runner cli_runner.{h,cc}.
+invoc_test_executable(failure_cli_test
+  SOURCES failure_cli_test.cc cli_runner.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(failure_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(failure_cli_test invoc)
+
+invoc_test_executable(atomic_write_cli_test
+  SOURCES atomic_write_cli_test.cc cli_runner.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(atomic_write_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+add_dependencies(atomic_write_cli_test invoc)

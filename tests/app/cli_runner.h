@@ -1,0 +1,64 @@
+// Running the built `invoc` (INVOC_EXE) from a test as a user would: one helper for every
+// tests/app/*_cli_test.cc. stdout and stderr go to files in a folder of the test's (a pipe
+// could fill up and block a long run), and are read back afterwards.
+#ifndef INVOC_TESTS_APP_CLI_RUNNER_H_
+#define INVOC_TESTS_APP_CLI_RUNNER_H_
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+
+namespace invoc::testing {
+
+namespace fs = std::filesystem;
+
+/// The repository root (INVOC_SOURCE_DIR). Inline, so that it is initialised before the
+/// namespace-scope constants of a test file that are built from it.
+inline const std::string kSourceDir = INVOC_SOURCE_DIR;
+
+struct CliRun {
+  int status = -1;  ///< exit status; −1 when killed by a signal
+  int signal = 0;   ///< the signal that ended it, 0 if it exited
+  std::string out, err;
+};
+
+/// The whole file as text ("" when it cannot be read).
+std::string Slurp(const fs::path& path);
+
+/// `"<INVOC_EXE>" <args>`: args are shell words as typed (quote paths yourself, Quote() helps).
+std::string InvocCommand(const std::string& args);
+
+/// A path in double quotes for a shell command line.
+std::string Quote(const fs::path& path);
+
+/// Runs a shell command line in `dir` (a folder that exists), capturing stdout and stderr in
+/// dir/stdout.txt and dir/stderr.txt.
+CliRun Shell(const std::string& command, const fs::path& dir);
+
+/// Runs invoc with `args` (Shell(InvocCommand(args), dir)).
+CliRun Invoc(const std::string& args, const fs::path& dir);
+
+/// Starts invoc with `args` in the background (its own process group, output in dir/stdout.txt
+/// and dir/stderr.txt) and returns its pid; WaitInvoc collects it.
+pid_t SpawnInvoc(const std::string& args, const fs::path& dir);
+CliRun WaitInvoc(pid_t pid, const fs::path& dir);
+
+/// A fresh folder under the temporary directory named after the running test and the process
+/// (CTest may run two tests of one executable at once), removed on destruction.
+class TestFolder {
+ public:
+  TestFolder();
+  ~TestFolder();
+  TestFolder(const TestFolder&) = delete;
+  TestFolder& operator=(const TestFolder&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace invoc::testing
+
+#endif  // INVOC_TESTS_APP_CLI_RUNNER_H_
