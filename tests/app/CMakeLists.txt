@@ -1,3 +1,17 @@
+# The shared runner of the CLI tests (cli_runner.{h,cc}): it runs the built `invoc` (INVOC_EXE).
+add_library(invoc_cli_runner STATIC cli_runner.cc)
+target_link_libraries(invoc_cli_runner PUBLIC GTest::gtest)
+target_compile_definitions(invoc_cli_runner PUBLIC INVOC_EXE="$<TARGET_FILE:invoc>"
+                                                   INVOC_SOURCE_DIR="${INVOC_ROOT}")
+add_dependencies(invoc_cli_runner invoc)
+
+# A test executable that runs `invoc` through the shared runner.
+function(invoc_cli_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  invoc_test_executable(${name} SOURCES ${name}.cc
+                        LIBS invoc_cli_runner nlohmann_json::nlohmann_json ${ARG_LIBS})
+endfunction()
+
 # Smoke tests of the command line: exit statuses are part of the interface (docs/cli.md).
 add_test(NAME cli.version COMMAND invoc --version)
 add_test(NAME cli.help COMMAND invoc --help)
@@ -6,36 +20,20 @@ add_test(NAME cli.unknown_option COMMAND invoc check --no-such-option)
 set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
 
 # invoc solve / validate / list end to end (tests/app/solve_cli_test.cc).
-invoc_test_executable(solve_cli_test
-  SOURCES solve_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(solve_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
-add_dependencies(solve_cli_test invoc)
+invoc_cli_test(solve_cli_test)
 
 # invoc identify end to end (tests/app/identify_cli_test.cc).
-invoc_test_executable(identify_cli_test
-  SOURCES identify_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(identify_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
-add_dependencies(identify_cli_test invoc)
+invoc_cli_test(identify_cli_test)
 
 # invoc sweep (threads, resume, MPI) and invoc sparsity end to end (tests/app/sweep_cli_test.cc).
-invoc_test_executable(sweep_cli_test
-  SOURCES sweep_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(sweep_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
+invoc_cli_test(sweep_cli_test)
 if(INVOC_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   # mpirun --allow-run-as-root --oversubscribe -np 2 (CI runs as root on 2 cores).
   target_compile_definitions(sweep_cli_test PRIVATE INVOC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-add_dependencies(sweep_cli_test invoc)
 
 # invoc transfer end to end (tests/app/transfer_cli_test.cc).
-invoc_test_executable(transfer_cli_test
-  SOURCES transfer_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json invoc::dsl invoc::problems)
-target_compile_definitions(transfer_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
-add_dependencies(transfer_cli_test invoc)
+invoc_cli_test(transfer_cli_test LIBS invoc::dsl invoc::problems)
 
 # invoc check FILE: the derivative checker on a problem file and its KKT reformulation (the
 # checker's own correctness is tested in tests/solvers/derivative_check_test.cc).
@@ -64,14 +62,6 @@ set_tests_properties(example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 30
 # Solver failures and atomic results end to end (issue 9): limits, infeasible and NaN problems,
 # unwritable outputs, nested evaluation limits (failure_cli_test.cc); SIGKILL at random moments
 # during `invoc solve` (atomic_write_cli_test.cc). Both use the shared runner cli_runner.{h,cc}.
-invoc_test_executable(failure_cli_test
-  SOURCES failure_cli_test.cc cli_runner.cc
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(failure_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
-add_dependencies(failure_cli_test invoc)
+invoc_cli_test(failure_cli_test)
 
-invoc_test_executable(atomic_write_cli_test
-  SOURCES atomic_write_cli_test.cc cli_runner.cc
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(atomic_write_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
-add_dependencies(atomic_write_cli_test invoc)
+invoc_cli_test(atomic_write_cli_test)

@@ -17,38 +17,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
+
 namespace {
+
+using invoc::testing::CliRun;
+using invoc::testing::InvocCommand;
+using invoc::testing::Shell;
+using invoc::testing::Slurp;
 
 namespace fs = std::filesystem;
 
 const std::string kFile = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/planar-sweep.yaml";
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun Shell(const std::string& command, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = command + " >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
-
-std::string Invoc(const std::string& args) {
-  return std::string("\"") + INVOC_EXE + "\" " + args;
-}
 
 /// results.jsonl: run index → its JSON line; fails the test on a duplicate or torn line.
 std::map<int, nlohmann::json> Lines(const fs::path& path) {
@@ -96,7 +76,7 @@ class SweepCli : public ::testing::Test {
     fs::remove_all(*root_);
     fs::create_directories(*root_);
     // The reference: 16 runs one after the other.
-    serial_status_ = Shell(Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 1 --out \"" +
+    serial_status_ = Shell(InvocCommand("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 1 --out \"" +
                                (*root_ / "serial").string() + "\""),
                          *root_)
                          .status;
@@ -115,7 +95,7 @@ int SweepCli::serial_status_ = -1;
 TEST_F(SweepCli, TwoJobsGiveTheSerialFinalWeights) {
   ASSERT_LE(serial_status_, 1);
   const fs::path out = *root_ / "threads";
-  const CliRun r = Shell(Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" +
+  const CliRun r = Shell(InvocCommand("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" +
                              out.string() + "\""),
                        *root_);
   ASSERT_LE(r.status, 1) << r.err;
@@ -144,7 +124,7 @@ TEST_F(SweepCli, StoppedHalfWayAndResumedLosesAndRepeatsNothing) {
   const fs::path out = *root_ / "resumed";
   const std::string args =
       "sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" + out.string() + "\"";
-  const CliRun first = Shell(Invoc(args + " --stop-after 7"), *root_);
+  const CliRun first = Shell(InvocCommand(args + " --stop-after 7"), *root_);
   ASSERT_LE(first.status, 1) << first.err;
   EXPECT_EQ(Lines(out / "results.jsonl").size(), 7u);
   const auto partial = nlohmann::json::parse(Slurp(out / "result.json"));
@@ -154,7 +134,7 @@ TEST_F(SweepCli, StoppedHalfWayAndResumedLosesAndRepeatsNothing) {
     std::ofstream f(out / "results.jsonl", std::ios::app);
     f << "{\"run\": 12, \"status\": \"solv";
   }
-  const CliRun second = Shell(Invoc(args + " --resume"), *root_);
+  const CliRun second = Shell(InvocCommand(args + " --resume"), *root_);
   ASSERT_LE(second.status, 1) << second.err;
   EXPECT_NE(second.err.find("(7 resumed)"), std::string::npos) << second.err;
   ExpectSameRuns(Serial(), Lines(out / "results.jsonl"), 16);
@@ -171,7 +151,7 @@ TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
   const fs::path out = *root_ / "mpi";
   const CliRun r =
       Shell(std::string(INVOC_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
-              Invoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --out \"" + out.string() + "\""),
+              InvocCommand("sweep \"" + kFile + "\" --inits 16 --seed 5 --out \"" + out.string() + "\""),
           *root_);
   ASSERT_LE(r.status, 1) << r.err << r.out;
   ExpectSameRuns(Serial(), Lines(out / "results.jsonl"), 16);
@@ -183,8 +163,8 @@ TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
 
 TEST(SweepCliInput, BadInitIsBadInput) {
   const fs::path dir = fs::temp_directory_path();
-  EXPECT_EQ(Shell(Invoc("sweep \"" + kFile + "\" --inits 4 --init corners"), dir).status, 2);
-  EXPECT_EQ(Shell(Invoc("sweep \"" + kFile + "\" --inits 0"), dir).status, 2);
+  EXPECT_EQ(Shell(InvocCommand("sweep \"" + kFile + "\" --inits 4 --init corners"), dir).status, 2);
+  EXPECT_EQ(Shell(InvocCommand("sweep \"" + kFile + "\" --inits 0"), dir).status, 2);
 }
 
 TEST(SparsityCli, TableCsvJsonAndSpyPlots) {
@@ -192,7 +172,7 @@ TEST(SparsityCli, TableCsvJsonAndSpyPlots) {
                        ("invoc_sparsity_cli_" + std::to_string(::getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
-  const CliRun r = Shell(Invoc("sparsity \"" + kFile + "\" --vary intervals=10,20 --vary "
+  const CliRun r = Shell(InvocCommand("sparsity \"" + kFile + "\" --vary intervals=10,20 --vary "
                              "scheme=trapezoidal,hermite-simpson --out \"" + out.string() + "\""),
                        out);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -213,7 +193,7 @@ TEST(SparsityCli, TableCsvJsonAndSpyPlots) {
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 1 + 8);
   EXPECT_TRUE(fs::exists(out / "spy_kkt_N20_hermite-simpson.svg"));
-  EXPECT_EQ(Shell(Invoc("sparsity \"" + kFile + "\" --vary nodes=3"), out).status, 2);
+  EXPECT_EQ(Shell(InvocCommand("sparsity \"" + kFile + "\" --vary nodes=3"), out).status, 2);
   fs::remove_all(out);
 }
 

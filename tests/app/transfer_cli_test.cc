@@ -20,34 +20,16 @@
 #include "models/arm_functions.h"
 #include "problems/robot_execution.h"
 
+#include "cli_runner.h"
+
 namespace {
+
+using invoc::testing::CliRun;
+using invoc::testing::Invoc;
+using invoc::testing::Slurp;
 
 namespace fs = std::filesystem;
 const std::string kSource = INVOC_SOURCE_DIR;
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun Invoc(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("\"") + INVOC_EXE + "\" " + args + " >\"" + out.string() +
-                          "\" 2>\"" + err.string() + "\"";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
 
 /// A CSV with a header: column name → values.
 struct Csv {
