@@ -2,6 +2,7 @@
 # Errors a user can cause are dsl::InputError "FILE:LINE:COL: message" (yaml_error.h).
 add_library(invoc_dsl
   yaml_error.cc
+  yaml_guard.cc
   scalar_expression.cc
   model_loader.cc
 )

@@ -1,5 +1,6 @@
 #include "dsl/model_loader.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -86,16 +87,21 @@ class ModelParser {
     if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a number");
     const std::string text = n.Scalar();
     char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (!text.empty() && end == text.c_str() + text.size()) return v;
+    double v = std::strtod(text.c_str(), &end);
+    const bool plain = !text.empty() && end == text.c_str() + text.size();
     try {
-      return EvaluateScalarExpression(text, vars_);
+      if (!plain) v = EvaluateScalarExpression(text, vars_);
     } catch (const ExpressionError& e) {
       YAML::Mark mark = n.Mark();
       // Point into the expression when it sits on one line (plain or quoted scalar).
       if (mark.line >= 0 && n.Tag() != "!") mark.column += e.column();
       throw ErrorAt(file_, mark, where + ": expected a number or an expression: " + e.what());
     }
+    // nan, inf, 1e999, 1/0, sqrt(-1): a non-finite value would only surface as a NaN in the
+    // solver's first evaluation, far from its cause.
+    if (!std::isfinite(v))
+      throw ErrorAt(file_, n, where + ": '" + text + "' is not a finite number");
+    return v;
   }
   std::string String(const YAML::Node& n, const std::string& where) {
     if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a string");

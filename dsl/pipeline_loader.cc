@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dsl/yaml_error.h"
+#include "dsl/yaml_guard.h"
 
 namespace invoc::dsl {
 namespace {
@@ -53,11 +54,8 @@ PipelineFileSpec ParsePipelineFile(const std::string& text, const std::string& l
 }
 
 PipelineFileSpec LoadPipelineFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParsePipelineFile(ss.str(), path, fs::path(path).parent_path().string());
+  const std::string text = ReadInputFile(path);
+  return ParsePipelineFile(text, path, fs::path(path).parent_path().string());
 }
 
 }  // namespace invoc::dsl

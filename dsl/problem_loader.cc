@@ -19,6 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Upper bound of discretization.intervals (docs/formats.md, "Input limits"); the benchmarks
+/// use N ≤ 200.
+constexpr int kMaxIntervals = 10000;
+
 Location LocationOf(const YAML::Node& n) {
   if (!n.IsDefined()) return {};
   const YAML::Mark m = n.Mark();
@@ -171,8 +175,11 @@ class ProblemParser {
     spec->discretization_where = LocationOf(d);
     if (d["intervals"]) {
       spec->intervals = Integer(d["intervals"], "discretization.intervals");
-      if (spec->intervals < 1)
-        throw Error(d["intervals"], "discretization.intervals: must be at least 1");
+      // The NLP has O(N) variables and a KKT system of O(N) non-zeros per variable block: a
+      // mistyped 1e9 would exhaust memory long before Ipopt could report anything.
+      if (spec->intervals < 1 || spec->intervals > kMaxIntervals)
+        throw Error(d["intervals"], "discretization.intervals: must be in 1.." +
+                                        std::to_string(kMaxIntervals));
     }
     if (d["scheme"]) {
       const std::string s =

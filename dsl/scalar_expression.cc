@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "dsl/yaml_error.h"
@@ -24,7 +25,9 @@ class Parser {
 
  private:
   [[noreturn]] void Fail(const std::string& msg) const {
-    throw ExpressionError("in expression '" + s_ + "': " + msg, static_cast<int>(pos_));
+    // A hostile expression may be megabytes long: quote at most 60 characters of it.
+    const std::string quoted = s_.size() <= 60 ? s_ : s_.substr(0, 57) + "...";
+    throw ExpressionError("in expression '" + quoted + "': " + msg, static_cast<int>(pos_));
   }
   void Skip() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
@@ -63,9 +66,15 @@ class Parser {
     }
   }
   double Unary() {
-    if (Eat('-')) return -Unary();
-    if (Eat('+')) return Unary();
-    return Power();
+    // Every recursion (parentheses, signs, powers, function arguments) passes here: bound it,
+    // so that "((((...1...))))" from a hostile file is an error, not a stack overflow.
+    if (++depth_ > kMaxDepth) Fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    double v;
+    if (Eat('-')) v = -Unary();
+    else if (Eat('+')) v = Unary();
+    else v = Power();
+    --depth_;
+    return v;
   }
   double Power() {
     const double base = Primary();
@@ -113,9 +122,11 @@ class Parser {
     Fail("unexpected '" + std::string(1, c) + "'");
   }
 
+  static constexpr int kMaxDepth = 200;
   const std::string& s_;
   const std::map<std::string, double>& vars_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -1,12 +1,15 @@
 #include "dsl/source_loader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "dsl/model_loader.h"
 #include "dsl/yaml_error.h"
+#include "dsl/yaml_guard.h"
 
 namespace invoc::dsl {
 namespace {
@@ -26,11 +29,16 @@ class Reader {
   }
   double Number(const YAML::Node& n, const std::string& where) const {
     if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a number");
+    double v = 0.0;
     try {
-      return n.as<double>();
+      v = n.as<double>();
     } catch (const YAML::Exception&) {
       throw ErrorAt(file_, n, where + ": expected a number, got '" + n.Scalar() + "'");
     }
+    // yaml-cpp reads .inf and .nan; no option of these files means either.
+    if (!std::isfinite(v))
+      throw ErrorAt(file_, n, where + ": expected a finite number, got '" + n.Scalar() + "'");
+    return v;
   }
   double Positive(const YAML::Node& n, const std::string& where) const {
     const double v = Number(n, where);
@@ -44,8 +52,19 @@ class Reader {
   }
   int Integer(const YAML::Node& n, const std::string& where) const {
     const double v = Number(n, where);
-    if (v != static_cast<int>(v)) throw ErrorAt(file_, n, where + ": expected an integer");
+    // Range first: casting a double outside int's range is undefined behaviour.
+    if (!(std::fabs(v) <= 1e9) || v != std::floor(v))
+      throw ErrorAt(file_, n,
+                    where + ": expected an integer (|n| <= 1e9), got '" + n.Scalar() + "'");
     return static_cast<int>(v);
+  }
+  /// A random seed: an integer in 0..2^53 (every such double is exact).
+  std::uint64_t Seed(const YAML::Node& n, const std::string& where) const {
+    const double v = NonNegative(n, where);
+    if (v > 9007199254740992.0 || v != std::floor(v))
+      throw ErrorAt(file_, n,
+                    where + ": expected an integer in 0..2^53, got '" + n.Scalar() + "'");
+    return static_cast<std::uint64_t>(v);
   }
   bool Bool(const YAML::Node& n, const std::string& where) const {
     try {
@@ -110,9 +129,9 @@ void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& wher
     }
   }
   if (c["k_range"]) {
-    const auto v = r.Numbers(c["k_range"], where + ".k_range", 2);
-    o->k_min = static_cast<int>(v[0]);
-    o->k_max = static_cast<int>(v[1]);
+    r.Numbers(c["k_range"], where + ".k_range", 2);  // a list of two numbers
+    o->k_min = r.Integer(c["k_range"][0], where + ".k_range[0]");
+    o->k_max = r.Integer(c["k_range"][1], where + ".k_range[1]");
     if (o->k_min < 2 || o->k_max < o->k_min)
       throw ErrorAt(r.file(), c["k_range"], where + ".k_range: expected [min, max] with 2 <= min <= max");
   }
@@ -122,7 +141,7 @@ void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& wher
   if (c["window"]) o->dtw.window = r.Integer(c["window"], where + ".window");
   if (c["normalize_start"])
     o->dtw.normalize_start = r.Bool(c["normalize_start"], where + ".normalize_start");
-  if (c["seed"]) o->seed = static_cast<std::uint64_t>(r.NonNegative(c["seed"], where + ".seed"));
+  if (c["seed"]) o->seed = r.Seed(c["seed"], where + ".seed");
   if (c["restarts"]) o->restarts = r.Integer(c["restarts"], where + ".restarts");
   if (c["max_iterations"])
     o->max_iterations = r.Integer(c["max_iterations"], where + ".max_iterations");
@@ -274,11 +293,8 @@ ClusterFileSpec ParseClusterFile(const std::string& text, const std::string& lab
 }
 
 ClusterFileSpec LoadClusterFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseClusterFile(ss.str(), path, fs::path(path).parent_path().string());
+  const std::string text = ReadInputFile(path);
+  return ParseClusterFile(text, path, fs::path(path).parent_path().string());
 }
 
 SynthFileSpec LoadSynthFile(const std::string& path) {
@@ -299,7 +315,7 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
     if (e.file() == model || e.line() == 0) throw ErrorAt(path, root["model"], e.message());
     throw;
   }
-  if (root["seed"]) s.seed = static_cast<std::uint64_t>(r.NonNegative(root["seed"], "seed"));
+  if (root["seed"]) s.seed = r.Seed(root["seed"], "seed");
   if (root["intervals"]) s.intervals = r.Integer(root["intervals"], "intervals");
   if (root["regularization"]) s.regularization = r.Positive(root["regularization"], "regularization");
   if (const YAML::Node t = root["tracker"]) {

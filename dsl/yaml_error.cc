@@ -5,8 +5,30 @@
 #include <fstream>
 #include <sstream>
 
+#include "dsl/yaml_guard.h"
+
 namespace invoc::dsl {
 namespace {
+/// Control bytes (not newline, tab) as \xNN, at most 1000 characters: a message quoting junk or a
+/// megabyte-long key from a hostile file stays one readable line.
+std::string Printable(const std::string& s) {
+  static const char* kHex = "0123456789abcdef";
+  constexpr std::size_t kMax = 1000;
+  std::string out;
+  for (const char ch : s) {
+    if (out.size() >= kMax) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 std::string Format(const std::string& file, int line, int column, const std::string& message) {
   std::ostringstream os;
   os << file;
@@ -22,11 +44,11 @@ std::string Lower(std::string s) {
 }  // namespace
 
 InputError::InputError(std::string file, int line, int column, std::string message)
-    : std::runtime_error(Format(file, line, column, message)),
+    : std::runtime_error(Format(file, line, column, Printable(message))),
       file_(std::move(file)),
       line_(line),
       column_(column),
-      message_(std::move(message)) {}
+      message_(Printable(message)) {}
 
 InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
   if (mark.line < 0) return InputError(file, 0, 0, message);
@@ -70,6 +92,7 @@ std::string DidYouMean(const std::string& key, const std::vector<std::string>& a
 }
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& file_label) {
+  CheckYamlText(text, file_label);  // size, duplicate keys, nesting, alias expansion
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -78,11 +101,7 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& file_label
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return LoadYamlString(ss.str(), path);
+  return LoadYamlString(ReadInputFile(path), path);
 }
 
 void CheckMapKeys(const std::string& file, const YAML::Node& node, const std::string& where,

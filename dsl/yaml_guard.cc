@@ -1,0 +1,179 @@
+#include "dsl/yaml_guard.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
+#include "dsl/yaml_error.h"
+
+namespace invoc::dsl {
+namespace {
+
+std::string Where(const YAML::Mark& m) {
+  return std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string Count(double n) {
+  std::ostringstream os;
+  os.precision(3);
+  os << n;
+  return os.str();
+}
+
+/// The event pass of CheckYamlText. `count_` is the running number of nodes with aliases
+/// expanded; a collection's expanded size is the growth of count_ between its start and end.
+class Guard : public YAML::EventHandler {
+ public:
+  explicit Guard(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnAnchor(const YAML::Mark&, const std::string& name) override { anchor_name_ = name; }
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Leaf(mark, anchor, 1.0, nullptr);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    Leaf(mark, anchor, 1.0, &value);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = size_.find(anchor);
+    if (it == size_.end() || it->second < 0)
+      throw ErrorAt(file_, mark,
+                    "alias *" + Name(anchor) + " refers to a node that contains it (a cycle)");
+    if (count_ + it->second > kMaxExpandedNodes)
+      throw ErrorAt(file_, mark,
+                    "alias *" + Name(anchor) + " expands the document beyond " +
+                        Count(kMaxExpandedNodes) + " nodes (" + Count(count_ + it->second) +
+                        "; nested aliases multiply: a 'billion laughs'?)");
+    Leaf(mark, YAML::NullAnchor, it->second, nullptr);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, anchor, false);
+  }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    Open(mark, anchor, true);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Collection {
+    bool is_map;
+    bool at_key = true;  ///< maps: the next node is a key
+    YAML::anchor_t anchor;
+    double start;        ///< count_ before the collection
+    YAML::Mark mark;
+    std::unordered_map<std::string, YAML::Mark> keys;
+  };
+
+  std::string Name(YAML::anchor_t a) const {
+    const auto it = names_.find(a);
+    return it == names_.end() ? std::to_string(a) : it->second;
+  }
+  void Anchor(YAML::anchor_t anchor, double size) {
+    if (anchor == YAML::NullAnchor) return;
+    size_[anchor] = size;
+    names_[anchor] = anchor_name_;
+  }
+  /// A complete node as a child of the innermost open collection; `key` is the scalar's text.
+  void Child(const YAML::Mark& mark, const std::string* key) {
+    if (stack_.empty() || !stack_.back().is_map) return;
+    Collection& c = stack_.back();
+    if (c.at_key && key) {
+      const auto [it, inserted] = c.keys.emplace(*key, mark);
+      if (!inserted)
+        throw ErrorAt(file_, mark,
+                      "duplicate key '" + *key + "' (first at " + Where(it->second) + ")");
+    }
+    c.at_key = !c.at_key;
+  }
+  void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor, double size, const std::string* key) {
+    count_ += size;
+    Anchor(anchor, size);
+    Child(mark, key);
+  }
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool is_map) {
+    if (static_cast<int>(stack_.size()) >= kMaxNesting)
+      throw ErrorAt(file_, mark,
+                    "maps and lists nested deeper than " + std::to_string(kMaxNesting) +
+                        " levels");
+    if (anchor != YAML::NullAnchor) {
+      size_[anchor] = -1.0;  // open: an alias to it is a cycle
+      names_[anchor] = anchor_name_;
+    }
+    stack_.push_back({is_map, true, anchor, count_, mark, {}});
+    count_ += 1.0;
+    if (count_ > kMaxExpandedNodes)
+      throw ErrorAt(file_, mark, "more than " + Count(kMaxExpandedNodes) + " nodes");
+  }
+  void Close() {
+    Collection c = std::move(stack_.back());
+    stack_.pop_back();
+    Anchor(c.anchor, count_ - c.start);
+    // A collection is never a key we compare, but it takes a key's or a value's place.
+    Child(c.mark, nullptr);
+  }
+
+  const std::string& file_;
+  std::vector<Collection> stack_;
+  std::map<YAML::anchor_t, double> size_;  ///< expanded size; −1 while the node is open
+  std::map<YAML::anchor_t, std::string> names_;
+  std::string anchor_name_;
+  double count_ = 0.0;
+};
+
+}  // namespace
+
+void CheckYamlText(const std::string& text, const std::string& file_label) {
+  if (text.size() > kMaxInputFileBytes)
+    throw InputError(file_label, 0, 0,
+                     std::to_string(text.size()) + " bytes; input files are limited to " +
+                         std::to_string(kMaxInputFileBytes >> 20) + " MiB");
+  std::istringstream in(text);
+  Guard guard(file_label);
+  try {
+    YAML::Parser parser(in);
+    parser.HandleNextDocument(guard);
+  } catch (const YAML::Exception& e) {
+    throw ErrorAt(file_label, e.mark, e.msg);
+  }
+}
+
+std::string ReadInputFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a file");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxInputFileBytes)
+    throw InputError(path, 0, 0,
+                     std::to_string(size) + " bytes; input files are limited to " +
+                         std::to_string(kMaxInputFileBytes >> 20) + " MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "cannot read the file");
+  // Read at most one chunk beyond the limit: /dev/zero, a pipe or a growing file have no size
+  // to check beforehand.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputFileBytes)
+    throw InputError(path, 0, 0,
+                     "more than " + std::to_string(kMaxInputFileBytes >> 20) +
+                         " MiB; input files are limited to " +
+                         std::to_string(kMaxInputFileBytes >> 20) + " MiB");
+  return text;
+}
+
+}  // namespace invoc::dsl
