@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace invoc::problems {
@@ -41,6 +42,23 @@ int Distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string Printable(const std::string& s, std::size_t max) {
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (out.size() >= max) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 DataError::DataError(std::string file, int line, std::string message)
     : std::runtime_error(Location(file, line) + ": " + message),
       file_(std::move(file)),
@@ -52,19 +70,26 @@ std::string ToLower(std::string s) {
   return s;
 }
 
-CsvReader::CsvReader(const std::string& path, char delimiter)
-    : path_(path), delimiter_(delimiter), in_(std::make_unique<std::ifstream>(path)) {
+CsvReader::CsvReader(const std::string& path, char delimiter, long max_rows)
+    : path_(path),
+      delimiter_(delimiter),
+      max_rows_(max_rows),
+      in_(std::make_unique<std::ifstream>(path, std::ios::binary)) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw DataError(path, 0, "is a directory, not a file");
   if (!*in_) throw DataError(path, 0, "cannot open the file");
-  while (std::getline(*in_, buffer_)) {
+  while (ReadLine()) {
     ++line_;
     if (Blank(buffer_)) continue;
     Split(buffer_);
     header_ = fields_;
+    header_line_ = line_;
     std::set<std::string> seen;
     for (const std::string& h : header_) {
       if (h.empty()) throw DataError(path, line_, "empty column name in the header");
       if (!seen.insert(h).second)
-        throw DataError(path, line_, "duplicate column '" + h + "' in the header");
+        throw DataError(path, line_, "duplicate column '" + Printable(h) + "' in the header");
     }
     return;
   }
@@ -101,21 +126,44 @@ int CsvReader::RequireColumn(const std::string& name) const {
   std::string list, best;
   int best_d = 1 << 30;
   for (const std::string& h : header_) {
-    list += (list.empty() ? "" : ", ") + h;
+    list += (list.empty() ? "" : ", ") + Printable(h, 30);
     const int d = Distance(ToLower(h), ToLower(name));
     if (d < best_d) best_d = d, best = h;
   }
   if (header_.size() > 12) list = std::to_string(header_.size()) + " columns";
   std::string hint;
   if (!best.empty() && best_d <= std::max<int>(1, name.size() / 3))
-    hint = "; did you mean '" + best + "'?";
-  throw DataError(path_, 1, "no column '" + name + "' (" + list + ")" + hint);
+    hint = "; did you mean '" + Printable(best) + "'?";
+  throw DataError(path_, header_line_, "no column '" + name + "' (" + list + ")" + hint);
+}
+
+bool CsvReader::ReadLine() {
+  // As std::getline (false only when nothing at all was extracted), but a line may not grow
+  // beyond kMaxLineBytes: memory stays bounded whatever the file holds.
+  buffer_.clear();
+  std::streambuf* sb = in_->rdbuf();
+  bool extracted = false;
+  for (;;) {
+    const int c = sb->sbumpc();
+    if (c == std::char_traits<char>::eof()) return extracted;
+    extracted = true;
+    if (c == '\n') return true;
+    if (buffer_.size() >= kMaxLineBytes)
+      throw DataError(path_, line_ + 1,
+                      "line longer than " + std::to_string(kMaxLineBytes >> 20) +
+                          " MiB (binary data, not a CSV text file?)");
+    buffer_.push_back(static_cast<char>(c));
+  }
 }
 
 bool CsvReader::Next() {
-  while (std::getline(*in_, buffer_)) {
+  while (ReadLine()) {
     ++line_;
     if (Blank(buffer_)) continue;
+    if (++rows_ > max_rows_)
+      throw DataError(path_, line_,
+                      "more than " + std::to_string(max_rows_) +
+                          " data rows (the limit of one recording; split the file)");
     Split(buffer_);
     if (fields_.size() != header_.size())
       throw DataError(path_, line_,
@@ -134,11 +182,12 @@ double CsvReader::Number(int column) const {
   const auto r = std::from_chars(first, s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
     throw DataError(path_, line_,
-                    "column '" + header_[column] + "': expected a number, got '" + s + "'");
+                    "column '" + Printable(header_[column]) + "': expected a number, got '" +
+                        Printable(s) + "'");
   if (!std::isfinite(v))
     throw DataError(path_, line_,
-                    "column '" + header_[column] + "': non-finite value '" + s +
-                        "' (remove or interpolate tracker dropouts first)");
+                    "column '" + Printable(header_[column]) + "': non-finite value '" +
+                        Printable(s) + "' (remove or interpolate tracker dropouts first)");
   return v;
 }
 

@@ -30,11 +30,19 @@ class DataError : public std::runtime_error {
   std::string message_;
 };
 
+/// Bounds of a data file (docs/formats.md, "Input limits"). A recording of 10^6 rows is ~3 h at
+/// 100 Hz and ~60 MB in memory; DTW on two of them is already 10^12 cells. A line of 1 MiB is
+/// ~30000 numeric fields: longer means binary data, not CSV.
+inline constexpr long kDefaultMaxRows = 1000000;
+inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+
 class CsvReader {
  public:
   /// Opens `path` and reads the header row (the first non-empty line). Throws DataError for an
   /// unreadable or empty file, or duplicate column names. `delimiter` separates fields.
-  explicit CsvReader(const std::string& path, char delimiter = ',');
+  /// Next() throws DataError at the first data row beyond `max_rows`.
+  explicit CsvReader(const std::string& path, char delimiter = ',',
+                     long max_rows = kDefaultMaxRows);
 
   const std::string& path() const { return path_; }
   const std::vector<std::string>& header() const { return header_; }
@@ -45,7 +53,8 @@ class CsvReader {
   int RequireColumn(const std::string& name) const;
 
   /// Reads the next non-empty row; false at the end. Throws DataError when the row's number of
-  /// fields differs from the header's.
+  /// fields differs from the header's, the line is longer than kMaxLineBytes, or the row is the
+  /// (max_rows + 1)-th.
   bool Next();
   /// 1-based line number of the current row (of the header before the first Next()).
   int line() const { return line_; }
@@ -58,9 +67,13 @@ class CsvReader {
 
  private:
   void Split(const std::string& line);
+  /// std::getline into buffer_, bounded by kMaxLineBytes.
+  bool ReadLine();
 
   std::string path_;
   char delimiter_;
+  long max_rows_, rows_ = 0;
+  int header_line_ = 1;
   std::unique_ptr<std::ifstream> in_;
   std::vector<std::string> header_, fields_;
   std::string buffer_;
@@ -69,6 +82,10 @@ class CsvReader {
 
 /// Lower-case copy (ASCII).
 std::string ToLower(std::string s);
+
+/// `s` for an error message: control bytes as \xNN, cut to `max` characters with "...", so that
+/// binary junk in a file still gives a one-line readable message.
+std::string Printable(const std::string& s, std::size_t max = 60);
 
 }  // namespace invoc::problems
 

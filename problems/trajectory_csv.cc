@@ -1,13 +1,61 @@
 #include "problems/trajectory_csv.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace invoc::problems {
 namespace {
 
+/// Plausibility bounds that catch a wrong unit (docs/formats.md, "Input limits"). Human hand
+/// speeds in reaching peak near 1–2 m/s, a fast robot arm's near 10 m/s: 100 m/s is far above
+/// both and far below positions in mm read as m (×1000: 1000+ m/s); cm read as m (×100) is
+/// caught at fast peaks only. Tracking runs at ≥ 1 Hz, so a step over 2 s is a time column in
+/// ms read as s (a 100 Hz file gives 10 "s").
+constexpr double kMaxHandSpeed = 100.0;  // m/s
+constexpr double kMaxTimeStep = 2.0;     // s
+/// trajectory.csv is in the model's base frame (at the shoulder or the robot's base): no arm
+/// reaches 20 m from it, a human hand in mm read as m is 300–800 "m" away.
+constexpr double kMaxReach = 20.0;  // m
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+double Distance(const Point3& a, const Point3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// The unit checks of one new sample (after the previous one, if any).
+void CheckPlausible(const CsvReader& csv, const Trajectory& t, double max_reach) {
+  const Point3& p = t.hand.back();
+  const double r = Distance(p, Point3{0.0, 0.0, 0.0});
+  if (max_reach > 0 && r > max_reach)
+    throw DataError(csv.path(), csv.line(),
+                    "hand " + Num(r) + " m from the model's base: no arm reaches " +
+                        Num(max_reach) + " m; are the positions in mm or cm?");
+  if (t.t.size() < 2 || t.hand.size() < 2) return;
+  const double dt = t.t.back() - t.t[t.t.size() - 2];
+  if (dt > kMaxTimeStep)
+    throw DataError(csv.path(), csv.line(),
+                    Num(dt) + " s after the previous row: tracking samples are at most " +
+                        Num(kMaxTimeStep) + " s apart; is the time column in ms? (time_unit: ms)");
+  if (!(dt > 0)) return;  // repeated time stamps are allowed
+  const double v = Distance(p, t.hand[t.hand.size() - 2]) / dt;
+  if (v > kMaxHandSpeed)
+    throw DataError(csv.path(), csv.line(),
+                    "the hand moves at " + Num(v) + " m/s from the previous row (limit " +
+                        Num(kMaxHandSpeed) +
+                        " m/s for any arm); are the positions in mm or cm? (length_unit)");
+}
+
 Trajectory ReadColumns(CsvReader& csv, int t_col, const std::array<int, 3>& hand,
                        const std::array<int, 3>& elbow, const std::vector<int>& q_cols,
-                       double length_scale, double time_scale) {
+                       double length_scale, double time_scale, double max_reach) {
   Trajectory out;
   const bool has_elbow = elbow[0] >= 0;
   while (csv.Next()) {
@@ -22,6 +70,7 @@ Trajectory ReadColumns(CsvReader& csv, int t_col, const std::array<int, 3>& hand
     Point3 p;
     for (int k = 0; k < 3; ++k) p[k] = length_scale * csv.Number(hand[k]);
     out.hand.push_back(p);
+    CheckPlausible(csv, out, max_reach);
     if (has_elbow) {
       for (int k = 0; k < 3; ++k) p[k] = length_scale * csv.Number(elbow[k]);
       out.elbow.push_back(p);
@@ -78,7 +127,7 @@ Trajectory ReadTrajectoryCsv(const std::string& path) {
       names.joint_names.push_back(h.substr(2));
     }
   }
-  Trajectory out = ReadColumns(csv, csv.Column("t"), hand, elbow, q_cols, 1.0, 1.0);
+  Trajectory out = ReadColumns(csv, csv.Column("t"), hand, elbow, q_cols, 1.0, 1.0, kMaxReach);
   out.joint_names = std::move(names.joint_names);
   return out;
 }
@@ -97,7 +146,8 @@ Trajectory ReadMappedCsv(const std::string& path, const ColumnMap& map) {
   for (int k = 0; k < 3; ++k) hand[k] = csv.RequireColumn(map.hand[k]);
   if (!map.elbow[0].empty())
     for (int k = 0; k < 3; ++k) elbow[k] = csv.RequireColumn(map.elbow[k]);
-  return ReadColumns(csv, t_col, hand, elbow, {}, map.length_scale, map.time_scale);
+  // A mapped file may be in any frame (a lab's origin): no reach bound, only the speed.
+  return ReadColumns(csv, t_col, hand, elbow, {}, map.length_scale, map.time_scale, 0.0);
 }
 
 }  // namespace invoc::problems

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -15,7 +16,25 @@ struct Frame {
   long instance;
   double t;
   Point3 hand, elbow, shoulder, left;
+  int line;  ///< in poses.csv, for errors found after reading
 };
+
+/// Plausibility bounds that catch a wrong length unit (docs/formats.md, "Input limits"): a
+/// hand is within an arm's length (< 1 m) of its shoulder, so 2.5 m means mm read as cm or m,
+/// and a hand never further than 5 cm from the shoulder means m read as mm (the default).
+/// Human hand speeds peak near 1–2 m/s (100 m/s: as in problems/trajectory_csv.cc).
+constexpr double kMaxArmSpan = 2.5;     // m
+constexpr double kMinArmSpan = 0.05;    // m
+constexpr double kMaxHandSpeed = 100.0;  // m/s
+/// Samples of one resampled segment: 10^7 at 50 Hz is 55 h, no reach lasts that long.
+constexpr double kMaxSamples = 1e7;
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
 
 std::array<int, 3> JointColumns(const CsvReader& csv, const std::string& joint) {
   return {csv.RequireColumn(joint + "X"), csv.RequireColumn(joint + "Y"),
@@ -28,7 +47,8 @@ Point3 ReadPoint(const CsvReader& csv, const std::array<int, 3>& c, double scale
 
 long Instance(const CsvReader& csv, int column) {
   const double v = csv.Number(column);
-  if (v != std::floor(v))
+  // |v| ≤ 2^53 first: converting a larger double to long is undefined behaviour.
+  if (!(std::fabs(v) <= 9007199254740992.0) || v != std::floor(v))
     throw DataError(csv.path(), csv.line(), "column 'instance': expected an integer frame number");
   return static_cast<long>(v);
 }
@@ -61,15 +81,34 @@ std::vector<double> SmoothedSpeed(const std::vector<Frame>& f, int smoothing) {
     const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(n - 1, k + 1);
     if (b > a && f[b].t > f[a].t) v[k] = Norm(f[b].hand, f[a].hand) / (f[b].t - f[a].t);
   }
+  // Moving average over the window [k − h, k + h] ∩ [0, n − 1] by prefix sums
+  // P[j] = Σ_{i<j} v[i]: O(n) whatever the window (a file may ask for smoothing: 1e9).
   const long h = std::max(0, smoothing / 2);
+  std::vector<double> prefix(n + 1, 0.0);
+  for (std::size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + v[k];
   for (long k = 0; k < static_cast<long>(n); ++k) {
-    double sum = 0.0;
-    int count = 0;
-    for (long j = std::max(0L, k - h); j <= std::min<long>(n - 1, k + h); ++j, ++count)
-      sum += v[j];
-    s[k] = sum / count;
+    const long lo = std::max(0L, k - h), hi = std::min<long>(n - 1, k + h);
+    s[k] = (prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1);
   }
   return s;
+}
+
+/// Unit checks of a frame read from poses.csv; `max_span` accumulates the hand–shoulder
+/// distance's maximum for the too-small check after the last frame.
+void CheckFrame(const CsvReader& csv, const Frame& f, const Frame* previous, double* max_span) {
+  const double span = Norm(f.hand, f.shoulder);
+  *max_span = std::max(*max_span, span);
+  if (span > kMaxArmSpan)
+    throw DataError(csv.path(), csv.line(),
+                    "the hand is " + Num(span) + " m from the shoulder: no arm is " +
+                        Num(kMaxArmSpan) + " m long; a length unit too large? (length_unit)");
+  if (previous && f.t > previous->t) {
+    const double v = Norm(f.hand, previous->hand) / (f.t - previous->t);
+    if (v > kMaxHandSpeed)
+      throw DataError(csv.path(), csv.line(),
+                      "the hand moves at " + Num(v) + " m/s from the previous frame (limit " +
+                          Num(kMaxHandSpeed) + " m/s); is the time or length unit right?");
+  }
 }
 
 }  // namespace
@@ -86,6 +125,10 @@ costs::Recording Resample(const costs::Recording& r, double rate) {
   costs::Recording out;
   if (r.t.empty()) return out;
   const double t0 = r.t.front(), span = r.t.back() - t0;
+  if (!(span * rate <= kMaxSamples))
+    throw std::length_error("resampling " + Num(span) + " s at " + Num(rate) +
+                            " Hz gives more than " + Num(kMaxSamples) +
+                            " samples; is the time unit right?");
   const bool elbow = !r.elbow.empty();
   std::size_t seg = 0;
   // The 1e-9 slack keeps the last sample when span is a multiple of 1/rate up to round-off.
@@ -124,6 +167,7 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
     std::array<int, 3> elbow{}, left{};
     if (has_elbow) elbow = JointColumns(csv, o.elbow_joint);
     if (has_left) left = JointColumns(csv, o.left_shoulder_joint);
+    double max_span = 0.0;
     while (csv.Next()) {
       Frame f{};
       f.instance = Instance(csv, inst);
@@ -132,11 +176,18 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
         throw DataError(poses_path, csv.line(), "time does not increase");
       f.hand = ReadPoint(csv, hand, o.length_scale);
       f.shoulder = ReadPoint(csv, shoulder, o.length_scale);
+      f.line = csv.line();
+      CheckFrame(csv, f, frames.empty() ? nullptr : &frames.back(), &max_span);
       if (has_elbow) f.elbow = ReadPoint(csv, elbow, o.length_scale);
       if (has_left) f.left = ReadPoint(csv, left, o.length_scale);
       frames.push_back(f);
     }
     if (frames.size() < 2) throw DataError(poses_path, csv.line(), "fewer than two frames");
+    if (max_span < kMinArmSpan)
+      throw DataError(poses_path, 0,
+                      "the hand (" + o.hand_joint + ") is never more than " + Num(max_span) +
+                          " m from the shoulder (" + o.shoulder_joint +
+                          "): a length unit too small? (length_unit, default mm)");
   }
 
   // Which frames belong to a reach.
@@ -169,6 +220,11 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
   const bool has_elbow = !o.elbow_joint.empty();
   for (const auto& [a, b] : Runs(flag)) {
     if (b == a || frames[b].t - frames[a].t < o.min_duration) continue;
+    if (o.rate > 0 && !((frames[b].t - frames[a].t) * o.rate <= kMaxSamples))
+      throw DataError(poses_path, frames[a].line,
+                      "a segment of " + Num(frames[b].t - frames[a].t) + " s from here: at " +
+                          Num(o.rate) + " Hz more than " + Num(kMaxSamples) +
+                          " samples; is the time unit right? (time_unit)");
     TrackedSegment s;
     s.first_instance = frames[a].instance;
     s.last_instance = frames[b].instance;
