@@ -1,7 +1,8 @@
 // invoc pipeline FILE [--out DIR]: tracking -> cluster -> identify per cluster in one run
 // (docs/cli.md). Loads the file's tracking source, clusters the recorded motions by DTW of their
 // hand paths (k-medoids by default, so that each representative is a recorded motion), and
-// identifies the cost weights of each cluster's representative with the file's problem. Writes
+// identifies the cost weights of each cluster — from all its members jointly (identify_from:
+// members, the default) or from its representative alone (medoid) — with the file's problem. Writes
 // into DIR (default results/<FILE stem>/):
 //   clusters.csv   trajectory,cluster
 //   cluster_<c>/   the identify outputs of cluster c (result.json, trajectory.csv, paths.svg,
@@ -26,6 +27,7 @@
 #include "app/command.h"
 #include "app/identify_input.h"
 #include "app/identify_run.h"
+#include "app/joint_identify_run.h"
 #include "app/result_files.h"
 #include "app/solve_limits.h"
 #include "dsl/pipeline_loader.h"
@@ -92,6 +94,26 @@ std::string Fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+/// Cluster c identified from all its members jointly, each with its own recording (smoothed,
+/// start and goal by inverse kinematics); the medoid's motion is the one drawn.
+IdentifyRunSummary IdentifyMembers(const dsl::PipelineFileSpec& spec,
+                                   const models::ArmModel& model,
+                                   const std::vector<problems::NamedRecording>& recs,
+                                   const problems::ClusterResult& cl, int c,
+                                   const IdentifyRunOptions& ro) {
+  std::vector<IdentifyInput> inputs;
+  std::vector<std::string> names;
+  int rep = 0;
+  for (std::size_t i = 0; i < recs.size(); ++i) {
+    if (cl.labels[i] != c) continue;
+    if (static_cast<int>(i) == cl.medoids[c]) rep = static_cast<int>(names.size());
+    inputs.push_back(
+        MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, recs[i].recording));
+    names.push_back(recs[i].name);
+  }
+  return RunJointIdentification(inputs, names, rep, ro);
 }
 
 int RunPipeline(const PipelineOptions& opts) {
@@ -171,10 +193,16 @@ int RunPipeline(const PipelineOptions& opts) {
   int failed_clusters = 0, input_errors = 0;
   std::vector<std::string> terms;
   std::ostringstream rows;
+  // identify_from: members — every cluster from all its members at once (a KKT NLP with one
+  // lower-level block per member): the noise of M recordings averages where one medoid's does
+  // not (docs/method.md, "Noisy recordings"); medoid — from the representative alone.
+  const bool joint = spec.identify_from == "members";
   for (int c = 0; c < cl.k; ++c) {
     const std::string name = "cluster_" + std::to_string(c);
     const std::string representative =
-        copts.method == problems::ClusterMethod::kKMedoids
+        joint ? "all " + std::to_string(cl.sizes[c]) + " members (medoid " +
+                    recs[cl.medoids[c]].name + ")"
+        : copts.method == problems::ClusterMethod::kKMedoids
             ? recs[cl.medoids[c]].name
             : "DBA barycentre (medoid " + recs[cl.medoids[c]].name + ")";
     IdentifyRunOptions ro;
@@ -188,9 +216,9 @@ int RunPipeline(const PipelineOptions& opts) {
     IdentifyRunSummary s;
     std::string error;
     try {
-      const IdentifyInput input =
-          MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, reps[c]);
-      s = RunIdentification(input, ro);
+      s = joint ? IdentifyMembers(spec, model, recs, cl, c, ro)
+                : RunIdentification(
+                      MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, reps[c]), ro);
     } catch (const dsl::InputError& e) {
       error = e.what();
       s.status = solvers::status::kInvalidProblem;
@@ -292,6 +320,7 @@ int RunPipeline(const PipelineOptions& opts) {
   result["identify_method"] =
       spec.problem.identify ? spec.problem.identify->method : dsl::IdentifySpec{}.method;
   result["intervals"] = spec.problem.intervals;
+  result["identify_from"] = spec.identify_from;
   result["k"] = cl.k;
   result["k_chosen_by"] = copts.k > 0 ? "given" : "silhouette";
   result["silhouette"] = cl.silhouette;

@@ -105,9 +105,16 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
   if (!method.empty()) in.identify.method = method;
   in.initial_weights = dsl::InitialWeights(spec);
 
+  // Smoothing first: the distance and the inverse-kinematics endpoints both use the fit.
+  try {
+    in.smoothed = costs::SmoothRecording(
+        in.recording, {in.identify.smoothing, in.identify.smoothing_rest_ends}, &in.smoothing);
+  } catch (const std::invalid_argument& e) {
+    throw spec.ErrorAt(in.identify.where, "identify.smoothing: " + std::string(e.what()));
+  }
   dsl::ProblemSpec task = spec;
   if (!spec.start || !spec.goal) {
-    in.endpoints = ResolveIdentifyEndpoints(in.model, in.trajectory, in.recording);
+    in.endpoints = ResolveIdentifyEndpoints(in.model, in.trajectory, in.smoothed);
     dsl::EndpointSpec start, goal;
     start.q = in.endpoints.start_q;
     goal.q = in.endpoints.goal_q;
@@ -125,7 +132,7 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
   ispec.llp = dsl::MakeReachingSpec(task, in.model);
   for (std::size_t i = 0; i < ispec.llp.terms.size(); ++i)
     ispec.llp.terms[i].weight = in.initial_weights[i];
-  ispec.data = in.recording;
+  ispec.data = in.smoothed;
   ispec.distance = costs::ParseDistance(in.identify.distance);
   ispec.use_elbow = in.identify.match_elbow;
   ispec.fit_degree = in.identify.path_fit_degree;

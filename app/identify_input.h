@@ -5,8 +5,9 @@
 //
 // Duration, start and goal come from the recording where the file does not give them: the
 // recording's time span; the first and last rows of its q_<joint> columns where they cover every
-// active joint, else inverse kinematics of its first and last hand (and elbow) positions, the goal
-// seeded at the start (docs/dsl.md, "Identify files").
+// active joint, else inverse kinematics of its first and last hand (and elbow) positions — of the
+// smoothed recording (identify.smoothing), not of single noisy frames — the goal seeded at the
+// start (docs/dsl.md, "Identify files").
 #ifndef INVOC_APP_IDENTIFY_INPUT_H_
 #define INVOC_APP_IDENTIFY_INPUT_H_
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "costs/identify_problem.h"
+#include "costs/recording_smoothing.h"
 #include "costs/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "models/arm_model.h"
@@ -32,7 +34,9 @@ struct IdentifyInput {
   dsl::ProblemSpec spec;
   models::ArmModel model;
   dsl::IdentifySpec identify;          ///< the file's identify block (defaults where absent)
-  costs::Recording recording;
+  costs::Recording recording;         ///< as read (figures show it)
+  costs::Recording smoothed;          ///< after identify.smoothing: compared, gives start/goal
+  costs::SmoothingReport smoothing;   ///< degree used and fit residual (0: none)
   problems::Trajectory trajectory;     ///< as read (joint columns, elbow)
   IdentifyEndpoints endpoints;
   std::vector<double> initial_weights; ///< identify.initial_weights, normalised

@@ -64,6 +64,8 @@ std::vector<std::string> RangeCheck(const costs::Motion& m, const models::ArmMod
   return warnings;
 }
 
+}  // namespace
+
 nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t i = 0; i < names.size() && i < v.size(); ++i)
@@ -92,8 +94,6 @@ nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& r) {
   j["warnings"] = r.warnings;
   return j;
 }
-
-}  // namespace
 
 IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunOptions& ro) {
   const Clock::time_point t_begin = ro.started;
@@ -291,6 +291,9 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
   result["rmsd_mm"] = rmsd_mm;
   result["initial_weights"] = TermMap(names, w0);
   result["fit_residual_mm"] = problem->fit_residual_mm();
+  result["smoothing"] = {{"degree", in.smoothing.degree},
+                         {"rest_ends", id.smoothing_rest_ends},
+                         {"residual_mm", in.smoothing.residual_mm}};
   result["single_term_rmsd_mm"] = TermMap(names, single_rmsd);
   result["single_term_status"] = single_status;
   result["term_values"] = TermMap(names, reaching.NormalizedTermValues(x.data()));

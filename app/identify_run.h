@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/identify_input.h"
+#include "costs/identifiability.h"
 
 namespace invoc::app {
 
@@ -40,6 +41,11 @@ struct IdentifyRunSummary {
   double total_s = 0.0;
   nlohmann::json result;
 };
+
+/// term → value (null where not finite), for result.json.
+nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v);
+/// The identifiability report as result.json writes it.
+nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& report);
 
 /// Runs the identification and writes the four files. Throws dsl::InputError for input the
 /// problem rejects (FILE:LINE:COL) and std::runtime_error when a file cannot be written.

@@ -8,6 +8,7 @@ add_library(invoc_core
   nlp.cc
   derivative_check.cc
   block_nlp.cc
+  block_nlp_stack.cc
   transcription.cc
   kkt.cc
 )

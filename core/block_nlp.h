@@ -79,6 +79,8 @@ class BlockNlp : public Nlp {
   /// Adds an instance of kind `kind`; returns its index within that kind.
   int AddInstance(int kind, BlockInstance instance);
   const BlockKind& kind(int k) const { return *kinds_[k].kind; }
+  /// The shared kind itself (to reuse its compiled functions in another BlockNlp).
+  std::shared_ptr<const BlockKind> kind_ptr(int k) const { return kinds_[k].kind; }
   int num_kinds() const { return static_cast<int>(kinds_.size()); }
   int num_instances(int kind) const { return static_cast<int>(kinds_[kind].instances.size()); }
   /// Weights of the weighted objective outputs (see BlockInstance::weight_index).

@@ -18,6 +18,8 @@ add_library(invoc_costs
   reaching_problem.cc
   identify_problem.cc
   identifiability.cc
+  recording_smoothing.cc
+  joint_identify_problem.cc
 )
 add_library(invoc::costs ALIAS invoc_costs)
 target_include_directories(invoc_costs PUBLIC ${INVOC_ROOT})

@@ -277,51 +277,72 @@ double IdentifyProblem::Distance(const std::vector<double>& x,
 std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<double>& llp_x,
                                                          const std::vector<double>& llp_lambda) {
   core::Transcription& t = reaching_->transcription();
-  const int n = t.intervals();
-  const int points = spec_.use_elbow ? 2 : 1;
-  const bool path = spec_.distance == Distance::kPath;
-  auto kkt = core::BuildKktNlp(t.nlp(), &layout_, path ? points * (n + 1) : 0,
-                               path ? points * n : 0);
-  const double coef = 1e6 / (points * (n + 1));  // mean squared distance in mm²
-  const std::vector<std::string> names = {"hand", "elbow"};
-  for (int p = 0; p < points; ++p) {
-    const Path& data = p == 0 ? spec_.data.hand : spec_.data.elbow;
-    if (path) AddPathDistance(kkt.get(), names[p], data, coef, p);
-    else AddTimeDistance(kkt.get(), names[p], data, coef);
-  }
+  auto kkt = core::BuildKktNlp(t.nlp(), &layout_, num_extra_variables(), num_extra_constraints());
+  AddDistanceBlocks(kkt.get(), layout_.x_offset(), layout_.extra_offset(), layout_.extra_row(),
+                    1.0);
   auto& x0 = kkt->x0();
   const auto& w = t.weights();
   std::copy(w.begin(), w.end(), x0.begin() + layout_.weight_offset());
   std::copy(llp_x.begin(), llp_x.end(), x0.begin() + layout_.x_offset());
   std::copy(llp_lambda.begin(), llp_lambda.end(), x0.begin() + layout_.lambda_offset());
-  if (path) {
-    const Motion m = reaching_->Extract(llp_x.data());
-    for (int p = 0; p < points; ++p) {
-      const Path computed = [&] {
-        Path c;
-        for (const auto& v : m.points.at(names[p])) c.push_back({v[0], v[1], v[2]});
-        return c;
-      }();
-      double s = 0.0;
-      for (int k = 0; k <= n; ++k) {
-        if (k > 0) {
-          double d2 = 0.0;
-          for (int a = 0; a < 3; ++a) d2 += std::pow(computed[k][a] - computed[k - 1][a], 2);
-          s += std::sqrt(d2 + kChordSmoothing * kChordSmoothing);
-        }
-        x0[layout_.extra_offset() + p * (n + 1) + k] = s;
-      }
-      // S_0 = 0 as a bound: it is the upper level's own variable, no complementarity arises.
-      kkt->x_lower()[layout_.extra_offset() + p * (n + 1)] = 0.0;
-      kkt->x_upper()[layout_.extra_offset() + p * (n + 1)] = 0.0;
-    }
-  }
+  InitExtraVariables(kkt.get(), llp_x, layout_.extra_offset());
   kkt->Finalize();
   return kkt;
 }
 
+int IdentifyProblem::num_extra_variables() const {
+  const int points = spec_.use_elbow ? 2 : 1, n = reaching_->transcription().intervals();
+  return spec_.distance == Distance::kPath ? points * (n + 1) : 0;
+}
+
+int IdentifyProblem::num_extra_constraints() const {
+  const int points = spec_.use_elbow ? 2 : 1, n = reaching_->transcription().intervals();
+  return spec_.distance == Distance::kPath ? points * n : 0;
+}
+
+void IdentifyProblem::AddDistanceBlocks(core::BlockNlp* kkt, int x_offset, int extra_offset,
+                                        int extra_row, double scale) {
+  const int n = reaching_->transcription().intervals();
+  const int points = spec_.use_elbow ? 2 : 1;
+  const double coef = scale * 1e6 / (points * (n + 1));  // mean squared distance in mm²
+  const std::vector<std::string> names = {"hand", "elbow"};
+  for (int p = 0; p < points; ++p) {
+    const Path& data = p == 0 ? spec_.data.hand : spec_.data.elbow;
+    if (spec_.distance == Distance::kPath)
+      AddPathDistance(kkt, names[p], data, coef, x_offset, extra_offset + p * (n + 1),
+                      extra_row + p * n);
+    else
+      AddTimeDistance(kkt, names[p], data, coef, x_offset);
+  }
+}
+
+void IdentifyProblem::InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
+                                         int extra_offset) const {
+  if (spec_.distance != Distance::kPath) return;
+  const int n = reaching_->transcription().intervals();
+  const int points = spec_.use_elbow ? 2 : 1;
+  const std::vector<std::string> names = {"hand", "elbow"};
+  auto& x0 = kkt->x0();
+  const Motion m = reaching_->Extract(llp_x.data());
+  for (int p = 0; p < points; ++p) {
+    const auto& computed = m.points.at(names[p]);
+    double s = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      if (k > 0) {
+        double d2 = 0.0;
+        for (int a = 0; a < 3; ++a) d2 += std::pow(computed[k][a] - computed[k - 1][a], 2);
+        s += std::sqrt(d2 + kChordSmoothing * kChordSmoothing);
+      }
+      x0[extra_offset + p * (n + 1) + k] = s;
+    }
+    // S_0 = 0 as a bound: it is the upper level's own variable, no complementarity arises.
+    kkt->x_lower()[extra_offset + p * (n + 1)] = 0.0;
+    kkt->x_upper()[extra_offset + p * (n + 1)] = 0.0;
+  }
+}
+
 void IdentifyProblem::AddTimeDistance(core::BlockNlp* kkt, const std::string& point,
-                                      const Path& data, double coef) {
+                                      const Path& data, double coef, int x_offset) {
   core::Transcription& t = reaching_->transcription();
   const models::ArmModel& model = spec_.llp.model;
   const int dof = model.dof();
@@ -334,7 +355,7 @@ void IdentifyProblem::AddTimeDistance(core::BlockNlp* kkt, const std::string& po
   const auto& td = spec_.data.t;
   for (int k = 0; k <= t.intervals(); ++k) {
     core::BlockInstance in;
-    for (int i = 0; i < dof; ++i) in.vars.push_back(layout_.x_offset() + t.NodeIndex(k, i));
+    for (int i = 0; i < dof; ++i) in.vars.push_back(x_offset + t.NodeIndex(k, i));
     const double tq = td.front() + (td.back() - td.front()) * (k * t.step() / T);
     const auto y = Interpolate(td, data, tq);
     in.params.assign(y.begin(), y.end());
@@ -345,7 +366,8 @@ void IdentifyProblem::AddTimeDistance(core::BlockNlp* kkt, const std::string& po
 }
 
 void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& point,
-                                      const Path& data, double coef, int slot) {
+                                      const Path& data, double coef, int x_offset, int s0,
+                                      int row0) {
   core::Transcription& t = reaching_->transcription();
   const models::ArmModel& model = spec_.llp.model;
   const int dof = model.dof(), n = t.intervals();
@@ -364,10 +386,9 @@ void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& po
       std::make_shared<core::BlockKind>("path_distance_" + point, vars, c, core::ExprVector{d2}));
   std::vector<double> cvals;
   for (int a = 0; a < 3; ++a) cvals.insert(cvals.end(), fit[a].begin(), fit[a].end());
-  const int s0 = layout_.extra_offset() + slot * (n + 1);
   for (int k = 0; k <= n; ++k) {
     core::BlockInstance in;
-    for (int i = 0; i < dof; ++i) in.vars.push_back(layout_.x_offset() + t.NodeIndex(k, i));
+    for (int i = 0; i < dof; ++i) in.vars.push_back(x_offset + t.NodeIndex(k, i));
     in.vars.push_back(s0 + k);
     in.vars.push_back(s0 + n);
     in.params = cvals;
@@ -387,11 +408,11 @@ void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& po
       "arc_length_" + point, ivars, core::ExprVector{}, core::ExprVector{sb - sa - chord}));
   for (int k = 0; k < n; ++k) {
     core::BlockInstance in;
-    for (int i = 0; i < dof; ++i) in.vars.push_back(layout_.x_offset() + t.NodeIndex(k, i));
-    for (int i = 0; i < dof; ++i) in.vars.push_back(layout_.x_offset() + t.NodeIndex(k + 1, i));
+    for (int i = 0; i < dof; ++i) in.vars.push_back(x_offset + t.NodeIndex(k, i));
+    for (int i = 0; i < dof; ++i) in.vars.push_back(x_offset + t.NodeIndex(k + 1, i));
     in.vars.push_back(s0 + k);
     in.vars.push_back(s0 + k + 1);
-    in.rows = {layout_.extra_row() + slot * n + k};
+    in.rows = {row0 + k};
     in.coefs = {1.0};
     kkt->AddInstance(chord_kind, std::move(in));
   }

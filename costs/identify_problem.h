@@ -30,6 +30,10 @@ struct Recording {
   std::vector<double> t;
   std::vector<std::array<double, 3>> hand;
   std::vector<std::array<double, 3>> elbow;
+  /// Samples of the still hand (and elbow) just before and just after the motion, where the
+  /// source knows them (the TUM loader's rest frames): the smoothing fit takes them as further
+  /// samples of its end values (costs/recording_smoothing.h). Not compared otherwise.
+  std::vector<std::array<double, 3>> hand_before, hand_after, elbow_before, elbow_after;
 };
 
 enum class Distance { kPath, kTime };
@@ -59,6 +63,18 @@ class IdentifyProblem {
                                            const std::vector<double>& llp_lambda);
   const core::KktLayout& layout() const { return layout_; }
 
+  /// The pieces of BuildKkt, for a KKT NLP that holds this problem's lower level among others
+  /// (costs/joint_identify_problem.h): the upper-level variables (arc lengths S_k, path
+  /// distance) and constraints it needs; its distance blocks, with its lower-level variables
+  /// starting at `x_offset`, its own variables at `extra_offset` and rows at `extra_row`, the
+  /// mean squared distance (mm²) multiplied by `scale`; and the initial S_k from llp_x.
+  int num_extra_variables() const;
+  int num_extra_constraints() const;
+  void AddDistanceBlocks(core::BlockNlp* kkt, int x_offset, int extra_offset, int extra_row,
+                         double scale);
+  void InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
+                          int extra_offset) const;
+
   /// Weights from a KKT solution vector.
   std::vector<double> Weights(const std::vector<double>& kkt_x) const;
   /// Lower-level solution vector from a KKT solution vector.
@@ -75,9 +91,10 @@ class IdentifyProblem {
 
  private:
   void AddTimeDistance(core::BlockNlp* kkt, const std::string& point,
-                       const std::vector<std::array<double, 3>>& data, double coef);
+                       const std::vector<std::array<double, 3>>& data, double coef, int x_offset);
   void AddPathDistance(core::BlockNlp* kkt, const std::string& point,
-                       const std::vector<std::array<double, 3>>& data, double coef, int slot);
+                       const std::vector<std::array<double, 3>>& data, double coef, int x_offset,
+                       int s0, int row0);
 
   // Compiled distance pieces per matched point, for Distance(): node (q[, S_k, S_N]; params) →
   // (d², ∇d²) and, for the path distance, chord (q_a, q_b) → (c, ∇c).

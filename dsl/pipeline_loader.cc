@@ -32,7 +32,8 @@ PipelineFileSpec ParsePipelineFile(const std::string& text, const std::string& l
   PipelineFileSpec spec;
   spec.file = label;
   spec.directory = directory;
-  spec.cluster = ParseClusterFile(text, label, directory, {"problem", "ground_truth"});
+  spec.cluster =
+      ParseClusterFile(text, label, directory, {"problem", "ground_truth", "identify_from"});
   spec.title = spec.cluster.title;
   const YAML::Node root = LoadYamlString(text, label);
   // k-medoids by default: the representatives are recorded motions (a DBA barycentre smooths
@@ -50,6 +51,18 @@ PipelineFileSpec ParsePipelineFile(const std::string& text, const std::string& l
                       "representatives (remove it)");
   if (root["ground_truth"])
     spec.ground_truth = ExistingFile(label, directory, root["ground_truth"], "ground_truth");
+  if (const YAML::Node f = root["identify_from"]) {
+    if (!f.IsScalar() || (f.Scalar() != "members" && f.Scalar() != "medoid"))
+      throw ErrorAt(label, f, "identify_from: expected members or medoid");
+    spec.identify_from = f.Scalar();
+    const std::string method =
+        spec.problem.identify ? spec.problem.identify->method : IdentifySpec{}.method;
+    if (spec.identify_from == "members" && method != "kkt")
+      throw ErrorAt(label, f,
+                    "identify_from: members needs identify.method kkt in " + spec.problem_file +
+                        " (it has " + method + "); use identify_from: medoid for the nested "
+                        "methods");
+  }
   return spec;
 }
 

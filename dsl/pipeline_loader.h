@@ -7,6 +7,7 @@
 //   cluster: { k: 3, method: kmedoids, window: 20 }    # method defaults to kmedoids here
 //   problem: kitchen-identify.yaml     # model, discretization, costs, identify, solver; no source
 //   ground_truth: ../data/synthetic-kitchen/ground_truth.json   # optional
+//   identify_from: members    # members (default: all members jointly) | medoid
 //
 // Paths resolve against the file's folder. Every error is a dsl::InputError FILE:LINE:COL (the
 // problem file's own errors name that file).
@@ -27,6 +28,9 @@ struct PipelineFileSpec {
   ProblemSpec problem;       ///< the `problem:` file, parsed and validated
   std::string problem_file;  ///< resolved path
   std::string ground_truth;  ///< resolved path of a ground_truth.json; "" when not given
+  /// "members": each cluster identified from all its members jointly (one KKT lower-level block
+  /// per member, identify method kkt); "medoid": from the cluster's representative alone.
+  std::string identify_from = "members";
 };
 
 PipelineFileSpec LoadPipelineFile(const std::string& path);

@@ -460,6 +460,13 @@ class ProblemParser {
         throw Error(w, "identify.initial_weights: expected costs, equal, or a map term: weight");
       }
     }
+    if (i["smoothing"]) {
+      id.smoothing = Integer(i["smoothing"], "identify.smoothing");
+      if (id.smoothing != 0 && (id.smoothing < 5 || id.smoothing > 30))
+        throw Error(i["smoothing"], "identify.smoothing: must be 0 (none) or in 5..30");
+    }
+    if (i["smoothing_rest_ends"])
+      id.smoothing_rest_ends = Bool(i["smoothing_rest_ends"], "identify.smoothing_rest_ends");
     spec->identify = id;
   }
 

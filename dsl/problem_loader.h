@@ -111,6 +111,10 @@ struct IdentifySpec {
   std::map<std::string, double> initial_weight_map;
   int path_fit_degree = 12;
   Location where;
+  /// Polynomial smoothing of the recording before it is compared and before start and goal are
+  /// taken from it (costs/recording_smoothing.h): degree d (0: none), rest ends.
+  int smoothing = 10;
+  bool smoothing_rest_ends = true;
 };
 
 /// The `solver:` block.

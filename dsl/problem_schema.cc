@@ -128,6 +128,13 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"identify.path_fit_degree", "integer", "12",
        "distance path: degree of the Chebyshev fit of the recorded path against its arc length, "
        ">= 3"},
+      {"identify.smoothing", "integer", "10",
+       "degree of the polynomial least-squares fit in time that replaces the recorded hand and "
+       "elbow positions before they are compared and before start and goal are taken from "
+       "them; 0 (none) or 5..30"},
+      {"identify.smoothing_rest_ends", "bool", "true",
+       "constrain the smoothing fit to zero velocity and acceleration at both ends (the lower "
+       "level's own boundary conditions)"},
       {"transfer", "map", "{}", "transfer: duration search, controller and margins"},
       {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0"},
       {"transfer.kp", "number", "20", "P gain (1/s) of the simulated joint controller, > 0"},

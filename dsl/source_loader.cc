@@ -161,7 +161,8 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
   const std::string w = "source.tracking";
   r.Keys(t, w,
          {"format", "file", "files", "folder", "columns", "length_unit", "time_unit", "rate",
-          "joints", "heading", "segmentation", "label", "label_column", "speed", "min_duration"});
+          "joints", "heading", "segmentation", "label", "label_column", "speed", "min_duration",
+          "shoulder_origin", "rest_window"});
   problems::TrackingSourceOptions o;
   // The same names as the identify file's source.tracking (docs/dsl.md): format csv (with an
   // optional column map) or tum-kitchen; length_unit, time_unit, rate.
@@ -215,6 +216,10 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
       if (s["smoothing"]) k.smoothing = r.Integer(s["smoothing"], w + ".speed.smoothing");
     }
     if (t["min_duration"]) k.min_duration = r.NonNegative(t["min_duration"], w + ".min_duration");
+    if (t["shoulder_origin"])
+      k.shoulder_origin = problems::ParseShoulderOrigin(
+          r.Enum(t["shoulder_origin"], w + ".shoulder_origin", {"frame", "mean", "median"}));
+    if (t["rest_window"]) k.rest_window = r.NonNegative(t["rest_window"], w + ".rest_window");
     if (t["rate"]) k.rate = r.NonNegative(t["rate"], w + ".rate");
     return o;
   }
@@ -252,7 +257,8 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     if (t["time_unit"]) o.columns.time_scale = time_scale(t["time_unit"]);
   } else {
     for (const char* k : {"length_unit", "time_unit", "joints", "heading", "segmentation", "label",
-                          "label_column", "speed", "min_duration"})
+                          "label_column", "speed", "min_duration", "shoulder_origin",
+                          "rest_window"})
       if (t[k])
         throw ErrorAt(file, t[k], w + "." + k + ": only with a column map or format tum-kitchen");
   }

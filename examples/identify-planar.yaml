@@ -24,5 +24,6 @@ identify:
   method: kkt              # kkt | nested | nested-gradient
   distance: time           # the same grid: compare at equal times
   initial_weights: equal
+  smoothing: 0             # exact data (a forward solve): nothing to smooth
 solver:
   ipopt: { tol: 1.0e-10 }

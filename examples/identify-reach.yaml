@@ -20,5 +20,6 @@ costs: [hand_jerk, joint_jerk, torque_change]
 identify:
   method: kkt
   distance: path
+  smoothing: 0             # exact data (a forward solve): nothing to smooth
 solver:
   ipopt: { tol: 1.0e-8 }

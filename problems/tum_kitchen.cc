@@ -12,6 +12,10 @@
 namespace invoc::problems {
 namespace {
 
+/// m: a rest frame's hand lies this close to the segment's edge frame (several σ of 2 mm noise;
+/// a hand moving at 5 cm/s leaves it within 0.2 s).
+constexpr double kRestRadius = 0.01;
+
 struct Frame {
   long instance;
   double t;
@@ -120,6 +124,14 @@ Segmentation ParseSegmentation(const std::string& name) {
   throw std::invalid_argument("unknown segmentation '" + name + "' (allowed: auto, labels, speed)");
 }
 
+ShoulderOrigin ParseShoulderOrigin(const std::string& name) {
+  if (name == "frame") return ShoulderOrigin::kFrame;
+  if (name == "mean") return ShoulderOrigin::kMean;
+  if (name == "median") return ShoulderOrigin::kMedian;
+  throw std::invalid_argument("unknown shoulder_origin '" + name +
+                              "' (allowed: frame, mean, median)");
+}
+
 costs::Recording Resample(const costs::Recording& r, double rate) {
   if (rate <= 0.0) throw std::invalid_argument("Resample: rate must be > 0");
   costs::Recording out;
@@ -147,6 +159,10 @@ costs::Recording Resample(const costs::Recording& r, double rate) {
     out.hand.push_back(lerp(r.hand));
     if (elbow) out.elbow.push_back(lerp(r.elbow));
   }
+  out.hand_before = r.hand_before;  // rest samples: no times, nothing to resample
+  out.hand_after = r.hand_after;
+  out.elbow_before = r.elbow_before;
+  out.elbow_after = r.elbow_after;
   return out;
 }
 
@@ -248,13 +264,49 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
       const double vx = p[0] - sh[0], vy = p[1] - sh[1], vz = p[2] - sh[2];
       return Point3{c * vx + sn * vy, -sn * vx + c * vy, vz};
     };
+    // The origin: per frame, or one point for the segment (mean or per-axis median).
+    Point3 origin = frames[a].shoulder;
+    if (o.shoulder_origin != ShoulderOrigin::kFrame) {
+      for (int axis = 0; axis < 3; ++axis) {
+        std::vector<double> v;
+        for (std::size_t k = a; k <= b; ++k) v.push_back(frames[k].shoulder[axis]);
+        if (o.shoulder_origin == ShoulderOrigin::kMean) {
+          double sum = 0.0;
+          for (double x : v) sum += x;
+          origin[axis] = sum / v.size();
+        } else {
+          std::sort(v.begin(), v.end());
+          const std::size_t m = v.size() / 2;
+          origin[axis] = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+        }
+      }
+    }
+    s.origin = origin;
+    auto origin_at = [&](std::size_t k) {
+      return o.shoulder_origin == ShoulderOrigin::kFrame ? frames[k].shoulder : origin;
+    };
     costs::Recording raw, shoulder;
     for (std::size_t k = a; k <= b; ++k) {
       raw.t.push_back(frames[k].t);
-      raw.hand.push_back(to_base(frames[k].hand, frames[k].shoulder));
-      if (has_elbow) raw.elbow.push_back(to_base(frames[k].elbow, frames[k].shoulder));
+      raw.hand.push_back(to_base(frames[k].hand, origin_at(k)));
+      if (has_elbow) raw.elbow.push_back(to_base(frames[k].elbow, origin_at(k)));
       shoulder.t.push_back(frames[k].t);
       shoulder.hand.push_back(frames[k].shoulder);
+    }
+    // Rest frames: contiguous with the segment, not part of another one, within rest_window of
+    // its edge frame in time and within kRestRadius of it in space (a displacement test: the
+    // frame-to-frame speed of a still hand is dominated by tracker noise, ≈ 2.3σ√2/Δt).
+    auto still = [&](std::size_t k, std::size_t edge) {
+      return !flag[k] && std::abs(frames[k].t - frames[edge].t) <= o.rest_window + 1e-9 &&
+             Norm(frames[k].hand, frames[edge].hand) < kRestRadius;
+    };
+    for (std::size_t k = a; k-- > 0 && o.rest_window > 0 && still(k, a);) {
+      raw.hand_before.push_back(to_base(frames[k].hand, origin_at(k)));
+      if (has_elbow) raw.elbow_before.push_back(to_base(frames[k].elbow, origin_at(k)));
+    }
+    for (std::size_t k = b + 1; k < frames.size() && o.rest_window > 0 && still(k, b); ++k) {
+      raw.hand_after.push_back(to_base(frames[k].hand, origin_at(k)));
+      if (has_elbow) raw.elbow_after.push_back(to_base(frames[k].elbow, origin_at(k)));
     }
     if (o.rate > 0) {
       s.recording = Resample(raw, o.rate);

@@ -8,9 +8,10 @@
 // Each reaching motion becomes a costs::Recording of the hand (and elbow) in the model's base
 // frame B (MODELS.md: origin at the shoulder joint centre, x forward, y left, z up):
 //
-//   p_B(t) = R_ψ (p_W(t) − s_W(t)),   R_ψ = rotation about z by −ψ,
+//   p_B(t) = R_ψ (p_W(t) − s̄_W),   R_ψ = rotation about z by −ψ,
 //
-// with s_W the shoulder point at the same frame and ψ the subject's heading: the direction of
+// with s̄_W the shoulder point — by default its per-axis median over the segment, or that of
+// each frame (TumKitchenOptions::shoulder_origin) — and ψ the subject's heading: the direction of
 // x_B = y_B × z, where y_B is the horizontal part of (left shoulder − right shoulder), averaged
 // over the segment (or a fixed heading given in the options). Times restart at 0 and are
 // resampled to a uniform rate by linear interpolation.
@@ -32,6 +33,15 @@ enum class Segmentation {
   kSpeed,   ///< runs of frames where the smoothed hand speed exceeds `speed_low`
 };
 Segmentation ParseSegmentation(const std::string& name);  ///< auto | labels | speed
+
+/// Where the origin of frame B is taken from within a segment.
+enum class ShoulderOrigin {
+  kFrame,   ///< s_W(t) of each frame: follows trunk motion, adds the shoulder's tracker noise
+            ///< to every hand sample (σ√2 per axis for equal noise)
+  kMean,    ///< the mean of s_W over the segment: noise σ/√n, a constant offset
+  kMedian,  ///< the per-axis median over the segment: as kMean, robust to outlier frames
+};
+ShoulderOrigin ParseShoulderOrigin(const std::string& name);  ///< frame | mean | median
 
 struct TumKitchenOptions {
   std::string poses_file = "poses.csv";    ///< relative to the folder
@@ -57,6 +67,14 @@ struct TumKitchenOptions {
   double speed_high = 0.20;
   int smoothing = 5;
   double min_duration = 0.25;  ///< s; shorter segments are dropped
+  /// The shoulder barely moves during a reach, so a per-segment origin (median) keeps the
+  /// shoulder marker's noise out of the arm's motion.
+  ShoulderOrigin shoulder_origin = ShoulderOrigin::kMedian;
+  /// s: the frames up to this long before and after a segment, while the hand stays within 1 cm
+  /// of the segment's edge frame (the hand at rest), become the recording's rest samples
+  /// (costs::Recording::hand_before/after): the smoothing fit estimates start and goal from them
+  /// too. 0: none.
+  double rest_window = 0.2;
   double rate = 50.0;          ///< Hz of the resampled recordings; ≤ 0 keeps the frames
 };
 
@@ -67,7 +85,8 @@ struct TrackedSegment {
   long last_instance = 0;
   double start_time = 0.0;  ///< s, data-set clock
   costs::Recording recording;  ///< frame B, t from 0, uniform rate
-  Path3 shoulder;              ///< s_W at the recording's samples (m, world)
+  Path3 shoulder;              ///< s_W at the recording's samples (m, world), as tracked
+  Point3 origin{};             ///< the origin used (m, world): s̄_W, or the first frame's s_W
   double heading_deg = 0.0;    ///< ψ used
 };
 

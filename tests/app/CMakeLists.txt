@@ -48,7 +48,7 @@ add_test(NAME cli_check_bad_file_exits_2
 # invoc pipeline end to end on data/synthetic-kitchen (tests/app/pipeline_cli_test.cc).
 invoc_test_executable(pipeline_cli_test
   SOURCES pipeline_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json invoc::costs invoc::dsl invoc::problems invoc::solvers)
 target_compile_definitions(pipeline_cli_test PRIVATE INVOC_EXE="$<TARGET_FILE:invoc>")
 add_dependencies(pipeline_cli_test invoc)
 

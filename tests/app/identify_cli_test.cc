@@ -48,6 +48,9 @@ std::string IdentifyFile(const std::string& method) {
          "  method: " + method + "\n"
          "  distance: time\n"
          "  initial_weights: equal\n"
+         // Exact data (a forward solve on the same grid): no smoothing, so that the weights and
+         // the RMSD can be held to the solver's tolerance (the degree-10 fit would cost 0.002 mm).
+         "  smoothing: 0\n"
          "solver:\n"
          "  ipopt: { tol: 1.0e-10 }\n";
 }

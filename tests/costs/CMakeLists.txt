@@ -11,3 +11,8 @@ invoc_test_executable(identifiability_test
 invoc_test_executable(identify_human_test
   SOURCES identify_human_test.cc
   LIBS invoc::costs invoc::dsl invoc::solvers)
+
+# Smoothing of recordings and joint identification from several recordings (issue 6).
+invoc_test_executable(joint_identify_test
+  SOURCES recording_smoothing_test.cc joint_identify_test.cc
+  LIBS invoc::costs invoc::dsl invoc::solvers)

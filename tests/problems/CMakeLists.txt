@@ -1,6 +1,6 @@
 invoc_test_executable(problems_tests
   SOURCES dtw_test.cc loaders_test.cc clustering_test.cc synthetic_test.cc
-          source_loader_test.cc robot_source_test.cc
+          source_loader_test.cc tum_origin_test.cc robot_source_test.cc
   LIBS invoc::problems invoc::dsl nlohmann_json::nlohmann_json)
 
 # invoc dtw end to end (DESIGN.md contract): the distance alone on stdout; exit 2 with
@@ -31,3 +31,9 @@ set_tests_properties(cli.cluster PROPERTIES
 add_test(NAME cli.cluster_bad_key COMMAND invoc cluster ${INVOC_ROOT}/tests/data/dtw/bad_cluster.yaml)
 set_tests_properties(cli.cluster_bad_key PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_cluster.yaml:4:3: unknown key 'methd' in cluster; did you mean 'method'")
+# The nuisance-by-nuisance diagnosis of weight recovery on the synthetic kitchen generator
+# (docs/method.md, "Noisy recordings"): a command-line driver, not a test.
+add_executable(kitchen_diagnose kitchen_diagnose.cc)
+target_link_libraries(kitchen_diagnose PRIVATE invoc::problems invoc::dsl invoc::costs
+                      invoc::solvers invoc::models)
+target_compile_definitions(kitchen_diagnose PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
