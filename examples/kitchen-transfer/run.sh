@@ -6,7 +6,7 @@
 #   examples/kitchen-transfer/run.sh [INVOC] [OUT]
 #
 # 1. `invoc pipeline examples/kitchen-pipeline.yaml`: TUM-layout tracking data → DTW k-medoids
-#    clusters → KKT identification of each cluster's representative (OUT/pipeline/).
+#    clusters → KKT identification of each cluster from all its members jointly (OUT/pipeline/).
 # 2. For each motion, the cluster whose majority type it is (from OUT/pipeline/summary.md) gives
 #    the identified weights: a copy of <motion>.yaml gets `weights: OUT/pipeline/cluster_<c>/
 #    result.json` under source.icub, which replaces the weights in the file (docs/transfer.md),
