@@ -87,11 +87,16 @@ class Guard : public YAML::EventHandler {
     size_[anchor] = size;
     names_[anchor] = anchor_name_;
   }
-  /// A complete node as a child of the innermost open collection; `key` is the scalar's text.
+  /// A complete node as a child of the innermost open collection; `key` is the scalar's text
+  /// (nullptr for a null, an alias or a collection).
   void Child(const YAML::Mark& mark, const std::string* key) {
     if (stack_.empty() || !stack_.back().is_map) return;
     Collection& c = stack_.back();
-    if (c.at_key && key) {
+    // Every key of every schema is a name; a list, map, null or alias in a key's place (`? [a]`,
+    // `~: 1`) would make the loaders' key.as<std::string>() throw yaml-cpp's bad conversion.
+    if (c.at_key && !key)
+      throw ErrorAt(file_, mark, "a key must be a name, not a list, map, alias or null");
+    if (c.at_key) {
       const auto [it, inserted] = c.keys.emplace(*key, mark);
       if (!inserted)
         throw ErrorAt(file_, mark,
@@ -122,7 +127,7 @@ class Guard : public YAML::EventHandler {
     Collection c = std::move(stack_.back());
     stack_.pop_back();
     Anchor(c.anchor, count_ - c.start);
-    // A collection is never a key we compare, but it takes a key's or a value's place.
+    // In a key's place a collection is an error (Child), in a value's place a child.
     Child(c.mark, nullptr);
   }
 
