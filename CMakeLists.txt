@@ -6,6 +6,7 @@ option(INVOC_BUILD_TESTS "Build the test suite" ON)
 option(INVOC_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(INVOC_WITH_MPI "Build MPI sweeps when MPI is found" ON)
 option(INVOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INVOC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/robustness.md)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Numerical tests run many times slower unoptimised.
@@ -18,8 +19,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 if(INVOC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: a UBSan finding aborts the test instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(INVOC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INVOC_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage instrumentation for every library; the fuzz targets link libFuzzer's main
+  # (-fsanitize=fuzzer, tests/fuzz/CMakeLists.txt). Other executables get the sanitizer
+  # runtime's default coverage callbacks.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

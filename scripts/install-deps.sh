@@ -17,6 +17,7 @@ PACKAGES=(
   liborocos-kdl-dev                   # independent inverse dynamics for cross-checks
   liburdfdom-dev                      # URDF import
   libopenmpi-dev openmpi-bin          # sweeps across machines
+  clang-14 libclang-rt-14-dev         # ASan/UBSan + libFuzzer build (scripts/ci-sanitize.sh)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -229,7 +229,9 @@ TEST(Derivative, BinaryOperationsMatchClosedFormsAndFiniteDifferences) {
     std::vector<Expr> third;
     for (const Expr& h : {ga[0], ga[1], gb[0], gb[1]})
       for (const Expr& t : Gradient(h, ab)) third.push_back(t);
-    for (auto [va, vb] : {std::pair{0.7, -1.3}, {-0.4, 2.1}, {1.5, 0.6}}) {
+    for (const auto& point : {std::pair{0.7, -1.3}, {-0.4, 2.1}, {1.5, 0.6}}) {
+      // Plain variables, not a structured binding: C++17 lambdas cannot capture those (clang).
+      const double va = point.first, vb = point.second;
       SCOPED_TRACE(std::string(c.name) + " at (" + std::to_string(va) + ", " + std::to_string(vb) +
                    ")");
       auto ev = [&](const Expr& e) { return Evaluate(e, ab, {va, vb}); };

@@ -1,0 +1,4 @@
+source:
+  tracking: { files: [a.csv, b.csv] }
+cluster:
+  methd: kmeans
