@@ -74,41 +74,75 @@ int BlockNlp::AddInstance(int kind, BlockInstance instance) {
   return static_cast<int>(kinds_[kind].instances.size()) - 1;
 }
 
+namespace {
+
+// One local non-zero of one instance, placed at global (row, col); `slot` is where its global
+// index goes (an entry of the concatenated per-kind target maps).
+struct Placed {
+  int row, col;
+  std::size_t slot;
+};
+
+// Sorts the placed entries row-major, writes each one's index in the resulting pattern to
+// targets[slot], and returns the pattern: one sort for the pattern and all the scatter maps,
+// instead of a binary search per instance and entry.
+Sparsity PatternAndTargets(int rows, int cols, std::vector<Placed> placed,
+                           std::vector<long>* targets) {
+  std::sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) {
+    return x.row != y.row ? x.row < y.row : x.col < y.col;
+  });
+  std::vector<Sparsity::Entry> entries;
+  for (const Placed& e : placed) {
+    if (entries.empty() || entries.back().row != e.row || entries.back().col != e.col)
+      entries.push_back({e.row, e.col});
+    (*targets)[e.slot] = static_cast<long>(entries.size()) - 1;
+  }
+  return Sparsity(rows, cols, std::move(entries));
+}
+
+}  // namespace
+
 void BlockNlp::Finalize() {
-  std::vector<Sparsity::Entry> jac, hess;
+  std::size_t jac_slots = 0, hess_slots = 0;
   for (const KindData& kd : kinds_) {
+    jac_slots += kd.instances.size() * kd.kind->jacobian_pattern().nnz();
+    hess_slots += kd.instances.size() * kd.kind->hessian_pattern().nnz();
+  }
+  std::vector<Placed> jac, hess;
+  jac.reserve(jac_slots);
+  hess.reserve(hess_slots);
+  std::vector<long> jac_target(jac_slots, -1), hess_target(hess_slots, -1);
+  std::size_t js = 0, hs = 0;
+  for (KindData& kd : kinds_) {
     const auto& jp = kd.kind->jacobian_pattern().entries();
     const auto& hp = kd.kind->hessian_pattern().entries();
-    for (const BlockInstance& in : kd.instances) {
-      for (const auto& e : jp)
-        if (in.rows[e.row] >= 0) jac.push_back({in.rows[e.row], in.vars[e.col]});
-      for (const auto& e : hp) {
-        const int gi = in.vars[e.row], gj = in.vars[e.col];
-        hess.push_back({std::max(gi, gj), std::min(gi, gj)});
-      }
-    }
-  }
-  jacobian_pattern_ = Sparsity(m_, n_, std::move(jac));
-  hessian_pattern_ = Sparsity(n_, n_, std::move(hess));
-
-  for (KindData& kd : kinds_) {
-    const BlockKind& k = *kd.kind;
-    const auto& jp = k.jacobian_pattern().entries();
-    const auto& hp = k.hessian_pattern().entries();
-    kd.jacobian_target.clear();
-    kd.hessian_target.clear();
     kd.hessian_factor.clear();
     for (const BlockInstance& in : kd.instances) {
-      for (const auto& e : jp)
-        kd.jacobian_target.push_back(
-            in.rows[e.row] >= 0 ? jacobian_pattern_.Find(in.rows[e.row], in.vars[e.col]) : -1);
+      for (const auto& e : jp) {
+        if (in.rows[e.row] >= 0) jac.push_back({in.rows[e.row], in.vars[e.col], js});
+        ++js;  // objective outputs keep the target -1
+      }
       for (const auto& e : hp) {
         const int gi = in.vars[e.row], gj = in.vars[e.col];
-        kd.hessian_target.push_back(hessian_pattern_.Find(std::max(gi, gj), std::min(gi, gj)));
+        hess.push_back({std::max(gi, gj), std::min(gi, gj), hs++});
         // A local off-diagonal pair that lands on one global variable is both H_ij and H_ji.
         kd.hessian_factor.push_back(e.row != e.col && gi == gj ? 2.0 : 1.0);
       }
     }
+  }
+  jacobian_pattern_ = PatternAndTargets(m_, n_, std::move(jac), &jac_target);
+  hessian_pattern_ = PatternAndTargets(n_, n_, std::move(hess), &hess_target);
+
+  js = hs = 0;
+  for (KindData& kd : kinds_) {
+    const BlockKind& k = *kd.kind;
+    const auto& jp = k.jacobian_pattern().entries();
+    const auto& hp = k.hessian_pattern().entries();
+    const std::size_t nj = kd.instances.size() * jp.size(), nh = kd.instances.size() * hp.size();
+    kd.jacobian_target.assign(jac_target.begin() + js, jac_target.begin() + js + nj);
+    kd.hessian_target.assign(hess_target.begin() + hs, hess_target.begin() + hs + nh);
+    js += nj;
+    hs += nh;
     const int cap = std::max(1, std::min<int>(kBatch, static_cast<int>(kd.instances.size())));
     kd.y.assign(static_cast<std::size_t>(cap) * k.num_vars(), 0.0);
     kd.p.assign(static_cast<std::size_t>(cap) * k.num_params(), 0.0);

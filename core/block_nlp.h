@@ -149,7 +149,11 @@ class BlockNlp : public Nlp {
                ? in.coefs[o]
                : in.coefs[o] * weights_[in.weight_index[o]];
   }
-  static constexpr int kBatch = 32;
+  // Instances per tape run. The interpreter pays one dispatch (an indirect branch, often
+  // mispredicted) per instruction and batch, so wide batches win: B1-inverse's KKT node Hessian
+  // (5378 instructions, 446 registers, 101 instances) took 270 µs per call in batches of 32 and
+  // 105 µs in one batch of 128, its 460 KB of registers still within L2.
+  static constexpr int kBatch = 128;
 
   int n_, m_;
   bool finalized_ = false;

@@ -39,6 +39,8 @@ SparseExprMatrix SparseJacobian(const ExprVector& f, const ExprVector& wrt);
 
 /// Lower triangle (row ≥ col) of the Hessian of a scalar f, sparse. The pattern is H_ij ≠ 0
 /// where ∂f/∂x_i depends on x_j: structural, from dependencies, never from numeric values.
+/// Forward over reverse: g = ∇f by one reverse sweep, then column j is g's tangent along e_j,
+/// with the partials of g's nodes built once for all columns (so the columns share them).
 SparseExprMatrix SparseHessianLower(const Expr& f, const ExprVector& wrt);
 
 /// Dependency pattern: entry (i, j) where f_i depends on wrt_j.

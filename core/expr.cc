@@ -16,28 +16,6 @@
 namespace invoc::core {
 namespace {
 
-// Hash-consing key: operation, operands and the bit pattern of the value.
-struct Key {
-  Op op;
-  const Node* a;
-  const Node* b;
-  std::uint64_t bits;
-  bool operator==(const Key& o) const {
-    return op == o.op && a == o.a && b == o.b && bits == o.bits;
-  }
-};
-
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    std::size_t h = static_cast<std::size_t>(k.op);
-    auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
-    mix(reinterpret_cast<std::uintptr_t>(k.a));
-    mix(reinterpret_cast<std::uintptr_t>(k.b));
-    mix(static_cast<std::size_t>(k.bits));
-    return h;
-  }
-};
-
 std::uint64_t Bits(double v) {
   if (v == 0.0) v = 0.0;  // -0 and +0 are one constant
   std::uint64_t bits;
@@ -45,7 +23,23 @@ std::uint64_t Bits(double v) {
   return bits;
 }
 
+// Hash-consing key: operation, operands and the bit pattern of the value.
+std::uint64_t KeyHash(Op op, const Node* a, const Node* b, std::uint64_t bits) {
+  std::uint64_t h = static_cast<std::uint64_t>(op) * 0x9E3779B97F4A7C15ULL;
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdULL;
+  };
+  mix(a ? a->id : 0xFFFFFFFFULL);
+  mix(b ? b->id : 0xFFFFFFFFULL);
+  mix(bits);
+  return h ^ (h >> 29);
+}
+
 // The process-wide node pool. Nodes are never freed, so `const Node*` handles stay valid.
+// The hash-consing table is open-addressed: one flat array of (hash, node) slots probed
+// linearly, the key compared against the node itself, so a look-up touches one or two cache
+// lines instead of a chain of separately allocated entries.
 class Pool {
  public:
   static Pool& Get() {
@@ -54,13 +48,22 @@ class Pool {
   }
 
   const Node* Make(Op op, const Node* a, const Node* b, double value) {
+    const std::uint64_t bits = Bits(value);
+    const std::uint64_t h = KeyHash(op, a, b, bits);
     std::lock_guard<std::mutex> lock(mutex_);
-    Key key{op, a, b, Bits(value)};
-    auto it = table_.find(key);
-    if (it != table_.end()) return it->second;
+    std::size_t s = static_cast<std::size_t>(h) & mask_;
+    for (;; s = (s + 1) & mask_) {
+      const Slot& slot = slots_[s];
+      if (!slot.node) break;
+      if (slot.hash == h) {
+        const Node* n = slot.node;
+        if (n->op == op && n->a == a && n->b == b && Bits(n->value) == bits) return n;
+      }
+    }
     nodes_.push_back(Node{op, static_cast<std::uint32_t>(nodes_.size()), value, a, b});
     const Node* n = &nodes_.back();
-    table_.emplace(key, n);
+    slots_[s] = {h, n};
+    if (2 * ++size_ > slots_.size()) Grow();
     return n;
   }
 
@@ -84,10 +87,32 @@ class Pool {
   }
 
  private:
+  struct Slot {
+    std::uint64_t hash;
+    const Node* node;
+  };
+
+  Pool() : slots_(1 << 16, Slot{0, nullptr}), mask_((1 << 16) - 1) {}
+
+  // Doubles the table (load factor ≤ 1/2); the caller holds the lock.
+  void Grow() {
+    std::vector<Slot> old(2 * slots_.size(), Slot{0, nullptr});
+    old.swap(slots_);
+    mask_ = slots_.size() - 1;
+    for (const Slot& e : old) {
+      if (!e.node) continue;
+      std::size_t s = static_cast<std::size_t>(e.hash) & mask_;
+      while (slots_[s].node) s = (s + 1) & mask_;
+      slots_[s] = e;
+    }
+  }
+
   std::mutex mutex_;
   std::deque<Node> nodes_;  // deque: push_back never moves existing nodes
   std::deque<std::string> names_;
-  std::unordered_map<Key, const Node*, KeyHash> table_;
+  std::vector<Slot> slots_;
+  std::size_t mask_;
+  std::size_t size_ = 0;
 };
 
 const Node* Constant(double v) { return Pool::Get().Make(Op::kConstant, nullptr, nullptr, v); }
@@ -138,8 +163,22 @@ const char* OpName(Op op) {
   return "?";
 }
 
-Expr::Expr() : node_(Constant(0.0)) {}
-Expr::Expr(double value) : node_(Constant(value)) {}
+// The constants 0 and 1 are built once: default-constructed Exprs and the derivative passes use
+// them constantly.
+namespace {
+const Node* Zero() {
+  static const Node* const zero = Constant(0.0);
+  return zero;
+}
+const Node* One() {
+  static const Node* const one = Constant(1.0);
+  return one;
+}
+}  // namespace
+
+Expr::Expr() : node_(Zero()) {}
+Expr::Expr(double value)
+    : node_(value == 0.0 ? Zero() : value == 1.0 ? One() : Constant(value)) {}
 
 Expr Expr::Symbol(const std::string& name) { return Expr(Pool::Get().MakeSymbol(name)); }
 

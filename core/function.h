@@ -10,7 +10,9 @@
 // Batch evaluation runs the same tape over `count` independent argument sets in a
 // structure-of-arrays layout: every instruction loops over the batch, so the interpreter's
 // dispatch cost is paid once per instruction rather than once per instruction and node, and the
-// inner loop vectorises. Node-structured NLPs evaluate one node function over all N+1 nodes so.
+// arithmetic runs on whole vectors of 4 lanes (AVX2 where the processor has it, chosen at load
+// time; SSE2 otherwise), bitwise equal to Eval. Node-structured NLPs evaluate one node function
+// over all N+1 nodes so.
 #ifndef INVOC_CORE_FUNCTION_H_
 #define INVOC_CORE_FUNCTION_H_
 
