@@ -193,7 +193,9 @@ void Function::Eval(const double* const* inputs, double* const* outputs, Workspa
 // On x86-64 compiled twice, for AVX2 and for the baseline, and chosen when the program loads
 // (target_clones): AVX2 does four lanes per instruction where SSE2 does two. Neither target has
 // FMA, so no multiply and add are ever contracted: every lane rounds exactly as Eval does.
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+// GCC only: clang wants target_clones on the first declaration (the header's) and rejects it
+// here; a clang build (the sanitizer build of scripts/ci-sanitize.sh) runs the baseline.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
 #define INVOC_BATCH_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define INVOC_BATCH_CLONES
