@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -206,41 +207,40 @@ Sensitivity HandPathSensitivity(const invoc::problems::SyntheticSpec& s,
   return out;
 }
 
-// The weights of every cluster against its type's hidden weights. Least squares from Σn samples
-// of white noise σ per coordinate determines a weight direction u to σ_u = σ / (s_u √Σn), s_u the
-// RMSD per unit weight along u (HandPathSensitivity; Σn the members' tracker frames, 25 Hz — the
-// 50 Hz resampling adds no information). Measured on this set (σ = 2 mm):
-//   cupboard  s_d 1.5 mm, s_c 29 mm,  Σn 119  →  σ_d 0.12, σ_c 0.006
-//   table     s_d 0.36 mm, s_c 6.9 mm, Σn 88  →  σ_d 0.59, σ_c 0.031
-//   drawer    s_d 2.7 mm, s_c 2.3 mm, Σn 103  →  σ_d 0.07, σ_c 0.087
-// so along d the 2 mm data cannot fix the weights (table: ±4σ_d spans the simplex), across d they
-// can. Beyond the noise of the path itself, start and goal postures come from inverse kinematics
-// of the (smoothed) noisy hand and elbow, off by ≈ 0.01 rad per joint; over four noise seeds of
-// this set (tests/problems/kitchen_diagnose.cc, docs/method.md) that moved the estimates by up to
-// 0.7 along d and 0.015 across d beyond 4σ_c. Tolerances: across ≤ 4σ_c + 0.02, along ≤ 4σ_d +
-// 0.5 (loose on purpose: the weak direction is not identifiable from 2 mm data). And the RMSD of
-// every cluster is below σ√3 = 3.5 mm, the RMS 3-D error of one raw sample: the motion fits the
-// smoothed reach, not the noise (it was 9–12 mm before smoothing and the shoulder-origin fix).
-TEST_F(KitchenPipeline, RecoversEveryTypesWeightsAcrossTheWeakDirection) {
-  ASSERT_EQ(run_->status, 0) << run_->out << run_->err;
-  const nlohmann::json j = nlohmann::json::parse(Slurp(*dir_ / "out" / "result.json"));
-  const nlohmann::json truth =
-      nlohmann::json::parse(Slurp(kSource + "/data/synthetic-kitchen/ground_truth.json"));
-  const invoc::dsl::SynthFileSpec synth =
-      invoc::dsl::LoadSynthFile(kSource + "/data/synthetic-kitchen/synth.yaml");
+// The weights of one cluster against its type's hidden weights, split along the weak direction
+// d and across it (c), beside the errors least squares from the data could reach: Σn samples of
+// white noise σ per coordinate determine a weight direction u to σ_u = σ / (s_u √Σn), s_u the
+// RMSD per unit weight along u (HandPathSensitivity; Σn the members' tracker frames — resampling
+// to the pipeline's rate adds no information).
+struct ClusterError {
+  std::string type;
+  double along = 0.0, across = 0.0;  ///< |ŵ − w| along d (signed) and across d
+  double sigma_d = 0.0, sigma_c = 0.0;
+  double rmsd_mm = 0.0, noise_mm = 0.0;  ///< the cluster's RMSD, the set's tracker σ
+};
+
+/// For every cluster of a pipeline's result.json (out/result.json) on a synthetic set `set` (its
+/// synth.yaml and ground_truth.json): the errors and their noise limits, printed.
+std::vector<ClusterError> WeightErrors(const fs::path& out, const fs::path& set) {
+  std::vector<ClusterError> errors;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(out / "result.json"));
+  const nlohmann::json truth = nlohmann::json::parse(Slurp(set / "ground_truth.json"));
+  const invoc::dsl::SynthFileSpec synth = invoc::dsl::LoadSynthFile((set / "synth.yaml").string());
   const double sigma = truth["noise_mm"].get<double>();
   std::map<std::string, int> frames;  // segment name → tracker frames
   for (const auto& g : truth["segments"])
     frames[g["name"].get<std::string>()] =
         g["last_instance"].get<int>() - g["first_instance"].get<int>() + 1;
   const std::vector<std::string> terms = j["terms"].get<std::vector<std::string>>();
-  ASSERT_EQ(j["identify_from"], "members");
+  EXPECT_EQ(j["identify_from"], "members");
   for (const auto& c : j["clusters"]) {
-    const std::string type = c["type"];
+    ClusterError e;
+    e.type = c["type"];
     const invoc::problems::MotionType* mt = nullptr;
     for (const auto& t : synth.spec.types)
-      if (t.name == type) mt = &t;
-    ASSERT_NE(mt, nullptr) << type;
+      if (t.name == e.type) mt = &t;
+    EXPECT_NE(mt, nullptr) << e.type;
+    if (!mt) continue;
     std::vector<double> w, wh;
     for (const auto& t : terms) {
       w.push_back(c["true_weights"][t].get<double>());
@@ -249,21 +249,138 @@ TEST_F(KitchenPipeline, RecoversEveryTypesWeightsAcrossTheWeakDirection) {
     int n = 0;
     for (const auto& m : c["members"]) n += frames.at(m.get<std::string>());
     const Sensitivity s = HandPathSensitivity(synth.spec, *mt, terms, w);
-    double along = 0.0, across2 = 0.0;
-    for (std::size_t i = 0; i < w.size(); ++i) along += (wh[i] - w[i]) * s.d[i];
+    double across2 = 0.0;
+    for (std::size_t i = 0; i < w.size(); ++i) e.along += (wh[i] - w[i]) * s.d[i];
     for (std::size_t i = 0; i < w.size(); ++i)
-      across2 += std::pow(wh[i] - w[i] - along * s.d[i], 2);
-    const double sd = sigma / (s.along_mm * std::sqrt(n)), sc = sigma / (s.across_mm * std::sqrt(n));
+      across2 += std::pow(wh[i] - w[i] - e.along * s.d[i], 2);
+    e.across = std::sqrt(across2);
+    e.sigma_d = sigma / (s.along_mm * std::sqrt(n));
+    e.sigma_c = sigma / (s.across_mm * std::sqrt(n));
+    e.rmsd_mm = c["rmsd_mm"].get<double>();
+    e.noise_mm = sigma;
     std::printf("%-9s hidden (%.2f %.2f %.2f) identified (%.3f %.3f %.3f), RMSD %.2f mm; d (%.2f "
                 "%.2f %.2f): s_d %.2f mm, s_c %.2f mm, n %d -> sigma_d %.3f, sigma_c %.4f; error "
-                "along d %+.3f (tol %.2f), across %.4f (tol %.3f)\n",
-                type.c_str(), w[0], w[1], w[2], wh[0], wh[1], wh[2], c["rmsd_mm"].get<double>(),
-                s.d[0], s.d[1], s.d[2], s.along_mm, s.across_mm, n, sd, sc, along,
-                4 * sd + 0.5, std::sqrt(across2), 4 * sc + 0.02);
-    EXPECT_LT(std::sqrt(across2), 4 * sc + 0.02) << type;
-    EXPECT_LT(std::abs(along), 4 * sd + 0.5) << type;
-    EXPECT_LT(c["rmsd_mm"].get<double>(), sigma * std::sqrt(3.0)) << type;
+                "along d %+.3f, across %.4f\n",
+                e.type.c_str(), w[0], w[1], w[2], wh[0], wh[1], wh[2], e.rmsd_mm, s.d[0], s.d[1],
+                s.d[2], s.along_mm, s.across_mm, n, e.sigma_d, e.sigma_c, e.along, e.across);
+    errors.push_back(e);
   }
+  return errors;
+}
+
+// data/synthetic-kitchen (σ = 2 mm, 25 Hz, 4 reaches per type). Measured:
+//   cupboard  s_d 1.5 mm, s_c 29 mm,  Σn 119  →  σ_d 0.12, σ_c 0.006
+//   table     s_d 0.36 mm, s_c 6.9 mm, Σn 88  →  σ_d 0.59, σ_c 0.031
+//   drawer    s_d 2.7 mm, s_c 2.3 mm, Σn 103  →  σ_d 0.07, σ_c 0.087
+// so along d the 2 mm data cannot fix the weights (table: ±4σ_d spans the simplex), across d they
+// can. Beyond the noise of the path itself, start and goal postures come from inverse kinematics
+// of the (smoothed) noisy hand and elbow, off by ≈ 0.01 rad per joint; over four noise seeds of
+// this set (tests/problems/kitchen_diagnose.cc, docs/method.md) that moved the estimates by up to
+// 0.7 along d and 0.015 across d beyond 4σ_c. Tolerances: across ≤ 4σ_c + 0.02, along ≤ 4σ_d +
+// 0.5 (loose on purpose: the weak direction is not identifiable from 2 mm data; the test
+// SupportedKitchenPipeline below is the one where it is). And the RMSD of every cluster is below
+// σ√3 = 3.5 mm, the RMS 3-D error of one raw sample: the motion fits the smoothed reach, not the
+// noise (it was 9–12 mm before smoothing and the shoulder-origin fix).
+TEST_F(KitchenPipeline, RecoversEveryTypesWeightsAcrossTheWeakDirection) {
+  ASSERT_EQ(run_->status, 0) << run_->out << run_->err;
+  const auto errors = WeightErrors(*dir_ / "out", kSource + "/data/synthetic-kitchen");
+  ASSERT_EQ(errors.size(), 3u);
+  for (const ClusterError& e : errors) {
+    EXPECT_LT(e.across, 4 * e.sigma_c + 0.02) << e.type;
+    EXPECT_LT(std::abs(e.along), 4 * e.sigma_d + 0.5) << e.type;
+    EXPECT_LT(e.rmsd_mm, e.noise_mm * std::sqrt(3.0)) << e.type;
+  }
+}
+
+/// A second synthetic set, generated here, where the data do support identifying the weights
+/// along d: data/synthetic-kitchen's generator (types, subjects, spreads, time warp, seed) with
+/// the tracker at 50 Hz and 0.2 mm noise instead of 25 Hz and 2 mm — σ/√Σn ten times smaller
+/// per unit of hand-path sensitivity. The pipeline runs on it with the shipped identify problem
+/// (examples/kitchen-identify.yaml) and the kitchen example's tracking options.
+class SupportedKitchenPipeline : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(TempDir("supported"));
+    const fs::path set = *dir_ / "set";
+    fs::create_directories(set);
+    std::ofstream(set / "synth.yaml")
+        << "model: human-arm\nseed: 2011\nintervals: 40\n"
+           "tracker:\n  rate: 50\n  noise_mm: 0.2\n"
+           "  joints: { hand: HAR, elbow: UAR, shoulder: SBR, left_shoulder: SBL }\n"
+           "subjects:\n  count: 4\n  repetitions: 1\n  start_q: [0.3, 0.2, 0.0, 1.4, 0.0]\n"
+           "  start_spread: 0.05\n  goal_spread: 0.03\n  duration_spread: 0.1\n"
+           "  time_warp: 0.3\n  rest: 0.4\n  shoulder: [1.5, 2.0, 1.4]\n"
+           "  position_spread: 0.4\n  heading_spread: 180\n"
+           "motions:\n"
+           "  cupboard: { goal: [0.30, -0.10, 0.30], duration: 1.1,\n"
+           "              weights: { hand_jerk: 0.6, joint_jerk: 0.3, torque_change: 0.1 } }\n"
+           "  table: { goal: [0.45, -0.10, -0.10], duration: 0.9,\n"
+           "           weights: { hand_jerk: 0.2, joint_jerk: 0.2, torque_change: 0.6 } }\n"
+           "  drawer: { goal: [0.30, -0.20, -0.35], duration: 1.0,\n"
+           "            weights: { hand_jerk: 0.1, joint_jerk: 0.7, torque_change: 0.2 } }\n"
+           "solver: { max_iter: 500, ipopt: { tol: 1.0e-8 } }\n";
+    std::ofstream(*dir_ / "pipeline.yaml")
+        << "source:\n  tracking: { format: tum-kitchen, folder: set, segmentation: labels, "
+           "rate: 50,\n              shoulder_origin: median, rest_window: 0.2 }\n"
+           "cluster: { k: 3, method: kmedoids, window: 20 }\n"
+           "problem: \"" << kSource << "/examples/kitchen-identify.yaml\"\n"
+           "ground_truth: set/ground_truth.json\nidentify_from: members\n";
+    synth_ = new CliRun(Invoc("synth \"" + (set / "synth.yaml").string() + "\" --out \"" +
+                                  set.string() + "\"",
+                              *dir_ / "synth"));
+    run_ = new CliRun(Invoc("pipeline \"" + (*dir_ / "pipeline.yaml").string() + "\" --out \"" +
+                                (*dir_ / "out").string() + "\"",
+                            *dir_ / "pipeline"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete synth_;
+    delete run_;
+  }
+  static fs::path* dir_;
+  static CliRun *synth_, *run_;
+};
+fs::path* SupportedKitchenPipeline::dir_ = nullptr;
+CliRun* SupportedKitchenPipeline::synth_ = nullptr;
+CliRun* SupportedKitchenPipeline::run_ = nullptr;
+
+// Measured on this set (seed 2011; printed by WeightErrors):
+//   cupboard  s_d 1.49 mm, s_c 28.9 mm, Σn 216  →  σ_d 0.009, σ_c 0.0005
+//   table     s_d 0.36 mm, s_c 6.91 mm, Σn 180  →  σ_d 0.041, σ_c 0.0022
+//   drawer    s_d 2.68 mm, s_c 2.27 mm, Σn 200  →  σ_d 0.005, σ_c 0.0062
+// so σ_d ≤ 0.05 for every type (asserted: the set is the demonstration only if it holds).
+// Tolerance along d: 4σ_d + kBiasAlong + kEndpointsAlong, across: 4σ_c + kBiasAcross +
+// kEndpointsAcross, with (tests/problems/kitchen_diagnose.cc `warp spread loader origin=median
+// smooth=10 dist=path n=20 subjects=4 joint rate=50`, docs/method.md "Noisy recordings"):
+//  - kBias: the error without noise (noise=0, seeds 2011 and 1, true or IK endpoints) — the
+//    identification's N = 20 against the generator's N = 40, the smoothing, the time warp:
+//    ≤ 0.010 along d, ≤ 0.004 across.
+//  - kEndpoints: start and goal postures from inverse kinematics of the noisy end samples
+//    instead of the generator's (ends=ik against ends=truth, noise=0.2, seeds 2011, 1, 2, 3): the
+//    estimates moved by ≤ 0.034 along d (cupboard 0.027, table 0.034, drawer 0.030) and ≤ 0.012
+//    across.
+// Over seeds 1–6 and 2011 of this set through `invoc pipeline` the largest |error| / tolerance
+// was 0.62 along d (cupboard, seed 1: +0.050 against 0.081) and 0.33 across (drawer, seed 6).
+// NB for cupboard and drawer the seed spread along d (RMS 0.023 and 0.021) is 2.5–4× σ_d, also
+// with the generator's endpoints and its exact shoulder frame: the white-noise limit
+// underestimates those two types' error; kEndpoints covers the gap on these seeds.
+constexpr double kBiasAlong = 0.01, kBiasAcross = 0.005;
+constexpr double kEndpointsAlong = 0.035, kEndpointsAcross = 0.012;
+TEST_F(SupportedKitchenPipeline, RecoversEveryTypesWeightsAlongAndAcrossTheWeakDirection) {
+  ASSERT_EQ(synth_->status, 0) << synth_->out << synth_->err;
+  ASSERT_EQ(run_->status, 0) << run_->out << run_->err;
+  const auto errors = WeightErrors(*dir_ / "out", *dir_ / "set");
+  ASSERT_EQ(errors.size(), 3u);
+  std::set<std::string> types;
+  for (const ClusterError& e : errors) {
+    types.insert(e.type);
+    EXPECT_LE(e.sigma_d, 0.05) << e.type << ": the set should support identification along d";
+    EXPECT_LT(std::abs(e.along), 4 * e.sigma_d + kBiasAlong + kEndpointsAlong) << e.type;
+    EXPECT_LT(e.across, 4 * e.sigma_c + kBiasAcross + kEndpointsAcross) << e.type;
+    EXPECT_LT(e.rmsd_mm, e.noise_mm * std::sqrt(3.0)) << e.type;
+  }
+  EXPECT_EQ(types.size(), 3u) << "each cluster's majority type differs";
 }
 
 TEST(PipelineCli, BadFileGivesFileLineColumn) {

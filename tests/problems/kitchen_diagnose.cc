@@ -14,6 +14,7 @@
 //   smooth=D [norest]                   identify.smoothing degree (rest ends unless norest)
 //   dist=path|time  n=N  trueT          distance, intervals, duration from the generator
 //   subjects=K  joint  seed=S           more subjects, joint identification per type, noise seed
+//   rate=HZ                             the tracker's frame rate (default synth.yaml's 25 Hz)
 //   sens                                the hand path's RMSD per unit weight along/across d
 // A diagnosis tool, not a test: CTest does not run it.
 #include <Eigen/Core>
@@ -60,6 +61,7 @@ struct Knobs {
   bool joint = false;
   int subjects = 1;
   long seed = 0;
+  double rate = 0.0;  // 0: synth.yaml's
   bool true_t = false;
   int smooth = 0;
   bool rest = true;
@@ -87,6 +89,7 @@ Knobs Parse(int argc, char** argv) {
     else if (a == "norest") k.rest = false;
     else if (a.rfind("smooth=", 0) == 0) k.smooth = std::atoi(val("smooth=").c_str());
     else if (a.rfind("origin=", 0) == 0) k.origin = val("origin=");
+    else if (a.rfind("rate=", 0) == 0) k.rate = std::atof(val("rate=").c_str());
     else if (a.rfind("n=", 0) == 0) k.n = std::atoi(val("n=").c_str());
   }
   return k;
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
   s.subjects = kn.subjects;
   if (kn.seed) s.seed = kn.seed;
   s.noise_mm = kn.noise;
+  if (kn.rate > 0) s.rate = kn.rate;
   if (!kn.warp) s.time_warp = 0.0;
   if (!kn.spread) s.start_spread = s.goal_spread = s.duration_spread = 0.0;
   const solvers::IpoptSolver fsolver(Opt("1e-10"));
