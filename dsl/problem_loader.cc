@@ -343,6 +343,11 @@ class ProblemParser {
       if (!(spec->solver.max_cpu_time > 0.0))
         throw Error(s["max_cpu_time"], "solver.max_cpu_time: must be positive (s)");
     }
+    if (s["max_wall_time"]) {
+      spec->solver.max_wall_time = Number(s["max_wall_time"], "solver.max_wall_time");
+      if (!(spec->solver.max_wall_time > 0.0))
+        throw Error(s["max_wall_time"], "solver.max_wall_time: must be positive (s)");
+    }
     if (s["print_level"]) {
       spec->solver.print_level = Integer(s["print_level"], "solver.print_level");
       if (spec->solver.print_level < 0 || spec->solver.print_level > 12)
@@ -350,11 +355,6 @@ class ProblemParser {
     }
   }
 
-    if (s["max_wall_time"]) {
-      spec->solver.max_wall_time = Number(s["max_wall_time"], "solver.max_wall_time");
-      if (!(spec->solver.max_wall_time > 0.0))
-        throw Error(s["max_wall_time"], "solver.max_wall_time: must be positive (s)");
-    }
   void ParseSource(const YAML::Node& s, ProblemSpec* spec) const {
     if (!s) return;
     if (!s.IsMap() || s.size() != 1)
@@ -430,6 +430,10 @@ class ProblemParser {
       if (id.max_evaluations < 1)
         throw Error(i["max_evaluations"], "identify.max_evaluations: must be at least 1");
     }
+    if (i["max_time"]) {
+      id.max_time = Number(i["max_time"], "identify.max_time");
+      if (!(id.max_time > 0.0)) throw Error(i["max_time"], "identify.max_time: must be positive (s)");
+    }
     if (i["path_fit_degree"]) {
       id.path_fit_degree = Integer(i["path_fit_degree"], "identify.path_fit_degree");
       if (id.path_fit_degree < 3 || id.path_fit_degree > 40)
@@ -437,10 +441,6 @@ class ProblemParser {
     }
     if (const YAML::Node w = i["initial_weights"]) {
       if (w.IsScalar()) {
-    if (i["max_time"]) {
-      id.max_time = Number(i["max_time"], "identify.max_time");
-      if (!(id.max_time > 0.0)) throw Error(i["max_time"], "identify.max_time: must be positive (s)");
-    }
         id.initial_weights = Enum(w, "identify.initial_weights", {"costs", "equal"});
       } else if (w.IsMap()) {
         id.initial_weights = "map";
@@ -618,9 +618,9 @@ solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {
   o.ipopt = spec.solver.ipopt;
   o.max_iter = spec.solver.max_iter;
   o.max_cpu_time = spec.solver.max_cpu_time;
+  o.max_wall_time = spec.solver.max_wall_time;
   o.print_level = spec.solver.print_level;
   return o;
 }
 
 }  // namespace invoc::dsl
-  o.max_wall_time = spec.solver.max_wall_time;

@@ -122,11 +122,11 @@ struct SolverSpec {
   std::map<std::string, std::string> ipopt;  ///< passed through as text
   int max_iter = -1;                         ///< < 0: Ipopt's default
   double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
+  double max_wall_time = -1.0;               ///< s, per solve; < 0: none
   int print_level = 0;
 };
 
 /// A parsed, validated problem file. Plain values: nothing is built yet.
-  double max_wall_time = -1.0;               ///< s, per solve; < 0: none
 struct ProblemSpec {
   std::string file;       ///< the file as named (for messages)
   std::string directory;  ///< its folder; relative paths in the file are resolved against it

@@ -361,7 +361,8 @@ CliRun* SupportedKitchenPipeline::run_ = nullptr;
 //    estimates moved by ≤ 0.034 along d (cupboard 0.027, table 0.034, drawer 0.030) and ≤ 0.012
 //    across.
 // Over seeds 1–6 and 2011 of this set through `invoc pipeline` the largest |error| / tolerance
-// was 0.62 along d (cupboard, seed 1: +0.050 against 0.081) and 0.33 across (drawer, seed 6).
+// was 0.62 along d (cupboard, seed 1: +0.050 against 0.081) and 0.44 across (drawer, seed 2011:
+// 0.018 against 0.042).
 // NB for cupboard and drawer the seed spread along d (RMS 0.023 and 0.021) is 2.5–4× σ_d, also
 // with the generator's endpoints and its exact shoulder frame: the white-noise limit
 // underestimates those two types' error; kEndpoints covers the gap on these seeds.
