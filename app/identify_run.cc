@@ -73,6 +73,21 @@ nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<
   return j;
 }
 
+costs::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
+                                                      const std::vector<double>& weights,
+                                                      const std::vector<std::string>& terms,
+                                                      bool* ok) {
+  *ok = true;
+  try {
+    return costs::AnalyzeIdentifiability(llp, x, weights, terms);
+  } catch (const std::exception& e) {
+    *ok = false;
+    costs::IdentifiabilityReport failed;
+    failed.warnings.push_back(std::string("identifiability report failed: ") + e.what());
+    return failed;
+  }
+}
+
 nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& r) {
   nlohmann::json j;
   j["terms"] = r.terms;
@@ -244,14 +259,8 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
 
   const Clock::time_point t_ident = Clock::now();
   llp.SetWeights(w);
-  costs::IdentifiabilityReport ident;
   bool ident_ok = true;
-  try {
-    ident = costs::AnalyzeIdentifiability(llp, x, w, names);
-  } catch (const std::exception& e) {
-    ident_ok = false;
-    ident.warnings.push_back(std::string("identifiability report failed: ") + e.what());
-  }
+  const costs::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, names, &ident_ok);
   const double ident_s = Seconds(t_ident, Clock::now());
 
   // Each term alone (w = eᵢ): its own forward optimum and that optimum's RMSD (Fig. 7).

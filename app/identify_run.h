@@ -46,6 +46,13 @@ struct IdentifyRunSummary {
 nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v);
 /// The identifiability report as result.json writes it.
 nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& report);
+/// costs::AnalyzeIdentifiability at the solution, never throwing: a failed analysis gives an
+/// empty report with the reason as a warning and *ok = false, so that the results already
+/// computed are still written (result.json then says identifiability.status "failed").
+costs::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
+                                                      const std::vector<double>& weights,
+                                                      const std::vector<std::string>& terms,
+                                                      bool* ok);
 
 /// Runs the identification and writes the four files. Throws dsl::InputError for input the
 /// problem rejects (FILE:LINE:COL) and std::runtime_error when a file cannot be written.

@@ -92,14 +92,8 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
   }
   const double rmsd_mm = RootMeanSquare(rmsd);
   llp.SetWeights(w);
-  costs::IdentifiabilityReport ident;
   bool ident_ok = true;
-  try {
-    ident = costs::AnalyzeIdentifiability(llp, x, w, terms);
-  } catch (const std::exception& e) {
-    ident_ok = false;
-    ident.warnings.push_back(std::string("identifiability report failed: ") + e.what());
-  }
+  const costs::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, terms, &ident_ok);
   // Each term alone: the stacked lower level's optimum at w = eᵢ and its RMSD over the members.
   std::vector<double> single(terms.size());
   {
