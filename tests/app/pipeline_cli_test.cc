@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "costs/identifiability.h"
 #include "costs/identify_problem.h"
 #include "dsl/source_loader.h"
@@ -30,32 +31,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kSource = INVOC_SOURCE_DIR;
+const std::string kSource = invoc::testing::kSourceDir;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun Invoc(const std::string& args, const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("\"") + INVOC_EXE + "\" " + args + " >\"" + out.string() +
-                          "\" 2>\"" + err.string() + "\"";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
+using invoc::testing::CliRun;
+using invoc::testing::Invoc;
+using invoc::testing::Slurp;
 
 fs::path TempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
@@ -325,6 +305,8 @@ class SupportedKitchenPipeline : public testing::Test {
            "cluster: { k: 3, method: kmedoids, window: 20 }\n"
            "problem: \"" << kSource << "/examples/kitchen-identify.yaml\"\n"
            "ground_truth: set/ground_truth.json\nidentify_from: members\n";
+    fs::create_directories(*dir_ / "synth");
+    fs::create_directories(*dir_ / "pipeline");
     synth_ = new CliRun(Invoc("synth \"" + (set / "synth.yaml").string() + "\" --out \"" +
                                   set.string() + "\"",
                               *dir_ / "synth"));
@@ -382,6 +364,34 @@ TEST_F(SupportedKitchenPipeline, RecoversEveryTypesWeightsAlongAndAcrossTheWeakD
     EXPECT_LT(e.rmsd_mm, e.noise_mm * std::sqrt(3.0)) << e.type;
   }
   EXPECT_EQ(types.size(), 3u) << "each cluster's majority type differs";
+}
+
+// Clusters that do not converge (issue 9): with `--max-iter 3` every cluster's KKT solve stops at
+// its limit. Each is recorded with its status and the last iterate's files, the clusters after a
+// failed one are still identified, the summary says so, and the exit status is 1.
+TEST(PipelineCli, ClustersThatStopAtTheLimitAreRecordedAndTheOthersGoOn) {
+  const fs::path dir = TempDir("limit");
+  const CliRun r = Invoc("pipeline \"" + kSource + "/examples/kitchen-pipeline.yaml\" --out \"" +
+                             (dir / "out").string() + "\" --max-iter 3",
+                         dir);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "out/result.json"));
+  EXPECT_EQ(j["status"], "not_converged");
+  ASSERT_EQ(j["clusters"].size(), 3u);
+  const std::string md = Slurp(dir / "out/summary.md");
+  for (const nlohmann::json& c : j["clusters"]) {
+    EXPECT_EQ(c["status"], "maximum_iterations") << c.dump();
+    EXPECT_EQ(c["converged"], false);
+    EXPECT_EQ(c["iterations"], 3);
+    const fs::path folder = dir / "out" / c["folder"].get<std::string>();
+    const nlohmann::json id = nlohmann::json::parse(Slurp(folder / "result.json"));
+    EXPECT_EQ(id["status"], "maximum_iterations");
+    EXPECT_EQ(id["point"], "last_iterate");
+    for (const char* f : {"trajectory.csv", "paths.svg", "single_terms.svg"})
+      EXPECT_TRUE(fs::file_size(folder / f) > 0) << folder / f;
+  }
+  EXPECT_NE(md.find("maximum_iterations"), std::string::npos) << md;
+  fs::remove_all(dir);
 }
 
 TEST(PipelineCli, BadFileGivesFileLineColumn) {

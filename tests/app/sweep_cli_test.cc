@@ -4,8 +4,12 @@
 // `mpirun -np 2` the results equal the threaded ones (skipped when MPI is not built). Runs the
 // built executable (INVOC_EXE).
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +29,8 @@ using invoc::testing::CliRun;
 using invoc::testing::InvocCommand;
 using invoc::testing::Shell;
 using invoc::testing::Slurp;
+using invoc::testing::SpawnInvoc;
+using invoc::testing::WaitInvoc;
 
 namespace fs = std::filesystem;
 
@@ -141,6 +147,74 @@ TEST_F(SweepCli, StoppedHalfWayAndResumedLosesAndRepeatsNothing) {
   const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(j["resumed"], 7);
+}
+
+/// The pids whose parent is `parent` (from /proc/<pid>/stat: "pid (comm) state ppid …"; comm
+/// may hold spaces and parentheses, so the fields are counted after the last ')').
+std::vector<pid_t> ChildrenOf(pid_t parent) {
+  std::vector<pid_t> children;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = Slurp(entry.path() / "stat");
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    std::string state;
+    long ppid = 0;
+    if (rest >> state >> ppid && ppid == parent) children.push_back(std::stoi(name));
+  }
+  return children;
+}
+
+// A worker killed in the middle of a real sweep (issue 9): its run is recorded as worker_crashed
+// with the signal, a new worker takes its place, every other run completes with the serial
+// sweep's result, and the exit status is 1 (not every run solved).
+TEST_F(SweepCli, AKilledWorkerIsRecordedAndTheOthersGoOn) {
+  ASSERT_LE(serial_status_, 1);
+  const fs::path out = *root_ / "killed";
+  fs::create_directories(out);
+  const pid_t pid = SpawnInvoc("sweep \"" + kFile + "\" --inits 16 --seed 5 --jobs 2 --out \"" +
+                                   out.string() + "\"",
+                               out);
+  ASSERT_GT(pid, 0);
+  // Wait for the workers (forked once the problem is built), let them start a run, kill one.
+  pid_t victim = -1;
+  for (int tries = 0; tries < 2000 && victim < 0; ++tries) {
+    const std::vector<pid_t> workers = ChildrenOf(pid);
+    if (!workers.empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      victim = workers.front();
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  ASSERT_GT(victim, 0) << "no worker process appeared";
+  ASSERT_EQ(::kill(victim, SIGKILL), 0);
+  const CliRun r = WaitInvoc(pid, out);
+  EXPECT_EQ(r.signal, 0) << "the sweep itself died";
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::map<int, nlohmann::json> runs = Lines(out / "results.jsonl");
+  const std::map<int, nlohmann::json> serial = Serial();
+  ASSERT_EQ(runs.size(), 16u) << r.err;
+  int crashed = 0;
+  for (const auto& [i, run] : runs) {
+    if (run["status"] == "worker_crashed") {
+      ++crashed;
+      EXPECT_NE(run["message"].get<std::string>().find("signal 9"), std::string::npos)
+          << run.dump();
+      continue;
+    }
+    ASSERT_TRUE(serial.count(i));
+    EXPECT_EQ(run["status"], serial.at(i)["status"]) << "run " << i;
+    const auto w = run["final_weights"].get<std::vector<double>>();
+    const auto ws = serial.at(i)["final_weights"].get<std::vector<double>>();
+    ASSERT_EQ(w.size(), ws.size());
+    for (std::size_t k = 0; k < w.size(); ++k) EXPECT_NEAR(w[k], ws[k], 1e-9) << "run " << i;
+  }
+  EXPECT_EQ(crashed, 1);
+  const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j["complete"], true);
 }
 
 TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
