@@ -38,6 +38,22 @@ const Algorithm* FindAlgorithm(const std::string& name) {
   return nullptr;
 }
 
+// COBYLA and the augmented Lagrangian meet the simplex equality Σw = 1 only in the limit: their
+// trial points may lie off it (measured: Σw = 1.075 at COBYLA's best value after 20 evaluations).
+// Off the simplex the weights are not a convex combination, so such a point may be evaluated
+// but never returned: the best point is the best converged evaluation within this distance of
+// the simplex (the equality's tolerance given to NLopt is 1e-10).
+constexpr double kOnSimplex = 1e-8;
+
+bool OnSimplex(const std::vector<double>& w) {
+  double sum = 0.0;
+  for (double v : w) {
+    if (v < -kOnSimplex) return false;
+    sum += v;
+  }
+  return std::abs(sum - 1.0) <= kOnSimplex;
+}
+
 std::vector<double> ProjectToSimplex(std::vector<double> w) {
   for (double& v : w) v = std::max(0.0, v);
   const double s = std::accumulate(w.begin(), w.end(), 0.0);
@@ -115,7 +131,7 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
     }
     c.result->hypergradient_s += Seconds(t1);
   }
-  if (ok && value < c.best) {
+  if (ok && value < c.best && OnSimplex(weights)) {
     c.best = value;
     c.best_w = weights;
     c.best_inner = inner;
@@ -277,9 +293,24 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
     result.objective = ctx.best;
     result.inner = ctx.best_inner;
   } else {
-    result.weights = w;
+    // No converged evaluation on the simplex: NLopt's last point, projected onto the simplex,
+    // with the lower level solved there so that weights, objective and motion belong together.
+    // (Not after a time limit or a thrown evaluation: then the point is only projected.)
+    result.weights = ProjectToSimplex(w);
     result.objective = f;
-    if (result.status == status::kSolved) {
+    if (!ctx.out_of_time && ctx.error.empty()) {
+      lower.SetWeights(result.weights);
+      result.inner = IpoptSolver(options.inner).Solve(lower, ctx.warm);
+      ++result.evaluations;
+      if (!result.inner.converged()) ++result.inner_failures;
+      try {
+        if (!result.inner.x.empty()) result.objective = upper(result.inner.x, nullptr);
+      } catch (const std::exception& e) {
+        result.status = status::kEvaluationError;
+        result.message += std::string("; an evaluation threw: ") + e.what();
+      }
+    }
+    if (result.status == status::kSolved && !result.inner.converged()) {
       result.status = status::kLowerLevelFailed;
       result.message += "; no lower-level solve converged";
     }

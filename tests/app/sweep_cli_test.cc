@@ -11,6 +11,7 @@
 #include <chrono>
 #include <thread>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -233,6 +234,69 @@ TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
   EXPECT_EQ(j["parallel"]["mode"], "mpi");
   EXPECT_EQ(j["parallel"]["workers"], 1);
 #endif
+}
+
+/// kFile with its identify.method replaced, in `dir` beside a copy of its recording.
+fs::path WithMethod(const fs::path& dir, const std::string& method) {
+  const std::string data = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/";
+  if (!fs::exists(dir / "planar-recording.csv"))
+    fs::copy_file(data + "planar-recording.csv", dir / "planar-recording.csv");
+  std::string text = Slurp(kFile);
+  const auto at = text.find("method: kkt");
+  EXPECT_NE(at, std::string::npos);
+  if (at != std::string::npos) text.replace(at, 11, "method: " + method);
+  const fs::path file = dir / (method + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+// The nested methods inside a sweep (forked workers). With hypergradients (SLSQP) every run
+// reaches the single-level KKT method's solution — an independent method for the same bilevel
+// problem: the KKT sweep's runs agree to 1e-8, SLSQP stops at ftol_abs with a measured spread of
+// 1e-7, hence 1e-5.
+TEST_F(SweepCli, NestedGradientRunsReachTheKktSolution) {
+  ASSERT_LE(serial_status_, 1);
+  const fs::path dir = *root_ / "nested-gradient";
+  fs::create_directories(dir);
+  const fs::path file = WithMethod(dir, "nested-gradient");
+  const CliRun r = Shell(InvocCommand("sweep \"" + file.string() + "\" --inits 4 --seed 5 --jobs 2 "
+                                      "--out \"" + (dir / "out").string() + "\""),
+                         dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::map<int, nlohmann::json> runs = Lines(dir / "out/results.jsonl");
+  ASSERT_EQ(runs.size(), 4u) << r.err;
+  const auto kkt = Serial().at(0)["final_weights"].get<std::vector<double>>();
+  for (const auto& [i, run] : runs) {
+    EXPECT_EQ(run["status"], "solved") << run.dump();
+    const auto w = run["final_weights"].get<std::vector<double>>();
+    ASSERT_EQ(w.size(), kkt.size());
+    for (std::size_t k = 0; k < w.size(); ++k) EXPECT_NEAR(w[k], kkt[k], 1e-5) << "run " << i;
+  }
+}
+
+// Without gradients (COBYLA) and stopped by --max-evaluations 20, every run's weights are still
+// a convex combination (COBYLA's trial points may lie off the simplex: before the fix one run
+// returned weights summing to 1.075), and the status is the evaluation limit (exit 1).
+TEST_F(SweepCli, NestedRunsStoppedAtTheLimitReturnWeightsOnTheSimplex) {
+  const fs::path dir = *root_ / "nested";
+  fs::create_directories(dir);
+  const fs::path file = WithMethod(dir, "nested");
+  const CliRun r = Shell(InvocCommand("sweep \"" + file.string() + "\" --inits 2 --seed 5 --jobs 2 "
+                                      "--max-evaluations 20 --out \"" + (dir / "out").string() + "\""),
+                         dir);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const std::map<int, nlohmann::json> runs = Lines(dir / "out/results.jsonl");
+  ASSERT_EQ(runs.size(), 2u) << r.err;
+  for (const auto& [i, run] : runs) {
+    EXPECT_EQ(run["status"], "maximum_evaluations") << run.dump();
+    const auto w = run["final_weights"].get<std::vector<double>>();
+    double sum = 0.0;
+    for (double v : w) {
+      EXPECT_GE(v, -1e-8) << "run " << i;
+      sum += v;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-8) << "run " << i << ": " << run.dump();
+  }
 }
 
 TEST(SweepCliInput, BadInitIsBadInput) {
