@@ -302,6 +302,15 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     return kExitBadInput;
   }
   if (!outcome.root) return kExitSuccess;  // MPI ranks ≠ 0 write nothing
+  // Under MPI, rank 0 only hands out runs and builds no problem: build one worker here (set-up
+  // only, no solve) so that result.json has the NLP's sizes and a set-up time in every mode.
+  if (nlp_json.is_null()) {
+    try {
+      factory(0);
+    } catch (const std::exception& e) {
+      std::cerr << "invoc sweep: the NLP's sizes are not in result.json: " << e.what() << "\n";
+    }
+  }
   if (!opts.quiet && tty) std::fprintf(stderr, "\n");
 
   // Summary.

@@ -233,6 +233,11 @@ TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
   const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
   EXPECT_EQ(j["parallel"]["mode"], "mpi");
   EXPECT_EQ(j["parallel"]["workers"], 1);
+  // The sizes in every mode: the KKT NLP of the planar arm at N = 20 (as the local sweep's).
+  const auto local = nlohmann::json::parse(Slurp(*root_ / "serial/result.json"));
+  EXPECT_FALSE(j["nlp"].is_null());
+  EXPECT_EQ(j["nlp"], local["nlp"]);
+  EXPECT_GT(j["nlp"]["variables"].get<int>(), 0);
 #endif
 }
 
