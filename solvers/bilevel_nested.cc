@@ -21,10 +21,10 @@ struct Algorithm {
   const char* name;
   nlopt_algorithm id;
   bool gradient;
-  bool equality;  // supports equality constraints
+  bool constraints;  // handles the inequality Σv ≤ 1 itself
 };
 
-// The algorithms that handle bounds and the simplex equality constraint themselves.
+// The algorithms that handle bounds and the simplex's inequality constraint themselves.
 const Algorithm kAlgorithms[] = {
     {"LN_COBYLA", NLOPT_LN_COBYLA, false, true},
     {"LD_SLSQP", NLOPT_LD_SLSQP, true, true},
@@ -38,20 +38,22 @@ const Algorithm* FindAlgorithm(const std::string& name) {
   return nullptr;
 }
 
-// COBYLA and the augmented Lagrangian meet the simplex equality Σw = 1 only in the limit: their
-// trial points may lie off it (measured: Σw = 1.075 at COBYLA's best value after 20 evaluations).
-// Off the simplex the weights are not a convex combination, so such a point may be evaluated
-// but never returned: the best point is the best converged evaluation within this distance of
-// the simplex (the equality's tolerance given to NLopt is 1e-10).
-constexpr double kOnSimplex = 1e-8;
-
-bool OnSimplex(const std::vector<double>& w) {
+// The search runs over the n − 1 free weights v = (w₁ … wₙ₋₁), wₙ = 1 − Σv, with 0 ≤ v ≤ 1 and
+// the inequality Σv ≤ 1: every point NLopt evaluates is then a convex combination. (With the
+// equality Σw = 1 in the full space COBYLA's trial points left the simplex — its first steps
+// move one weight by 0.1 — and identify-planar did not converge in 300 evaluations.) A trial
+// point may violate Σv ≤ 1 by the constraint's tolerance; ToWeights scales it back.
+std::vector<double> ToWeights(unsigned nv, const double* v) {
+  std::vector<double> w(v, v + nv);
   double sum = 0.0;
-  for (double v : w) {
-    if (v < -kOnSimplex) return false;
-    sum += v;
+  for (double& x : w) {
+    x = std::max(0.0, x);
+    sum += x;
   }
-  return std::abs(sum - 1.0) <= kOnSimplex;
+  if (sum > 1.0)
+    for (double& x : w) x /= sum;
+  w.push_back(std::max(0.0, 1.0 - std::min(sum, 1.0)));
+  return w;
 }
 
 std::vector<double> ProjectToSimplex(std::vector<double> w) {
@@ -80,17 +82,24 @@ struct Context {
 double Evaluate(Context& c, unsigned n, const double* w, double* grad);
 
 // NLopt is C: an exception must not unwind through it. Record it and force NLopt to stop.
-double Objective(unsigned n, const double* w, double* grad, void* data) {
+// NLopt's point is v (n − 1 free weights); dD/dvᵢ = dD/dwᵢ − dD/dwₙ.
+double Objective(unsigned nv, const double* v, double* grad, void* data) {
   Context& c = *static_cast<Context*>(data);
   try {
-    return Evaluate(c, n, w, grad);
+    const std::vector<double> w = ToWeights(nv, v);
+    std::vector<double> grad_w(grad ? w.size() : 0);
+    const double value = Evaluate(c, static_cast<unsigned>(w.size()), w.data(),
+                                  grad ? grad_w.data() : nullptr);
+    if (grad)
+      for (unsigned i = 0; i < nv; ++i) grad[i] = grad_w[i] - grad_w[nv];
+    return value;
   } catch (const std::exception& e) {
     if (c.error.empty()) c.error = e.what();
   } catch (...) {
     if (c.error.empty()) c.error = "unknown exception";
   }
   nlopt_force_stop(c.opt);
-  if (grad) std::fill(grad, grad + n, 0.0);
+  if (grad) std::fill(grad, grad + nv, 0.0);
   return HUGE_VAL;
 }
 
@@ -131,7 +140,7 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
     }
     c.result->hypergradient_s += Seconds(t1);
   }
-  if (ok && value < c.best && OnSimplex(weights)) {
+  if (ok && value < c.best) {
     c.best = value;
     c.best_w = weights;
     c.best_inner = inner;
@@ -141,9 +150,10 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
   return std::isfinite(value) ? value : HUGE_VAL;
 }
 
-double SimplexConstraint(unsigned n, const double* w, double* grad, void*) {
-  if (grad) std::fill(grad, grad + n, 1.0);
-  return std::accumulate(w, w + n, 0.0) - 1.0;
+// Σv ≤ 1, i.e. wₙ ≥ 0.
+double SumAtMostOne(unsigned nv, const double* v, double* grad, void*) {
+  if (grad) std::fill(grad, grad + nv, 1.0);
+  return std::accumulate(v, v + nv, 0.0) - 1.0;
 }
 
 }  // namespace
@@ -249,31 +259,45 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
     return result;
   }
   const unsigned nw = static_cast<unsigned>(lower.num_weights());
-  nlopt_opt opt = nlopt_create(alg->id, nw);
+  if (nw < 2) {  // one term: its weight is 1, there is nothing to search
+    result.weights.assign(nw, 1.0);
+    lower.SetWeights(result.weights);
+    result.inner = IpoptSolver(options.inner).Solve(lower);
+    result.evaluations = 1;
+    result.inner_failures = result.inner.converged() ? 0 : 1;
+    result.objective = result.inner.x.empty() ? HUGE_VAL : upper(result.inner.x, nullptr);
+    result.status = result.inner.converged() ? status::kSolved : status::kLowerLevelFailed;
+    result.message = "one cost term: weight 1, one lower-level solve";
+    result.total_s = Seconds(t0);
+    return result;
+  }
+  const unsigned nv = nw - 1;  // the free weights (see ToWeights)
+  nlopt_opt opt = nlopt_create(alg->id, nv);
   nlopt_opt local = nullptr;
   if (alg->id == NLOPT_LN_AUGLAG || alg->id == NLOPT_LD_AUGLAG) {
-    local = nlopt_create(alg->gradient ? NLOPT_LD_LBFGS : NLOPT_LN_BOBYQA, nw);
+    local = nlopt_create(alg->gradient ? NLOPT_LD_LBFGS : NLOPT_LN_BOBYQA, nv);
     nlopt_set_xtol_rel(local, options.xtol_rel);
     nlopt_set_local_optimizer(opt, local);
   }
-  const std::vector<double> lb(nw, 0.0), ub(nw, 1.0);
+  const std::vector<double> lb(nv, 0.0), ub(nv, 1.0);
   nlopt_set_lower_bounds(opt, lb.data());
   nlopt_set_upper_bounds(opt, ub.data());
   Context ctx{opt, t0, &lower, &upper, &options, &result, {}, {}, HUGE_VAL, {}, {}, false};
   nlopt_set_min_objective(opt, Objective, &ctx);
-  nlopt_add_equality_constraint(opt, SimplexConstraint, nullptr, 1e-10);
+  nlopt_add_inequality_constraint(opt, SumAtMostOne, nullptr, 1e-10);
   nlopt_set_maxeval(opt, options.max_evaluations);
   nlopt_set_xtol_rel(opt, options.xtol_rel);
   nlopt_set_ftol_abs(opt, options.ftol_abs);
   if (options.max_time_s > 0) nlopt_set_maxtime(opt, options.max_time_s);
   if (!alg->gradient) {
     // Initial step of the derivative-free search: a tenth of the simplex.
-    const std::vector<double> dx(nw, 0.1);
+    const std::vector<double> dx(nv, 0.1);
     nlopt_set_initial_step(opt, dx.data());
   }
-  std::vector<double> w = ProjectToSimplex(w0);
+  const std::vector<double> start = ProjectToSimplex(w0);
+  std::vector<double> v(start.begin(), start.begin() + nv);
   double f = 0.0;
-  const nlopt_result r = nlopt_optimize(opt, w.data(), &f);
+  const nlopt_result r = nlopt_optimize(opt, v.data(), &f);
   nlopt_destroy(opt);
   if (local) nlopt_destroy(local);
   std::string text;
@@ -293,10 +317,10 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
     result.objective = ctx.best;
     result.inner = ctx.best_inner;
   } else {
-    // No converged evaluation on the simplex: NLopt's last point, projected onto the simplex,
-    // with the lower level solved there so that weights, objective and motion belong together.
-    // (Not after a time limit or a thrown evaluation: then the point is only projected.)
-    result.weights = ProjectToSimplex(w);
+    // No converged evaluation: NLopt's last point, with the lower level solved there again so
+    // that weights, objective and motion belong together (not after a time limit or a thrown
+    // evaluation).
+    result.weights = ToWeights(nv, v.data());
     result.objective = f;
     if (!ctx.out_of_time && ctx.error.empty()) {
       lower.SetWeights(result.weights);

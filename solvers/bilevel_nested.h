@@ -47,10 +47,10 @@ struct NestedResult {
   /// solve converged), "invalid_option" (an algorithm the method cannot use), "failed", …
   std::string status;
   std::string message;
-  /// The best weights found, always on the simplex: those of the best evaluation whose inner
-  /// solve converged and whose weights lie on the simplex (COBYLA's trial points may not; so
-  /// with a limit reached, the best so far), else NLopt's last point projected onto the simplex
-  /// with the lower level solved there.
+  /// The best weights found, always a convex combination (the search runs over n − 1 free
+  /// weights, wₙ = 1 − Σ the others): those of the best evaluation whose inner solve converged
+  /// (so with a limit reached, the best so far), else NLopt's last point with the lower level
+  /// solved there.
   std::vector<double> weights;
   double objective = 0.0;        ///< D at the returned weights
   int evaluations = 0;

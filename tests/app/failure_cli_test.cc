@@ -166,9 +166,9 @@ TEST(FailureCli, NestedEvaluationLimitKeepsTheBestWeightsSoFar) {
   const nlohmann::json j = ReadJson(dir / "o" / "result.json");
   EXPECT_EQ(j["status"], "maximum_evaluations") << j["message"];
   EXPECT_EQ(j["evaluations"], 4);
-  // The progress lines "  k  D  w1 w2 w3": result.json's weights are those of the least D among
-  // the evaluations on the simplex (COBYLA's first steps leave it: (0.433, 0.333, 0.333) sums to
-  // 1.1 and is no convex combination; printed with 5 decimals, so a sum within 3 × 5e-6 of 1).
+  // The progress lines "  k  D  w1 w2 w3": result.json's weights are those of the least D, and
+  // every evaluated point is a convex combination (the search runs over n − 1 free weights;
+  // printed with 5 decimals, so a sum within 3 × 5e-6 of 1).
   std::istringstream lines(r.out);
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_w;
@@ -179,7 +179,7 @@ TEST(FailureCli, NestedEvaluationLimitKeepsTheBestWeightsSoFar) {
     if (!(cells >> k >> d)) continue;
     std::vector<double> w(3);
     if (!(cells >> w[0] >> w[1] >> w[2])) continue;
-    if (std::abs(w[0] + w[1] + w[2] - 1.0) > 1.5e-5) continue;
+    EXPECT_NEAR(w[0] + w[1] + w[2], 1.0, 1.5e-5) << line;
     if (d < best) best = d, best_w = w;
   }
   ASSERT_EQ(best_w.size(), 3u) << r.out;

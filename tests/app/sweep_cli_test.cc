@@ -280,8 +280,9 @@ TEST_F(SweepCli, NestedGradientRunsReachTheKktSolution) {
 }
 
 // Without gradients (COBYLA) and stopped by --max-evaluations 20, every run's weights are still
-// a convex combination (COBYLA's trial points may lie off the simplex: before the fix one run
-// returned weights summing to 1.075), and the status is the evaluation limit (exit 1).
+// a convex combination (when the search ran over all n weights with Σw = 1 as an equality,
+// COBYLA's trial points left the simplex and one run returned weights summing to 1.075), and
+// the status is the evaluation limit (exit 1).
 TEST_F(SweepCli, NestedRunsStoppedAtTheLimitReturnWeightsOnTheSimplex) {
   const fs::path dir = *root_ / "nested";
   fs::create_directories(dir);
