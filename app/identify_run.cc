@@ -239,7 +239,7 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
     solver_s = res.inner_s + res.hypergradient_s;
     evaluations_s = res.inner.timing.function_evaluations_s;
     method_json["algorithm"] = nopts.algorithm.empty()
-                                   ? (nopts.use_gradient ? "LD_SLSQP" : "LN_COBYLA")
+                                   ? solvers::DefaultNloptAlgorithm(nopts.use_gradient)
                                    : nopts.algorithm;
     method_json["evaluations"] = res.evaluations;
     method_json["inner_failures"] = res.inner_failures;

@@ -28,6 +28,7 @@ struct Algorithm {
 const Algorithm kAlgorithms[] = {
     {"LN_COBYLA", NLOPT_LN_COBYLA, false, true},
     {"LD_SLSQP", NLOPT_LD_SLSQP, true, true},
+    {"LD_MMA", NLOPT_LD_MMA, true, true},  // inequality constraints only: fine for Σv ≤ 1
     {"LN_AUGLAG", NLOPT_LN_AUGLAG, false, true},
     {"LD_AUGLAG", NLOPT_LD_AUGLAG, true, true},
 };
@@ -77,6 +78,11 @@ struct Context {
   SolveReport best_inner;
   std::string error;         ///< the first exception thrown inside an evaluation
   bool out_of_time = false;  ///< the wall-clock limit stopped the loop inside an evaluation
+  bool out_of_evaluations = false;  ///< the evaluation limit stopped the loop (see Evaluate)
+  // The last evaluation, for a point NLopt asks for again (AUGLAG evaluates its start, then its
+  // subsidiary BOBYQA evaluates it once more).
+  std::vector<double> last_w, last_grad;
+  double last_value = HUGE_VAL;
 };
 
 double Evaluate(Context& c, unsigned n, const double* w, double* grad);
@@ -105,6 +111,19 @@ double Objective(unsigned nv, const double* v, double* grad, void* data) {
 
 double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
   std::vector<double> weights(w, w + n);
+  if (weights == c.last_w && (!grad || c.last_grad.size() == n)) {
+    if (grad) std::copy(c.last_grad.begin(), c.last_grad.end(), grad);
+    return c.last_value;
+  }
+  // The evaluation limit is enforced here, not only by NLopt: a subsidiary optimizer (BOBYQA
+  // inside AUGLAG) evaluates its whole initial interpolation set (2n + 1 points) before it
+  // looks at the outer limit.
+  if (c.result->evaluations >= c.options->max_evaluations) {
+    c.out_of_evaluations = true;
+    nlopt_force_stop(c.opt);
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
+  }
   c.lower->SetWeights(weights);
   // The wall-clock limit covers the whole loop: NLopt checks it only between evaluations, so
   // each inner solve gets what is left of it.
@@ -145,6 +164,10 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
     c.best_w = weights;
     c.best_inner = inner;
   }
+  c.last_w = weights;
+  c.last_value = std::isfinite(value) ? value : HUGE_VAL;
+  c.last_grad.assign(grad ? grad : w, grad ? grad + n : w);
+  if (!grad) c.last_grad.clear();
   if (c.options->progress) c.options->progress(c.result->evaluations, weights, value);
   // A failed inner solve is an expected event: its value stands, counted in inner_failures.
   return std::isfinite(value) ? value : HUGE_VAL;
@@ -157,6 +180,15 @@ double SumAtMostOne(unsigned nv, const double* v, double* grad, void*) {
 }
 
 }  // namespace
+
+// The derivative-free default is the augmented Lagrangian around BOBYQA, not COBYLA: on B1
+// (examples/identify-planar.yaml) it converges in 52 evaluations to the hidden weights, where
+// COBYLA crawls along the flat hand-jerk/torque-change valley and stops at its 300-evaluation
+// limit 0.004 away; on the human arm (examples/identify-reach.yaml) 61 evaluations, 3.3 s, against
+// COBYLA's 300, 14.6 s, to the same D (docs/method.md).
+std::string DefaultNloptAlgorithm(bool use_gradient) {
+  return use_gradient ? "LD_SLSQP" : "LN_AUGLAG";
+}
 
 std::vector<std::string> NloptAlgorithmNames() {
   std::vector<std::string> names;
@@ -246,8 +278,7 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   const auto t0 = Clock::now();
   NestedResult result;
   const std::string name =
-      options.algorithm.empty() ? (options.use_gradient ? "LD_SLSQP" : "LN_COBYLA")
-                                : options.algorithm;
+      options.algorithm.empty() ? DefaultNloptAlgorithm(options.use_gradient) : options.algorithm;
   const Algorithm* alg = FindAlgorithm(name);
   if (!alg || alg->gradient != options.use_gradient) {
     result.status = status::kInvalidOption;
@@ -306,6 +337,10 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   if (!ctx.error.empty()) {
     result.status = status::kEvaluationError;
     result.message += "; an evaluation threw: " + ctx.error;
+  } else if (ctx.out_of_evaluations) {
+    result.status = status::kMaximumEvaluations;
+    result.message = "NLopt " + name + ": the evaluation limit (" +
+                     std::to_string(options.max_evaluations) + ") was reached";
   } else if (ctx.out_of_time) {
     result.status = status::kMaximumTime;
     result.message = "NLopt " + name + ": the time limit (" + std::to_string(options.max_time_s) +
@@ -322,7 +357,7 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
     // evaluation).
     result.weights = ToWeights(nv, v.data());
     result.objective = f;
-    if (!ctx.out_of_time && ctx.error.empty()) {
+    if (!ctx.out_of_time && !ctx.out_of_evaluations && ctx.error.empty()) {
       lower.SetWeights(result.weights);
       result.inner = IpoptSolver(options.inner).Solve(lower, ctx.warm);
       ++result.evaluations;

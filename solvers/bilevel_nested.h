@@ -1,7 +1,7 @@
 // Nested bilevel methods: an NLopt outer loop over the weight simplex {w ≥ 0, Σw = 1}, the
 // lower level solved by Ipopt inside (warm-started from the previous inner solution).
 //
-//   nested           derivative-free outer loop (default LN_COBYLA)
+//   nested           derivative-free outer loop (default LN_AUGLAG around BOBYQA)
 //   nested-gradient  gradient-based outer loop (default LD_SLSQP) with the exact hypergradient
 //                    of the implicit function theorem: at the llp solution (x*, λ*),
 //
@@ -65,6 +65,10 @@ struct NestedResult {
 /// left at the returned weights. Never throws for solver outcomes.
 NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
                          const std::vector<double>& w0, const NestedOptions& options);
+
+/// The NLopt algorithm a nested method uses when none is named: LD_SLSQP with gradients,
+/// LN_AUGLAG (BOBYQA inside) without.
+std::string DefaultNloptAlgorithm(bool use_gradient);
 
 /// dD/dw at a lower-level solution (x, λ) from ∂D/∂x, by one sparse factorisation of the llp KKT
 /// matrix. Returns false with `error` set if the matrix is singular.

@@ -279,10 +279,10 @@ TEST_F(SweepCli, NestedGradientRunsReachTheKktSolution) {
   }
 }
 
-// Without gradients (COBYLA) and stopped by --max-evaluations 20, every run's weights are still
-// a convex combination (when the search ran over all n weights with Σw = 1 as an equality,
-// COBYLA's trial points left the simplex and one run returned weights summing to 1.075), and
-// the status is the evaluation limit (exit 1).
+// Without gradients (the default, AUGLAG around BOBYQA) and stopped by --max-evaluations 20,
+// every run's weights are still a convex combination (when the search ran over all n weights
+// with Σw = 1 as an equality, COBYLA's trial points left the simplex and one run returned
+// weights summing to 1.075), and the status is the evaluation limit (exit 1).
 TEST_F(SweepCli, NestedRunsStoppedAtTheLimitReturnWeightsOnTheSimplex) {
   const fs::path dir = *root_ / "nested";
   fs::create_directories(dir);

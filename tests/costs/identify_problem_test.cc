@@ -194,17 +194,55 @@ TEST_P(UpperLevelTest, NestedMethodsAgreeWithKkt) {
                 gradient ? "nested-gradient" : "nested", DistanceName(GetParam()), res.weights[0],
                 res.weights[1], res.weights[2], res.objective, res.evaluations, res.total_s);
     EXPECT_EQ(res.inner_failures, 0);
-    // On the data's own grid the optimum is w itself with D = 0. With the exact hypergradient
-    // SLSQP gets there to 1e-3. The derivative-free search crawls along the flat valley in which
-    // hand jerk and torque change trade off (BENCHMARKS.md B1): within its budget it gets the
-    // motion to D < 1e-3 mm² (RMSD 0.03 mm) and the well-identified joint-jerk weight to 0.02,
-    // and hand jerk + torque change to 0.02, not each of them.
-    if (gradient) {
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(res.weights[i], w[i], 1e-3) << "weight " << i;
+    // On the data's own grid the optimum is w itself with D = 0. SLSQP with the exact
+    // hypergradient and the derivative-free default (AUGLAG around BOBYQA) both get there to 1e-3
+    // (measured: to 1e-5 in 12–13 and 50–51 evaluations).
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(res.weights[i], w[i], 1e-3) << "weight " << i;
+  }
+}
+
+// Every NLopt algorithm the nested methods accept (solvers::NloptAlgorithmNames) on B1 at the
+// data's own grid, where the optimum is w itself with D = 0: all but COBYLA reach w to 1e-3.
+// COBYLA crawls along the flat valley in which hand jerk and torque change trade off
+// (BENCHMARKS.md B1) — why it is no longer the default: within 400 evaluations it gets the motion
+// to D < 1e-3 mm² (RMSD 0.03 mm), the well-identified joint-jerk weight to 0.02 and hand jerk +
+// torque change to 0.02, not each of them. Every result is a convex combination (the search runs
+// over n − 1 free weights).
+TEST(NestedAlgorithms, EveryAcceptedAlgorithmRecoversTheWeights) {
+  const std::vector<double> w = {0.5, 0.3, 0.2};
+  ReachingProblem fwd(PlanarSpec(30, w));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved());
+  const Recording data = Record(fwd, r.x);
+  for (const std::string& name : solvers::NloptAlgorithmNames()) {
+    const bool gradient = name.rfind("LD_", 0) == 0;
+    IdentifyProblem problem(SpecFor(PlanarSpec(30, w), data, Distance::kTime));
+    solvers::NestedOptions opts;
+    opts.use_gradient = gradient;
+    opts.algorithm = name;
+    opts.inner = Tight();
+    opts.max_evaluations = gradient ? 200 : 400;
+    const auto res = solvers::SolveNested(
+        problem.reaching().transcription().nlp(),
+        [&](const std::vector<double>& x, std::vector<double>* g) { return problem.Distance(x, g); },
+        {1.0 / 3, 1.0 / 3, 1.0 / 3}, opts);
+    std::printf("%s: %s, w = (%.5f, %.5f, %.5f), D = %.3g mm², %d evaluations, %.2f s\n",
+                name.c_str(), res.status.c_str(), res.weights[0], res.weights[1], res.weights[2],
+                res.objective, res.evaluations, res.total_s);
+    ASSERT_EQ(res.weights.size(), 3u) << name;
+    double sum = 0.0;
+    for (double v : res.weights) {
+      EXPECT_GE(v, 0.0) << name;
+      sum += v;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12) << name;
+    EXPECT_EQ(res.inner_failures, 0) << name;
+    if (name != "LN_COBYLA") {
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(res.weights[i], w[i], 1e-3) << name << " weight " << i;
     } else {
-      EXPECT_LT(res.objective, 1e-3);
-      EXPECT_NEAR(res.weights[1], w[1], 2e-2);
-      EXPECT_NEAR(res.weights[0] + res.weights[2], w[0] + w[2], 2e-2);
+      EXPECT_LT(res.objective, 1e-3) << name;
+      EXPECT_NEAR(res.weights[1], w[1], 2e-2) << name;
+      EXPECT_NEAR(res.weights[0] + res.weights[2], w[0] + w[2], 2e-2) << name;
     }
   }
 }
