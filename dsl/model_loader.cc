@@ -12,6 +12,7 @@
 
 #include "dsl/scalar_expression.h"
 #include "dsl/yaml_error.h"
+#include "problems/path_checks.h"
 
 #ifndef INVOC_MODEL_DIR
 #define INVOC_MODEL_DIR "models/data"
@@ -325,9 +326,9 @@ std::string ModelDirectory() {
 
 std::string ResolveModelPath(const std::string& name_or_path) {
   namespace fs = std::filesystem;
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  if (problems::IsRegularFile(name_or_path)) return name_or_path;
   const fs::path shipped = fs::path(ModelDirectory()) / (name_or_path + ".yaml");
-  if (fs::is_regular_file(shipped)) return shipped.string();
+  if (problems::IsRegularFile(shipped)) return shipped.string();
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(ModelDirectory(), ec))

@@ -6,6 +6,7 @@
 
 #include "dsl/yaml_error.h"
 #include "dsl/yaml_guard.h"
+#include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
@@ -20,7 +21,7 @@ std::string ExistingFile(const std::string& label, const std::string& directory,
   fs::path p(node.Scalar());
   if (p.is_relative() && !directory.empty()) p = fs::path(directory) / p;
   p = p.lexically_normal();
-  if (!fs::is_regular_file(p))
+  if (!problems::IsRegularFile(p))
     throw ErrorAt(label, node, key + ": no such file '" + p.string() + "'");
   return p.string();
 }

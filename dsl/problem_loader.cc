@@ -13,6 +13,7 @@
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
 #include "solvers/bilevel_nested.h"
+#include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
@@ -148,7 +149,7 @@ class ProblemParser {
     spec->model_where = LocationOf(m);
     // A path relative to the problem file's folder if such a file exists, else a shipped name.
     const std::string relative = Path(spec->model);
-    const std::string candidate = fs::exists(relative) ? relative : spec->model;
+    const std::string candidate = problems::PathExists(relative) ? relative : spec->model;
     try {
       spec->model_path = ResolveModelPath(candidate);
     } catch (const InputError&) {
@@ -378,7 +379,7 @@ class ProblemParser {
     const YAML::Node f = RequireKey(file_, t, "source.tracking", "file");
     src.file = Path(String(f, "source.tracking.file"));
     src.file_where = LocationOf(f);
-    if (!fs::exists(src.file))
+    if (!problems::PathExists(src.file))
       throw Error(f, "source.tracking.file: no such file '" + src.file + "'");
     if (t["format"]) src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
     if (const YAML::Node c = t["columns"]) {

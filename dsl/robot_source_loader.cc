@@ -9,6 +9,7 @@
 #include "dsl/model_loader.h"
 #include "dsl/problem_schema.h"
 #include "models/urdf_import.h"
+#include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
@@ -134,7 +135,7 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
     YAML::Node wmap;
     if (n.IsScalar()) {
       out.weights_file = path(n.Scalar());
-      if (!fs::is_regular_file(out.weights_file))
+      if (!problems::IsRegularFile(out.weights_file))
         throw r.Error(n, w + ".weights: no such file '" + out.weights_file + "'");
       const YAML::Node json = LoadYamlFile(out.weights_file);
       wmap = json.IsMap() ? json["weights"] : YAML::Node();
@@ -172,7 +173,7 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
     if (const YAML::Node f = h["file"]) {
       reach.file = path(r.String(f, w + ".human.file"));
       out.where["human.file"] = Where(f);
-      if (!fs::is_regular_file(reach.file))
+      if (!problems::IsRegularFile(reach.file))
         throw r.Error(f, w + ".human.file: no such file '" + reach.file + "'");
     }
     if (h["start"]) reach.start = r.Vector3(h["start"], w + ".human.start");
@@ -185,11 +186,11 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
       out.human_model = r.String(h["model"], w + ".human.model");
       const fs::path rel = path(out.human_model);
       try {
-        ResolveModelPath(fs::exists(rel) ? rel.string() : out.human_model);
+        ResolveModelPath(problems::PathExists(rel) ? rel.string() : out.human_model);
       } catch (const InputError&) {
         throw r.Error(h["model"], w + ".human.model: unknown model '" + out.human_model + "'");
       }
-      if (fs::exists(rel)) out.human_model = rel.string();
+      if (problems::PathExists(rel)) out.human_model = rel.string();
     }
     o.human = reach;
   }

@@ -10,6 +10,7 @@
 #include "dsl/model_loader.h"
 #include "dsl/yaml_error.h"
 #include "dsl/yaml_guard.h"
+#include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
@@ -105,7 +106,7 @@ class Reader {
   std::string Path(const YAML::Node& n, const std::string& where, bool must_exist) const {
     const std::string s = String(n, where);
     const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(dir_) / s;
-    if (must_exist && !fs::exists(p)) throw ErrorAt(file_, n, where + ": no such file '" + s + "'");
+    if (must_exist && !problems::PathExists(p)) throw ErrorAt(file_, n, where + ": no such file '" + s + "'");
     return p.lexically_normal().string();
   }
 
@@ -187,7 +188,7 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     } else {
       const YAML::Node f = RequireKey(file, t, w, "folder");
       o.folder = r.Path(f, w + ".folder", true);
-      if (!fs::exists(fs::path(o.folder) / "poses.csv"))
+      if (!problems::PathExists(fs::path(o.folder) / "poses.csv"))
         throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
     }
     if (t["joints"]) {

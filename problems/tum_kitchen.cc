@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "problems/csv_reader.h"
+#include "problems/path_checks.h"
 
 namespace invoc::problems {
 namespace {
@@ -170,7 +171,7 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
                                            const TumKitchenOptions& o) {
   namespace fs = std::filesystem;
   const std::string poses_path = (fs::path(folder) / o.poses_file).string();
-  if (!fs::exists(poses_path))
+  if (!PathExists(poses_path))
     throw DataError(poses_path, 0, "no such file (a TUM Kitchen folder holds poses.csv)");
   std::vector<Frame> frames;
   {
@@ -210,10 +211,10 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
   const std::string labels_path = (fs::path(folder) / o.labels_file).string();
   Segmentation mode = o.segmentation;
   if (mode == Segmentation::kAuto)
-    mode = fs::exists(labels_path) ? Segmentation::kLabels : Segmentation::kSpeed;
+    mode = PathExists(labels_path) ? Segmentation::kLabels : Segmentation::kSpeed;
   std::vector<char> flag(frames.size(), 0);
   if (mode == Segmentation::kLabels) {
-    if (!fs::exists(labels_path))
+    if (!PathExists(labels_path))
       throw DataError(labels_path, 0, "no such file (segmentation: labels)");
     CsvReader csv(labels_path);
     const int inst = csv.RequireColumn("instance"), col = csv.RequireColumn(o.label_column);
