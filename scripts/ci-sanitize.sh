@@ -11,12 +11,17 @@
 # .ci/run calls this before the main build, so that the README's CTest summary ends the log.
 #
 #   scripts/ci-sanitize.sh                        # build, tests, fuzz
-#   INVOC_FUZZ_SECONDS=600 scripts/ci-sanitize.sh # a longer fuzz run
+#   INVOC_FUZZ_SECONDS=600 INVOC_FUZZ_SEED=0 scripts/ci-sanitize.sh # a longer, random fuzz run
 #   INVOC_SANITIZE_STEPS=fuzz scripts/ci-sanitize.sh   # only build + fuzz (or: tests)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 BUILD=${INVOC_ASAN_BUILD:-build-asan}
 SECONDS_PER_TARGET=${INVOC_FUZZ_SECONDS:-60}
+# A fixed seed makes the CI fuzz run reproducible: the same mutations of the committed corpus in
+# the same order, so a run that passed before a commit passes after it unless the code changed
+# (a new finding then belongs to the change). Longer exploratory runs take another seed:
+#   INVOC_FUZZ_SEED=0 INVOC_FUZZ_SECONDS=600 scripts/ci-sanitize.sh   (0: libFuzzer picks one)
+SEED=${INVOC_FUZZ_SEED:-20261216}
 STEPS=${INVOC_SANITIZE_STEPS:-tests fuzz}
 TARGETS=(problem_file_fuzz model_file_fuzz source_file_fuzz csv_fuzz tum_kitchen_fuzz)
 
@@ -47,7 +52,7 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     [ -d "tests/fuzz/regressions/$t" ] && inputs+=("tests/fuzz/regressions/$t")
     echo "ci-sanitize: fuzzing $t for ${SECONDS_PER_TARGET} s"
     # -rss_limit_mb: a size taken from the input must not exhaust memory; -timeout: per input.
-    "$BUILD/tests/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 \
+    "$BUILD/tests/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" -seed="$SEED" -rss_limit_mb=2048 \
       -timeout=10 -max_len=65536 -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
       "${inputs[@]}" 2>"$work/log.txt" || {
         tail -n 60 "$work/log.txt"
