@@ -21,16 +21,15 @@ struct Algorithm {
   const char* name;
   nlopt_algorithm id;
   bool gradient;
-  bool constraints;  // handles the inequality Σv ≤ 1 itself
 };
 
 // The algorithms that handle bounds and the simplex's inequality constraint themselves.
 const Algorithm kAlgorithms[] = {
-    {"LN_COBYLA", NLOPT_LN_COBYLA, false, true},
-    {"LD_SLSQP", NLOPT_LD_SLSQP, true, true},
-    {"LD_MMA", NLOPT_LD_MMA, true, true},  // inequality constraints only: fine for Σv ≤ 1
-    {"LN_AUGLAG", NLOPT_LN_AUGLAG, false, true},
-    {"LD_AUGLAG", NLOPT_LD_AUGLAG, true, true},
+    {"LN_COBYLA", NLOPT_LN_COBYLA, false},
+    {"LD_SLSQP", NLOPT_LD_SLSQP, true},
+    {"LD_MMA", NLOPT_LD_MMA, true},  // inequality constraints only: fine for Σv ≤ 1
+    {"LN_AUGLAG", NLOPT_LN_AUGLAG, false},
+    {"LD_AUGLAG", NLOPT_LD_AUGLAG, true},
 };
 
 const Algorithm* FindAlgorithm(const std::string& name) {
@@ -164,13 +163,15 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
     c.best_w = weights;
     c.best_inner = inner;
   }
+  // A failed inner solve is an expected event: its value stands, counted in inner_failures.
   c.last_w = weights;
   c.last_value = std::isfinite(value) ? value : HUGE_VAL;
-  c.last_grad.assign(grad ? grad : w, grad ? grad + n : w);
-  if (!grad) c.last_grad.clear();
+  if (grad)
+    c.last_grad.assign(grad, grad + n);
+  else
+    c.last_grad.clear();
   if (c.options->progress) c.options->progress(c.result->evaluations, weights, value);
-  // A failed inner solve is an expected event: its value stands, counted in inner_failures.
-  return std::isfinite(value) ? value : HUGE_VAL;
+  return c.last_value;
 }
 
 // Σv ≤ 1, i.e. wₙ ≥ 0.
@@ -313,7 +314,13 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   const std::vector<double> lb(nv, 0.0), ub(nv, 1.0);
   nlopt_set_lower_bounds(opt, lb.data());
   nlopt_set_upper_bounds(opt, ub.data());
-  Context ctx{opt, t0, &lower, &upper, &options, &result, {}, {}, HUGE_VAL, {}, {}, false};
+  Context ctx;
+  ctx.opt = opt;
+  ctx.started = t0;
+  ctx.lower = &lower;
+  ctx.upper = &upper;
+  ctx.options = &options;
+  ctx.result = &result;
   nlopt_set_min_objective(opt, Objective, &ctx);
   nlopt_add_inequality_constraint(opt, SumAtMostOne, nullptr, 1e-10);
   nlopt_set_maxeval(opt, options.max_evaluations);
@@ -352,24 +359,11 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
     result.objective = ctx.best;
     result.inner = ctx.best_inner;
   } else {
-    // No converged evaluation: NLopt's last point, with the lower level solved there again so
-    // that weights, objective and motion belong together (not after a time limit or a thrown
-    // evaluation).
+    // No converged evaluation: NLopt's last point, one of the evaluated ones (so a convex
+    // combination: ToWeights), whose lower-level solve already failed — not solved again.
     result.weights = ToWeights(nv, v.data());
     result.objective = f;
-    if (!ctx.out_of_time && !ctx.out_of_evaluations && ctx.error.empty()) {
-      lower.SetWeights(result.weights);
-      result.inner = IpoptSolver(options.inner).Solve(lower, ctx.warm);
-      ++result.evaluations;
-      if (!result.inner.converged()) ++result.inner_failures;
-      try {
-        if (!result.inner.x.empty()) result.objective = upper(result.inner.x, nullptr);
-      } catch (const std::exception& e) {
-        result.status = status::kEvaluationError;
-        result.message += std::string("; an evaluation threw: ") + e.what();
-      }
-    }
-    if (result.status == status::kSolved && !result.inner.converged()) {
+    if (result.status == status::kSolved) {
       result.status = status::kLowerLevelFailed;
       result.message += "; no lower-level solve converged";
     }

@@ -49,8 +49,7 @@ struct NestedResult {
   std::string message;
   /// The best weights found, always a convex combination (the search runs over n − 1 free
   /// weights, wₙ = 1 − Σ the others): those of the best evaluation whose inner solve converged
-  /// (so with a limit reached, the best so far), else NLopt's last point with the lower level
-  /// solved there.
+  /// (so with a limit reached, the best so far), else NLopt's last point.
   std::vector<double> weights;
   double objective = 0.0;        ///< D at the returned weights
   int evaluations = 0;
