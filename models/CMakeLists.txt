@@ -10,6 +10,7 @@ add_library(invoc_models
   dynamics.cc
   arm_functions.cc
   urdf_import.cc
+  xml_prescan.cc
   inverse_kinematics.cc
 )
 add_library(invoc::models ALIAS invoc_models)

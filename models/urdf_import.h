@@ -4,6 +4,16 @@
 // active, fixed joints become inactive joints held at 0. Each child link's <inertial> becomes a
 // Body on that joint: COM = inertial origin, inertia rotated into the link frame (R I Rᵀ). The base
 // link's own inertia is ignored (it does not move).
+//
+// Hostile input (docs/robustness.md): the text is first scanned by models/xml_prescan.h
+// (iteratively, in linear time: size, nesting depth, element and attribute counts), then the
+// robot's graph is checked on that scan — each link defined once, each joint's parent and child
+// links defined, no link the child of two joints, no cycle, one root, a tree at most
+// max_tree_depth deep, a chain of at most max_chain_joints joints, finite numbers of sane
+// magnitude — so that urdfdom, which recurses per nesting level and per level of the tree,
+// sees only small, shallow trees. Every
+// error is a std::invalid_argument (an XmlError) whose message starts with "FILE:LINE:COL: "
+// where the place is in the file, "FILE: " otherwise.
 #ifndef INVOC_MODELS_URDF_IMPORT_H_
 #define INVOC_MODELS_URDF_IMPORT_H_
 
@@ -11,6 +21,7 @@
 #include <vector>
 
 #include "models/arm_model.h"
+#include "models/xml_prescan.h"
 
 namespace invoc::models {
 
@@ -25,13 +36,22 @@ struct UrdfImportOptions {
   };
   std::vector<PointSpec> points;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base link's frame
-  std::string name;  ///< model name; default: the URDF robot name
+  std::string name;                          ///< model name; default: the URDF robot name
+  /// Joints (fixed ones included) on the chain from base to tip. Each costs symbolic work
+  /// (kinematics and dynamics are expressions in all joints above a point); arms have 4-10, a
+  /// humanoid's torso-to-hand chain with fixed frames under 30.
+  int max_chain_joints = 64;
+  /// Levels of the whole link tree below its root: urdfdom recurses once per level.
+  int max_tree_depth = 1000;
+  XmlLimits xml;  ///< bounds of the text itself
 };
 
-/// Parses URDF XML text. Throws std::invalid_argument for unparsable XML, unknown links, a tip
-/// not below the base, or prismatic/floating/planar joints on the chain.
-ArmModel ImportUrdf(const std::string& urdf_xml, const UrdfImportOptions& options);
-/// Reads and imports a URDF file.
+/// Parses URDF XML text; `label` names it in messages. Throws std::invalid_argument (XmlError)
+/// for unparsable or over-limit XML, a robot that is not a tree, unknown links, a tip not below
+/// the base, prismatic/floating/planar joints on the chain, or numbers that are not finite.
+ArmModel ImportUrdf(const std::string& urdf_xml, const UrdfImportOptions& options,
+                    const std::string& label = "URDF");
+/// Reads and imports a URDF file (a regular file of at most options.xml.max_bytes).
 ArmModel ImportUrdfFile(const std::string& path, const UrdfImportOptions& options);
 
 }  // namespace invoc::models
