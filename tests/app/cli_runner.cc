@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -71,6 +72,52 @@ CliRun WaitInvoc(pid_t pid, const fs::path& dir) {
   while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
   }
   return Collect(raw, dir);
+}
+
+bool BuiltWithAsan() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
+}
+
+BoundedRun InvocBounded(const std::vector<std::string>& args, const fs::path& dir,
+                        const Bounds& bounds) {
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  std::vector<char*> argv{const_cast<char*>(INVOC_EXE)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit cpu{static_cast<rlim_t>(bounds.cpu_seconds),
+                     static_cast<rlim_t>(bounds.cpu_seconds)};
+    ::setrlimit(RLIMIT_CPU, &cpu);
+    if (!BuiltWithAsan()) {
+      const rlimit as{static_cast<rlim_t>(bounds.address_space),
+                      static_cast<rlim_t>(bounds.address_space)};
+      ::setrlimit(RLIMIT_AS, &as);
+    }
+    if (::chdir(dir.c_str()) != 0 || !std::freopen(err.c_str(), "w", stderr) ||
+        !std::freopen(out.c_str(), "w", stdout))
+      ::_exit(127);
+    ::execv(INVOC_EXE, argv.data());
+    ::_exit(127);
+  }
+  int raw = 0;
+  rusage usage{};
+  while (::wait4(pid, &raw, 0, &usage) < 0 && errno == EINTR) {
+  }
+  BoundedRun r;
+  static_cast<CliRun&>(r) = Collect(raw, dir);
+  r.max_rss = usage.ru_maxrss * 1024L;
+  return r;
 }
 
 TestFolder::TestFolder() {

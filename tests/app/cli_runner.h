@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace invoc::testing {
 
@@ -43,6 +44,27 @@ CliRun Invoc(const std::string& args, const fs::path& dir);
 /// and dir/stderr.txt) and returns its pid; WaitInvoc collects it.
 pid_t SpawnInvoc(const std::string& args, const fs::path& dir);
 CliRun WaitInvoc(pid_t pid, const fs::path& dir);
+
+/// The resource bounds of a hostile-input run (docs/robustness.md): a runaway, not a timing.
+/// RLIMIT_AS is not set in ASan builds, whose shadow memory reserves terabytes of address
+/// space; the peak RSS is reported in every build so that a test can bound it there too.
+struct Bounds {
+  long cpu_seconds = 10;          ///< RLIMIT_CPU: SIGXCPU ends the child past it
+  long address_space = 2L << 30;  ///< RLIMIT_AS, bytes
+};
+
+/// An `invoc` run under Bounds: exit status or signal, its output and its peak RSS.
+struct BoundedRun : CliRun {
+  long max_rss = 0;  ///< bytes
+};
+
+/// Whether this test binary was built with AddressSanitizer.
+bool BuiltWithAsan();
+
+/// Runs invoc with `args` (argv words, no shell) in `dir` (its working directory) under
+/// `bounds`; stdout and stderr go to dir/stdout.txt and dir/stderr.txt.
+BoundedRun InvocBounded(const std::vector<std::string>& args, const fs::path& dir,
+                        const Bounds& bounds = {});
 
 /// A fresh folder under the temporary directory named after the running test and the process
 /// (CTest may run two tests of one executable at once), removed on destruction.

@@ -2,12 +2,11 @@
 // the test's temp folder, and given to the `invoc` commands that read it. Each must end with
 // exit status 2 and a message naming the file and the place (LINE:COL for YAML, LINE for CSV
 // where a place exists) and saying what is wrong — within bounded resources: the child runs
-// under RLIMIT_CPU (30 s: SIGXCPU kills it, and the test fails) and, outside ASan builds (whose
+// under RLIMIT_CPU (10 s: SIGXCPU kills it, and the test fails) and, outside ASan builds (whose
 // shadow memory reserves terabytes of address space), RLIMIT_AS (2 GiB); its peak RSS is
-// checked against 2 GiB in every build. These are limits on a runaway, not timings.
+// checked against 2 GiB in every build (tests/app/cli_runner.h, InvocBounded). These are
+// limits on a runaway, not timings.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,24 +19,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"  // tests/app
+
 namespace {
 
 namespace fs = std::filesystem;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
-#else
-constexpr bool kAsan = false;
-#endif
+using invoc::testing::BoundedRun;
+using invoc::testing::Bounds;
 
-constexpr long kMemoryLimit = 2L << 30;  // bytes
-constexpr rlim_t kCpuLimit = 30;         // s
+constexpr long kMemoryLimit = Bounds{}.address_space;  // bytes
 
 const fs::path& Dir() {
   static const fs::path d = [] {
@@ -61,41 +52,9 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-struct Outcome {
-  int status = -1;     ///< exit status; -1 if killed
-  int signal = 0;
-  long max_rss = 0;    ///< bytes
-  std::string stderr_text;
-};
-
-/// Runs `invoc args…` in a child with the resource limits above.
-Outcome RunInvoc(const std::vector<std::string>& args) {
-  const fs::path err = Dir() / "stderr.txt";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const rlimit cpu{kCpuLimit, kCpuLimit};
-    ::setrlimit(RLIMIT_CPU, &cpu);
-    if (!kAsan) {
-      const rlimit as{static_cast<rlim_t>(kMemoryLimit), static_cast<rlim_t>(kMemoryLimit)};
-      ::setrlimit(RLIMIT_AS, &as);
-    }
-    if (!std::freopen(err.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout))
-      ::_exit(127);
-    std::vector<char*> argv{const_cast<char*>(INVOC_EXE)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(INVOC_EXE, argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  ::wait4(pid, &status, 0, &usage);
-  Outcome o;
-  if (WIFEXITED(status)) o.status = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-  o.max_rss = usage.ru_maxrss * 1024L;
-  o.stderr_text = Slurp(err);
-  return o;
+/// Runs `invoc args…` under the shared hostile-input bounds (10 s CPU, 2 GiB).
+BoundedRun RunInvoc(const std::vector<std::string>& args) {
+  return invoc::testing::InvocBounded(args, Dir());
 }
 
 /// One catalogue entry: a file, the commands that read it ({} stands for the file), and what
@@ -317,12 +276,12 @@ TEST_P(HostileInput, ExitsTwoWithALocatedMessageInBoundedResources) {
         args.push_back(Write("identify-" + c.name + ".yaml", IdentifyWith(c.file)).string());
       else args.push_back(a);
     }
-    const Outcome o = RunInvoc(args);
-    SCOPED_TRACE("invoc " + command[0] + " on " + c.file + "; stderr: " + o.stderr_text);
+    const BoundedRun o = RunInvoc(args);
+    SCOPED_TRACE("invoc " + command[0] + " on " + c.file + "; stderr: " + o.err);
     EXPECT_EQ(o.signal, 0) << "killed by signal " << o.signal << " (SIGXCPU = CPU limit)";
     EXPECT_EQ(o.status, 2);
     EXPECT_LT(o.max_rss, kMemoryLimit);
-    EXPECT_TRUE(std::regex_search(o.stderr_text, std::regex(message))) << "expected: " << message;
+    EXPECT_TRUE(std::regex_search(o.err, std::regex(message))) << "expected: " << message;
   }
   fs::remove(file);  // the 10^7-row file is 120 MB
 }
