@@ -1,6 +1,7 @@
 # The shared runner of the CLI tests (cli_runner.{h,cc}): it runs the built `invoc` (INVOC_EXE).
 add_library(invoc_cli_runner STATIC cli_runner.cc)
 target_link_libraries(invoc_cli_runner PUBLIC GTest::gtest)
+target_include_directories(invoc_cli_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(invoc_cli_runner PUBLIC INVOC_EXE="$<TARGET_FILE:invoc>"
                                                    INVOC_SOURCE_DIR="${INVOC_ROOT}")
 add_dependencies(invoc_cli_runner invoc)
