@@ -36,7 +36,7 @@ endif()
 
 # Result files (result.json, trajectory.csv, atomic writes) and the SVG line-plot builder, shared
 # by solve and the later identify/transfer/cluster commands.
-target_sources(invoc PRIVATE result_files.cc svg_plot.cc)
+target_sources(invoc PRIVATE result_files.cc output_folder.cc svg_plot.cc)
 # Loading an identify file (shared by identify, sweep and sparsity) and spy plots (sparsity).
 target_sources(invoc PRIVATE identify_input.cc spy_plot.cc)
 target_link_libraries(invoc PRIVATE nlohmann_json::nlohmann_json)

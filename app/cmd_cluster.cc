@@ -12,10 +12,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/svg_plot.h"
 #include "dsl/source_loader.h"
@@ -122,6 +124,18 @@ int RunCluster(const ClusterCommandOptions& opts) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    std::vector<fs::path> inputs = InputFilesOf(spec.tracking);
+    inputs.emplace_back(opts.file);
+    folder->ProtectInputs(inputs, {"clusters.csv", "distances.csv", "clusters.svg",
+                                   "result.json"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc cluster: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   if (opts.threads > 0) spec.cluster.threads = opts.threads;
   if (recs.size() < 2) {
     std::cerr << opts.file << ": the source has " << recs.size()
@@ -148,8 +162,6 @@ int RunCluster(const ClusterCommandOptions& opts) {
       problems::Representatives(r, recordings, spec.cluster, spec.representative_rate);
   const Clock::time_point t_cluster = Clock::now();
 
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   std::ostringstream clusters, dist;
   clusters << "trajectory,cluster\n";
   dist << "trajectory";
@@ -190,12 +202,15 @@ int RunCluster(const ClusterCommandOptions& opts) {
                       {"matrix_s", Seconds(t_load, t_matrix)},
                       {"cluster_s", Seconds(t_matrix, t_cluster)}};
   try {
-    WriteFileAtomically(out / "clusters.csv", clusters.str());
-    WriteFileAtomically(out / "distances.csv", dist.str());
+    // Together, result.json last (app/result_files.h).
+    std::vector<std::pair<std::string, std::string>> files = {{"clusters.csv", clusters.str()},
+                                                              {"distances.csv", dist.str()}};
     for (int c = 0; c < r.k; ++c)
-      WriteFileAtomically(out / ("cluster_" + std::to_string(c) + ".csv"), RecordingCsv(reps[c]));
-    WriteFileAtomically(out / "clusters.svg", ClusterSvg(recs, r, reps, spec.title));
-    WriteFileAtomically(out / "result.json", JsonText(result));
+      files.emplace_back("cluster_" + std::to_string(c) + ".csv", RecordingCsv(reps[c]));
+    files.emplace_back("clusters.svg", ClusterSvg(recs, r, reps, spec.title));
+    AddFileManifest(&result, files);
+    files.emplace_back("result.json", JsonText(result));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc cluster: " << e.what() << "\n";
     return kExitBadInput;

@@ -14,14 +14,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "app/command.h"
 #include "app/identify_input.h"
 #include "app/identify_run.h"
+#include "app/output_folder.h"
 #include "app/solve_limits.h"
 #include "dsl/yaml_error.h"
 #include "problems/trajectory_csv.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::app {
 namespace {
@@ -41,13 +44,26 @@ int RunIdentify(const IdentifyOptions& opts) {
   ro.started = std::chrono::steady_clock::now();
   ro.file = opts.file;
   ro.quiet = opts.quiet;
-  ro.out = opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
+  ro.out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;
   try {
     IdentifyInput input = LoadIdentifyInput(opts.file, opts.method);
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
     ro.recording_name = input.spec.source->file;
+    // Locked until the command ends, and never over one of its inputs: --out at the
+    // recording's folder would replace the recording with the identified trajectory.csv.
+    folder = std::make_unique<OutputFolder>(ro.out);
+    folder->ProtectInputs(InputFilesOf(input.spec),
+                          {"result.json", "trajectory.csv", "paths.svg", "single_terms.svg"});
+    solvers::InstallInterruptHandlers();
     const IdentifyRunSummary s = RunIdentification(input, ro);
+    if (s.status == solvers::status::kInterrupted) {
+      std::fprintf(stderr, "invoc identify: interrupted by %s; the last iterate is in %s\n",
+                   solvers::InterruptName(solvers::InterruptSignal()).c_str(),
+                   ro.out.string().c_str());
+      return 128 + solvers::InterruptSignal();
+    }
     return s.converged ? kExitSuccess : kExitNotConverged;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";

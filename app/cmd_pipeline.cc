@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <map>
 #include <sstream>
 #include <string>
@@ -28,6 +29,7 @@
 #include "app/identify_input.h"
 #include "app/identify_run.h"
 #include "app/joint_identify_run.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/solve_limits.h"
 #include "dsl/pipeline_loader.h"
@@ -139,6 +141,19 @@ int RunPipeline(const PipelineOptions& opts) {
     return false;
   }();
   if (!loaded) return kExitBadInput;
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;  // locked until the command ends, clusters' folders too
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    std::vector<fs::path> inputs = InputFilesOf(spec.problem);
+    for (const fs::path& f : InputFilesOf(spec.cluster.tracking)) inputs.push_back(f);
+    inputs.emplace_back(opts.file);
+    inputs.emplace_back(spec.ground_truth);
+    folder->ProtectInputs(inputs, {"clusters.csv", "summary.md", "result.json"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc pipeline: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   problems::ClusterOptions& copts = spec.cluster.cluster;
   if (opts.threads > 0) copts.threads = opts.threads;
   if (recs.size() < 2) {
@@ -164,8 +179,6 @@ int RunPipeline(const PipelineOptions& opts) {
   const std::vector<costs::Recording> reps =
       problems::Representatives(cl, recordings, copts, spec.cluster.representative_rate);
   const double cluster_s = Seconds(t0, Clock::now());
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   std::ostringstream clusters_csv;
   clusters_csv << "trajectory,cluster\n";
   for (std::size_t i = 0; i < recs.size(); ++i)
@@ -344,9 +357,11 @@ int RunPipeline(const PipelineOptions& opts) {
   if (!spec.ground_truth.empty()) md << "|---|---|---";
   md << "|\n" << rows.str();
   try {
-    WriteFileAtomically(out / "clusters.csv", clusters_csv.str());
-    WriteFileAtomically(out / "result.json", JsonText(result));
-    WriteFileAtomically(out / "summary.md", md.str());
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"clusters.csv", clusters_csv.str()}, {"summary.md", md.str()}};
+    AddFileManifest(&result, files);
+    files.emplace_back("result.json", JsonText(result));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc pipeline: " << e.what() << "\n";
     return kExitBadInput;

@@ -11,11 +11,13 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/solve_limits.h"
 #include "costs/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::app {
 namespace {
@@ -72,6 +74,19 @@ int RunSolve(const SolveOptions& opts) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+  // The output folder, locked until the command ends, and never over one of its inputs.
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    folder->ProtectInputs(InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc solve: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  // Ctrl-C stops the solve at the next iteration; the last iterate is written (status
+  // interrupted).
+  solvers::InstallInterruptHandlers();
 
   // Set-up: the symbols, the transcription and the compiled node functions.
   const Clock::time_point t_setup = Clock::now();
@@ -143,16 +158,16 @@ int RunSolve(const SolveOptions& opts) {
   result["term_values"] = term_values;
   result["references"] = references;
 
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   try {
-    WriteFileAtomically(out / "result.json", JsonText(result));
-    WriteFileAtomically(out / "trajectory.csv",
-                        TrajectoryCsv(motion, reaching.model.ActiveJointNames()));
-    WriteFileAtomically(out / "hand.svg",
-                        HandFigureSvg({{"computed", motion}},
-                                      fs::path(opts.file).filename().string() + " (" +
-                                          report.status + ")"));
+    // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"trajectory.csv", TrajectoryCsv(motion, reaching.model.ActiveJointNames())},
+        {"hand.svg", HandFigureSvg({{"computed", motion}},
+                                   fs::path(opts.file).filename().string() + " (" +
+                                       report.status + ")")}};
+    AddFileManifest(&result, files);
+    files.emplace_back("result.json", JsonText(result));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;
@@ -170,6 +185,11 @@ int RunSolve(const SolveOptions& opts) {
                 report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
                 report.nlp.hessian_nnz);
     std::printf("wrote %s/{result.json, trajectory.csv, hand.svg}\n", out.string().c_str());
+  }
+  if (report.status == solvers::status::kInterrupted) {
+    std::fprintf(stderr, "invoc solve: %s; the last iterate is in %s\n", report.message.c_str(),
+                 out.string().c_str());
+    return 128 + solvers::InterruptSignal();
   }
   return report.solved() ? kExitSuccess : kExitNotConverged;
 }

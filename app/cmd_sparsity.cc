@@ -22,6 +22,7 @@
 
 #include "app/command.h"
 #include "app/identify_input.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/spy_plot.h"
 #include "costs/identify_problem.h"
@@ -239,8 +240,15 @@ int RunSparsity(const SparsityCommandOptions& opts) {
   sopts.orderings = !opts.no_orderings;
   const std::vector<std::string> orderings = {"natural", "amd",   "colamd",
                                               "symamd",  "metis", "nesdis"};
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    folder->ProtectInputs(InputFilesOf(input.spec), {"result.json", "sparsity.csv"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc sparsity: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   const std::string label = fs::path(opts.file).filename().string();
 
   nlohmann::json jcases = nlohmann::json::array();
@@ -374,9 +382,12 @@ int RunSparsity(const SparsityCommandOptions& opts) {
   result["timing"] = {{"total_s",
                        std::chrono::duration<double>(Clock::now() - t_begin).count()}};
   try {
-    WriteFileAtomically(out / "result.json", JsonText(result));
-    WriteFileAtomically(out / "sparsity.csv", csv);
-    for (const auto& [name, svg] : svgs) WriteFileAtomically(out / name, svg);
+    // Together, result.json last (app/result_files.h).
+    std::vector<std::pair<std::string, std::string>> files = svgs;
+    files.emplace(files.begin(), "sparsity.csv", csv);
+    AddFileManifest(&result, files);
+    files.emplace_back("result.json", JsonText(result));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc sparsity: " << e.what() << "\n";
     return kExitBadInput;

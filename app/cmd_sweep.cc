@@ -9,7 +9,13 @@
 // finishes; --resume skips the runs it holds), result.json (the distinct local solutions with
 // their spread, success rate, time per run, and the contract keys for the best solution) and
 // weights.svg (final against initial weights, one panel per weight).
-// Exit status 0 all runs solved, 1 some did not converge (files written), 2 bad input.
+// Exit status 0 all runs solved, 1 some did not converge (files written), 2 bad input, an
+// output that cannot be written or a journal that is not this sweep's, 128 + the signal after
+// Ctrl-C (130) or SIGTERM (143), with the finished runs summarised.
+//
+// DIR is locked for the whole run (app/output_folder.h). A DIR whose results.jsonl holds runs
+// is refused unless --resume (continue it: the journal's header must name the same problem
+// content and run-determining options) or --overwrite (discard it).
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,6 +32,7 @@
 
 #include "app/command.h"
 #include "app/identify_input.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/solve_limits.h"
 #include "app/svg_plot.h"
@@ -33,6 +40,7 @@
 #include "solvers/bilevel_kkt.h"
 #include "solvers/bilevel_nested.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/solve_status.h"
 #include "solvers/sweep.h"
 
 namespace invoc::app {
@@ -48,6 +56,7 @@ struct SweepCommandOptions {
   std::uint64_t seed = 1;
   int jobs = 0;  ///< 0: the number of cores
   bool resume = false;
+  bool overwrite = false;
   std::string init = "random";
   double cluster_tolerance = 1e-3;
   int stop_after = -1;
@@ -179,6 +188,41 @@ nlohmann::json Stats(std::vector<double> v) {
   return {{"mean", sum / n}, {"median", median}, {"min", v.front()}, {"max", v.back()}};
 }
 
+/// A file's content fingerprint for the journal's identity, read in chunks ("" when it cannot be
+/// read: then it is not compared by content — the loaders have read it, so this is rare).
+std::string ContentHash(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rbe");
+  if (!f) return "";
+  // FNV-1a 64 (as Fnv1a64Hex), streamed: a recording may be large.
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  unsigned char chunk[1 << 16];
+  for (std::size_t k; (k = std::fread(chunk, 1, sizeof chunk, f)) > 0;)
+    for (std::size_t i = 0; i < k; ++i) h = (h ^ chunk[i]) * 0x100000001b3ull;
+  std::fclose(f);
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+/// What determines the runs besides their starts (solvers::SweepOptions::identity): the content
+/// of every file the problem reads, and the options that change a run's result. Not --jobs,
+/// --quiet or --stop-after, which do not.
+std::string SweepIdentity(const IdentifyInput& input, const SweepCommandOptions& opts) {
+  nlohmann::json id;
+  id["problem_file"] = ContentHash(input.spec.file);
+  id["model_file"] = ContentHash(input.spec.model_path);
+  if (input.spec.source) id["recording_file"] = ContentHash(input.spec.source->file);
+  id["inits"] = opts.inits;
+  id["init"] = solvers::SweepInitName(solvers::ParseSweepInit(opts.init));
+  id["seed"] = opts.seed;
+  id["method"] = input.identify.method;
+  id["max_iter"] = input.spec.solver.max_iter;
+  id["max_wall_time"] = input.spec.solver.max_wall_time;
+  id["max_evaluations"] = input.identify.max_evaluations;
+  id["max_time"] = input.identify.max_time;
+  return id.dump();
+}
+
 nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t i = 0; i < names.size() && i < v.size(); ++i) j[names[i]] = v[i];
@@ -234,10 +278,26 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     std::cerr << "invoc sweep: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
+  const fs::path out = OutputPath(opts.out, opts.file);
+  if (opts.resume && opts.overwrite) {
+    std::cerr << "invoc sweep: --resume and --overwrite contradict each other\n";
+    return kExitBadInput;
+  }
+  // Only the writer locks: under mpirun every rank runs this, and rank 0 writes.
+  std::unique_ptr<OutputFolder> folder;
+  if (solvers::SweepMpiRank() == 0) {
+    try {
+      folder = std::make_unique<OutputFolder>(out);
+      folder->ProtectInputs(InputFilesOf(input.spec),
+                            {"results.jsonl", "result.json", "weights.svg"});
+    } catch (const OutputFolderError& e) {
+      std::cerr << "invoc sweep: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  // Ctrl-C: the coordinator stops handing out runs and writes the summary (not under MPI,
+  // where mpirun forwards signals to every rank and aborts the job).
+  if (!mpi) solvers::InstallInterruptHandlers();
   const solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(input.spec);
   const std::vector<std::string> names = [&] {
     std::vector<std::string> v;
@@ -270,7 +330,12 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
                              : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   sopts.results_path = (out / "results.jsonl").string();
   sopts.resume = opts.resume;
+  sopts.overwrite = opts.overwrite;
+  sopts.identity = SweepIdentity(input, opts);
   sopts.stop_after = opts.stop_after;
+  sopts.note = [](const std::string& note) {
+    std::fprintf(stderr, "invoc sweep: %s\n", note.c_str());
+  };
   const bool tty = isatty(fileno(stderr));
   if (!opts.quiet) {
     sopts.progress = [tty](const solvers::SweepProgress& p) {
@@ -317,10 +382,16 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   const auto solutions = solvers::ClusterSweepSolutions(outcome.runs, opts.cluster_tolerance);
   int succeeded = 0;
   long iterations = 0;
+  int crashed = 0;
   std::vector<double> seconds, seconds_ok;
   for (const auto& r : outcome.runs) {
     succeeded += r.success;
     iterations += r.iterations;
+    // A crashed run's time is how long it ran until it died, not a time per run.
+    if (r.status == solvers::status::kWorkerCrashed) {
+      ++crashed;
+      continue;
+    }
     seconds.push_back(r.seconds);
     if (r.success) seconds_ok.push_back(r.seconds);
   }
@@ -330,9 +401,11 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   result["status"] = done == total && succeeded == done ? "solved"
                      : succeeded > 0                    ? "partially_solved"
                                                         : "failed";
+  const int signal = outcome.interrupt_signal;
   result["message"] = std::to_string(succeeded) + " of " + std::to_string(done) +
                       " runs solved, " + std::to_string(solutions.size()) +
                       " distinct solution" + (solutions.size() == 1 ? "" : "s") +
+                      (signal != 0 ? "; interrupted by " + solvers::InterruptName(signal) : "") +
                       (done < total ? "; the sweep is incomplete (--resume continues it)" : "");
   if (!solutions.empty()) {
     result["objective"] = solutions.front().objective;
@@ -344,7 +417,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   }
   result["iterations"] = iterations;
   double solver_s = 0.0;
-  for (const auto& r : outcome.runs) solver_s += r.seconds;
+  for (const auto& r : outcome.runs)
+    if (r.status != solvers::status::kWorkerCrashed) solver_s += r.seconds;
   result["timing"] = {{"total_s", std::chrono::duration<double>(Clock::now() - t_begin).count()},
                       {"setup_s", std::max(0.0, setup_s)},
                       {"solver_s", solver_s},
@@ -365,6 +439,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   result["resumed"] = outcome.resumed;
   result["succeeded"] = succeeded;
   result["failed"] = done - succeeded;
+  result["crashed"] = crashed;
+  result["interrupted"] = signal != 0;
   result["success_rate"] = done > 0 ? static_cast<double>(succeeded) / done : 0.0;
   result["parallel"] = {{"mode", mpi ? "mpi" : "threads"}, {"workers", outcome.workers}};
   result["cluster_tolerance"] = opts.cluster_tolerance;
@@ -379,12 +455,14 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   result["solutions"] = jsol;
   const std::string label = fs::path(opts.file).filename().string();
   try {
-    WriteFileAtomically(out / "result.json", JsonText(result));
-    WriteFileAtomically(out / "weights.svg",
-                        WeightsSvg(outcome.runs, names,
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"weights.svg", WeightsSvg(outcome.runs, names,
                                    label + ": final against initial weights (" +
                                        std::to_string(succeeded) + "/" + std::to_string(done) +
-                                       " solved; red: not solved)"));
+                                       " solved; red: not solved)")}};
+    AddFileManifest(&result, files);
+    files.emplace_back("result.json", JsonText(result));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc sweep: " << e.what() << "\n";
     return kExitBadInput;
@@ -406,6 +484,14 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
                   per["max"].get<double>(), outcome.wall_s, outcome.workers,
                   mpi ? "worker ranks" : "processes");
     std::printf("wrote %s/{results.jsonl, result.json, weights.svg}\n", out.string().c_str());
+  }
+  if (signal != 0) {
+    std::fprintf(stderr,
+                 "invoc sweep: interrupted by %s: %d of %d runs finished and saved in %s; "
+                 "continue with the same command and --resume\n",
+                 solvers::InterruptName(signal).c_str(), done, total,
+                 (out / "results.jsonl").string().c_str());
+    return 128 + signal;
   }
   return succeeded == done ? kExitSuccess : kExitNotConverged;
 }
@@ -434,7 +520,12 @@ void RegisterSweepCommand(CommandRegistry& registry) {
                   "of cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", opts.resume,
-                "keep the runs already in DIR/results.jsonl and run only the missing ones");
+                "keep the runs already in DIR/results.jsonl and run only the missing ones (and "
+                "those whose worker crashed, up to 2 attempts per run); the journal must be of "
+                "the same problem content and options");
+  cmd->add_flag("--overwrite", opts.overwrite,
+                "discard the runs of an earlier sweep in DIR (without --resume or --overwrite, "
+                "a DIR with finished runs is refused)");
   cmd->add_option("--out", opts.out,
                   "output folder for results.jsonl, result.json and weights.svg (default: "
                   "results/<FILE stem>)");
@@ -449,8 +540,10 @@ void RegisterSweepCommand(CommandRegistry& registry) {
   cmd->footer(
       "Under `mpirun -np K invoc sweep …` rank 0 hands out runs to ranks 1…K−1 and writes the "
       "files; the results equal the threaded run's. A run whose worker process dies is recorded "
-      "with status worker_crashed and the sweep goes on. Exit status: 0 all runs solved, 1 some "
-      "did not converge or crashed (files written), 2 bad input.");
+      "with status worker_crashed and the sweep goes on (--resume runs it again). Ctrl-C writes the "
+      "summary of the finished runs. Exit status: 0 all runs solved, 1 some did not converge or "
+      "crashed (files written), 2 bad input, an unwritable or busy DIR, or another sweep's "
+      "journal, 130/143 interrupted by SIGINT/SIGTERM (--resume continues).");
 }
 
 }  // namespace invoc::app

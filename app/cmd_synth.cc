@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
@@ -40,6 +42,15 @@ int RunSynth(const SynthOptions& opts) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    folder->ProtectInputs({opts.file}, {"poses.csv", "labels.csv", "ground_truth.json"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc synth: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   solvers::IpoptSolverOptions so;
   so.ipopt = file.ipopt;
   if (!so.ipopt.count("tol")) so.ipopt["tol"] = "1e-8";
@@ -65,8 +76,6 @@ int RunSynth(const SynthOptions& opts) {
     std::cerr << opts.file << ": " << e.what() << "\n";
     return kExitNotConverged;
   }
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   const problems::SyntheticSpec& s = file.spec;
   nlohmann::json truth;
   truth["command"] = "synth";
@@ -113,8 +122,10 @@ int RunSynth(const SynthOptions& opts) {
   truth["timing"] = {{"total_s", std::chrono::duration<double>(
                                      std::chrono::steady_clock::now() - t0).count()}};
   try {
-    problems::WriteTumKitchen(set, out.string());
-    WriteFileAtomically(out / "ground_truth.json", JsonText(truth));
+    // Together, ground_truth.json last (app/result_files.h).
+    std::vector<std::pair<std::string, std::string>> files = problems::TumKitchenFiles(set);
+    files.emplace_back("ground_truth.json", JsonText(truth));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc synth: " << e.what() << "\n";
     return kExitBadInput;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/output_folder.h"
 #include "app/result_files.h"
 #include "app/solve_limits.h"
 #include "app/svg_plot.h"
@@ -178,6 +179,19 @@ int RunTransfer(const TransferOptions& opts) {
     robot = ocp_model;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const fs::path out = OutputPath(opts.out, opts.file);
+  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
+  try {
+    folder = std::make_unique<OutputFolder>(out);
+    std::vector<fs::path> inputs = InputFilesOf(spec);
+    const auto& human = spec.source->robot->options.human;
+    if (human) inputs.emplace_back(human->file);
+    folder->ProtectInputs(inputs, {"result.json", "trajectory.csv", "execution.csv",
+                                   "transfer.svg"});
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc transfer: " << e.what() << "\n";
     return kExitBadInput;
   }
   const std::vector<std::string> joints = robot.ActiveJointNames();
@@ -369,21 +383,21 @@ int RunTransfer(const TransferOptions& opts) {
                     {"human_line_deviation_relative",
                      problems::RelativeLineDeviation(task.human_path_mapped)}};
 
-  const fs::path out =
-      opts.out.empty() ? fs::path("results") / fs::path(opts.file).stem() : fs::path(opts.out);
   char ref_name[64];
   std::snprintf(ref_name, sizeof ref_name, "reference_%ghz.csv", tr.rate);
   try {
-    WriteFileAtomically(out / "result.json", JsonText(j));
-    WriteFileAtomically(out / "trajectory.csv", TrajectoryCsv(motion, joints));
-    WriteFileAtomically(out / ref_name, SampledCsv(reference, ref_hand, joints));
-    WriteFileAtomically(out / "execution.csv", SampledCsv(executed, exe_hand, joints));
-    WriteFileAtomically(out / "transfer.svg",
-                        TransferFigureSvg(task, ref_hand, exe_hand, reference, vlim, joints,
-                                          fs::path(opts.file).filename().string() + " (" +
-                                              status + ", T = " +
-                                              std::to_string(result.duration).substr(0, 5) +
-                                              " s)"));
+    // Together, result.json last (app/result_files.h).
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"trajectory.csv", TrajectoryCsv(motion, joints)},
+        {ref_name, SampledCsv(reference, ref_hand, joints)},
+        {"execution.csv", SampledCsv(executed, exe_hand, joints)},
+        {"transfer.svg",
+         TransferFigureSvg(task, ref_hand, exe_hand, reference, vlim, joints,
+                           fs::path(opts.file).filename().string() + " (" + status + ", T = " +
+                               std::to_string(result.duration).substr(0, 5) + " s)")}};
+    AddFileManifest(&j, files);
+    files.emplace_back("result.json", JsonText(j));
+    WriteFilesTogether(out, files);
   } catch (const std::exception& e) {
     std::cerr << "invoc transfer: " << e.what() << "\n";
     return kExitBadInput;

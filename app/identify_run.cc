@@ -16,6 +16,7 @@
 #include "solvers/bilevel_kkt.h"
 #include "solvers/bilevel_nested.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::app {
 namespace {
@@ -251,6 +252,13 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
     x.resize(llp.num_variables());
     llp.InitialGuess(x.data());
   }
+  // Ctrl-C or SIGTERM stopped a solve (the lower level, the KKT NLP or an inner solve): say so,
+  // whatever word the method made of the stopped solve; the last iterate is written.
+  if (solvers::Interrupted() && !converged) {
+    report.message = "interrupted by " + solvers::InterruptName(solvers::InterruptSignal()) +
+                     " (" + report.status + ": " + report.message + ")";
+    report.status = solvers::status::kInterrupted;
+  }
 
   // --- what the solution means ---------------------------------------------------------------
   const costs::Motion motion = reaching.Extract(x.data());
@@ -335,14 +343,17 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
 
   const fs::path& out = ro.out;
   const std::string label = fs::path(ro.file).filename().string();
-  WriteFileAtomically(out / "result.json", JsonText(result));
-  WriteFileAtomically(out / "trajectory.csv", TrajectoryCsv(motion, model.ActiveJointNames()));
   char title[160];
   std::snprintf(title, sizeof title, "%s: recorded and identified paths (RMSD %.3g mm, %s)",
                 label.c_str(), rmsd_mm, report.status.c_str());
-  WriteFileAtomically(out / "paths.svg", PathsFigureSvg(recording, motion, title));
-  WriteFileAtomically(out / "single_terms.svg",
-                      SingleTermsSvg(names, single_rmsd, rmsd_mm, label));
+  // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"trajectory.csv", TrajectoryCsv(motion, model.ActiveJointNames())},
+      {"paths.svg", PathsFigureSvg(recording, motion, title)},
+      {"single_terms.svg", SingleTermsSvg(names, single_rmsd, rmsd_mm, label)}};
+  AddFileManifest(&result, files);
+  files.emplace_back("result.json", JsonText(result));
+  WriteFilesTogether(out, files);
 
   if (!ro.quiet) {
     std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",

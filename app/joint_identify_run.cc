@@ -162,16 +162,19 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
 
   const IdentifyInput& rep = inputs[representative];
   const costs::Motion& motion = motions[representative];
-  WriteFileAtomically(ro.out / "result.json", JsonText(j));
-  WriteFileAtomically(ro.out / "trajectory.csv",
-                      TrajectoryCsv(motion, rep.model.ActiveJointNames()));
   char title[200];
   std::snprintf(title, sizeof title,
                 "%s: %s, recorded and identified paths (joint over %d, RMSD %.3g mm, %s)",
                 ro.file.c_str(), names[representative].c_str(), m, rmsd[representative],
                 report.status.c_str());
-  WriteFileAtomically(ro.out / "paths.svg", PathsFigureSvg(rep.recording, motion, title));
-  WriteFileAtomically(ro.out / "single_terms.svg", SingleTermsSvg(terms, single, rmsd_mm, ro.file));
+  // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"trajectory.csv", TrajectoryCsv(motion, rep.model.ActiveJointNames())},
+      {"paths.svg", PathsFigureSvg(rep.recording, motion, title)},
+      {"single_terms.svg", SingleTermsSvg(terms, single, rmsd_mm, ro.file)}};
+  AddFileManifest(&j, files);
+  files.emplace_back("result.json", JsonText(j));
+  WriteFilesTogether(ro.out, files);
 
   IdentifyRunSummary summary;
   summary.status = report.status;

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -32,18 +34,23 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 namespace {
 
-/// Removes `<name>.tmp.<pid>` siblings of `path` left by writers that were killed (their pid is
-/// no longer a process). A live pid's temporary is another writer's and is left alone.
-void RemoveStaleTemporaries(const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
+namespace fs = std::filesystem;
+
+/// Removes `<name>.tmp.<pid>[.<suffix>]` siblings of `path` left by writers that were killed
+/// (their pid is no longer a process). A live pid's temporary is another writer's and is left
+/// alone. fs::remove on a planted symlink removes the link, never its target.
+void RemoveStaleTemporaries(const fs::path& path) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   const std::string prefix = path.filename().string() + ".tmp.";
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string digits = name.substr(prefix.size());
+    digits = digits.substr(0, digits.find('.'));
+    if (digits.empty() || digits.size() > 10 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     const long pid = std::strtol(digits.c_str(), nullptr, 10);
     if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
       std::error_code ignored;
@@ -52,24 +59,45 @@ void RemoveStaleTemporaries(const std::filesystem::path& path) {
   }
 }
 
-}  // namespace
+/// The inputs of this command (ProtectInputFile).
+std::vector<fs::path>& ProtectedInputs() {
+  static std::vector<fs::path> inputs;
+  return inputs;
+}
 
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  if (ec)
-    throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
-                             ec.message());
-  RemoveStaleTemporaries(path);
-  fs::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  // write(2) and fsync(2) rather than a stream: a reader after a crash of the machine, not only
-  // of the process, must find the old file or the whole new one (the rename is atomic, and the
-  // data is on disk before it).
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+/// A temporary written in full (write(2), fsync(2), close(2) all checked).
+struct Temporary {
+  fs::path path;
+  fs::path target;
+};
+
+/// Creates `target`'s temporary exclusively and writes `contents` to it. write(2) and fsync(2)
+/// rather than a stream: a reader after a crash of the machine, not only of the process, must
+/// find the old file or the whole new one (the rename is atomic, and the data is on disk
+/// before it). Throws std::runtime_error (nothing left behind).
+Temporary WriteTemporary(const fs::path& target, const std::string& contents) {
+  static std::random_device device;
+  static std::mt19937_64 rng(device() ^ (static_cast<std::uint64_t>(::getpid()) << 32));
+  Temporary t;
+  t.target = target;
+  int fd = -1;
+  // O_EXCL: never open what exists at the name (a planted file, a planted symlink — O_EXCL
+  // fails on a symlink even to a missing target — or another writer's temporary); O_NOFOLLOW
+  // says the same for the last component explicitly. A random suffix makes names unguessable;
+  // a few collisions are tried past, then it is an error.
+  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+    char suffix[24];
+    std::snprintf(suffix, sizeof suffix, ".%08llx",
+                  static_cast<unsigned long long>(rng() & 0xffffffffull));
+    t.path = target;
+    t.path += ".tmp." + std::to_string(::getpid()) + suffix;
+    fd = ::open(t.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno != EEXIST)
+      throw std::runtime_error("cannot write " + t.path.string() + ": " + std::strerror(errno));
+  }
   if (fd < 0)
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot write " + target.string() +
+                             ": every temporary name tried exists (files planted in the folder?)");
   std::size_t done = 0;
   int error = 0;
   while (done < contents.size()) {
@@ -84,16 +112,106 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& c
   if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(error));
+    std::error_code ignored;
+    fs::remove(t.path, ignored);
+    throw std::runtime_error("cannot write " + target.string() + ": " + std::strerror(error));
   }
-  fs::rename(tmp, path, ec);
+  return t;
+}
+
+void PrepareFolder(const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec)
+    throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
+                             ec.message());
+}
+
+void Commit(const Temporary& t) {
+  std::error_code ec;
+  fs::rename(t.path, t.target, ec);
   if (ec) {
     std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                             ec.message());
+    fs::remove(t.path, ignored);
+    throw std::runtime_error("cannot rename " + t.path.string() + " to " + t.target.string() +
+                             ": " + ec.message());
   }
+}
+
+}  // namespace
+
+void ProtectInputFile(const fs::path& input) {
+  std::error_code ec;
+  if (fs::exists(input, ec)) ProtectedInputs().push_back(input);
+}
+
+void CheckNotAnInput(const fs::path& target) {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  for (const fs::path& input : ProtectedInputs())
+    if (fs::equivalent(target, input, ec))
+      throw std::runtime_error("refusing to write " + target.string() + ": it is " +
+                               input.string() +
+                               ", an input of this command; choose another --out");
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& contents) {
+  WriteFilesTogether(path.has_parent_path() ? path.parent_path() : fs::path(),
+                     {{path.filename().string(), contents}});
+}
+
+void WriteFilesTogether(const fs::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<fs::path> targets;
+  for (const auto& [name, contents] : files) targets.push_back(dir / name);
+  if (targets.empty()) return;
+  PrepareFolder(targets.front());
+  for (const fs::path& target : targets) {
+    CheckNotAnInput(target);
+    RemoveStaleTemporaries(target);
+  }
+  std::vector<Temporary> written;
+  try {
+    for (std::size_t i = 0; i < files.size(); ++i)
+      written.push_back(WriteTemporary(targets[i], files[i].second));
+  } catch (...) {
+    for (const Temporary& t : written) {
+      std::error_code ignored;
+      fs::remove(t.path, ignored);
+    }
+    throw;
+  }
+  // Everything is on disk: the renames, the last file last (the commit point).
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    try {
+      Commit(written[i]);
+    } catch (...) {
+      for (std::size_t k = i + 1; k < written.size(); ++k) {
+        std::error_code ignored;
+        fs::remove(written[k].path, ignored);
+      }
+      throw;
+    }
+  }
+}
+
+std::string Fnv1a64Hex(const std::string& data) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : data) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+void AddFileManifest(nlohmann::json* result,
+                     const std::vector<std::pair<std::string, std::string>>& companions) {
+  nlohmann::json files = nlohmann::json::object();
+  for (const auto& [name, contents] : companions)
+    files[name] = {{"bytes", contents.size()}, {"fnv1a64", Fnv1a64Hex(contents)}};
+  (*result)["files"] = files;
 }
 
 nlohmann::json ResultJson(const solvers::SolveReport& report,

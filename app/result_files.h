@@ -17,12 +17,46 @@
 
 namespace invoc::app {
 
-/// Writes `contents` to `path` via `path.tmp.<pid>` in the same folder (written, fsync'd) and a
-/// rename, so that a reader — or the next run after a kill — finds the previous complete file or
-/// the new complete one, never a part. Creates the folder. Removes the temporaries of `path`
-/// that killed writers left (their pid no longer runs). Throws std::runtime_error naming the
-/// path and the system's reason on failure (the temporary is removed).
+/// Writes `contents` to `path` via a temporary `path.tmp.<pid>.<random>` in the same folder
+/// (written, fsync'd) and a rename, so that a reader — or the next run after a kill — finds the
+/// previous complete file or the new complete one, never a part. The temporary is created with
+/// O_CREAT|O_EXCL|O_NOFOLLOW: a file or symlink planted at its name is never opened, let alone
+/// followed (another random name is tried); the rename replaces a symlink at `path` itself, not
+/// its target. Creates the folder. Removes the temporaries of `path` that killed writers left
+/// (their pid no longer runs). Refuses to replace a file registered with ProtectInputFile.
+/// Throws std::runtime_error naming the path and the system's reason on failure (every write,
+/// fsync and close is checked; the temporary is removed).
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
+
+/// Writes several files of one run into `dir` so that they appear together: every file is first
+/// written to its temporary (checked, fsync'd); only when all are on disk are they renamed into
+/// place, the last of `files` last. A failed write (a full disk, a file-size limit) thus leaves
+/// the folder as it was — never one run's result.json beside another run's trajectory.csv.
+///
+/// Why temporaries and renames rather than a fresh folder renamed into place: --out itself is
+/// the folder users name and hold (it carries the lock and, for sweeps, the journal), so it
+/// cannot be swapped; and a rename needs no new disk blocks, so once the temporaries are
+/// written nothing but a kill can stop the commit. For that kill (a window of microseconds
+/// between renames) the last file is the commit point: pass result.json last, after
+/// AddFileManifest put the others' sizes and hashes into it, and a reader can tell a complete
+/// set from newer companions beside an older result.json. Throws std::runtime_error.
+void WriteFilesTogether(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files);
+
+/// result.json's "files": name → {bytes, fnv1a64} of each companion file written with it, so
+/// that the set can be checked (WriteFilesTogether).
+void AddFileManifest(nlohmann::json* result,
+                     const std::vector<std::pair<std::string, std::string>>& companions);
+
+/// FNV-1a, 64 bits, as 16 hex digits: a content fingerprint (not a cryptographic hash).
+std::string Fnv1a64Hex(const std::string& data);
+
+/// Registers a file this command read: WriteFileAtomically and WriteFilesTogether refuse to
+/// replace it (std::filesystem::equivalent, any name). app/output_folder.h registers a
+/// command's inputs.
+void ProtectInputFile(const std::filesystem::path& input);
+/// Throws std::runtime_error when `target` exists and is one of the protected inputs.
+void CheckNotAnInput(const std::filesystem::path& target);
 
 /// The wall-clock split of a command run (s).
 struct ResultTiming {

@@ -177,9 +177,7 @@ SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& so
   return set;
 }
 
-void WriteTumKitchen(const SyntheticSet& set, const std::string& folder) {
-  namespace fs = std::filesystem;
-  fs::create_directories(folder);
+std::vector<std::pair<std::string, std::string>> TumKitchenFiles(const SyntheticSet& set) {
   std::string poses = "instance,time";
   for (const std::string& j : set.joints) poses += "," + j + "X," + j + "Y," + j + "Z";
   poses += "\n";
@@ -195,8 +193,13 @@ void WriteTumKitchen(const SyntheticSet& set, const std::string& folder) {
     poses += "\n";
     labels += std::to_string(f) + ",Idle," + set.labels[f] + ",StandingStill\n";
   }
-  WriteAtomically(fs::path(folder) / "poses.csv", poses);
-  WriteAtomically(fs::path(folder) / "labels.csv", labels);
+  return {{"poses.csv", poses}, {"labels.csv", labels}};
+}
+
+void WriteTumKitchen(const SyntheticSet& set, const std::string& folder) {
+  namespace fs = std::filesystem;
+  fs::create_directories(folder);
+  for (const auto& [name, text] : TumKitchenFiles(set)) WriteAtomically(fs::path(folder) / name, text);
 }
 
 }  // namespace invoc::problems

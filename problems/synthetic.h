@@ -94,6 +94,9 @@ SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& so
 
 /// Writes poses.csv and labels.csv into `folder` (created), atomically per file.
 void WriteTumKitchen(const SyntheticSet& set, const std::string& folder);
+/// The texts of poses.csv and labels.csv (name, text), for a caller that writes them itself
+/// (invoc synth: together, through exclusively created temporaries, app/result_files.h).
+std::vector<std::pair<std::string, std::string>> TumKitchenFiles(const SyntheticSet& set);
 
 }  // namespace invoc::problems
 

@@ -40,8 +40,13 @@ if(INVOC_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
   if(MPI_CXX_FOUND)
     set(INVOC_HAVE_MPI ON)
-    add_library(invoc_sweep_mpi MODULE sweep_mpi.cc sweep.cc)
-    target_include_directories(invoc_sweep_mpi PRIVATE ${INVOC_ROOT})
+    # solve_status.cc for the status words (journal validation); it needs only the headers of
+    # Ipopt and NLopt (their enums), not the libraries, which must stay out of the plugin. Its
+    # interrupt flag is the plugin's own: under mpirun Ctrl-C is mpirun's (docs/cli.md).
+    add_library(invoc_sweep_mpi MODULE sweep_mpi.cc sweep.cc solve_status.cc)
+    target_include_directories(invoc_sweep_mpi PRIVATE ${INVOC_ROOT}
+        $<TARGET_PROPERTY:PkgConfig::IPOPT,INTERFACE_INCLUDE_DIRECTORIES>
+        $<TARGET_PROPERTY:PkgConfig::NLOPT,INTERFACE_INCLUDE_DIRECTORIES>)
     target_compile_definitions(invoc_sweep_mpi PRIVATE INVOC_SWEEP_MPI_PLUGIN_BUILD=1)
     target_link_libraries(invoc_sweep_mpi PRIVATE MPI::MPI_CXX nlohmann_json::nlohmann_json
                           Threads::Threads)

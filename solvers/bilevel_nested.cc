@@ -78,6 +78,7 @@ struct Context {
   std::string error;         ///< the first exception thrown inside an evaluation
   bool out_of_time = false;  ///< the wall-clock limit stopped the loop inside an evaluation
   bool out_of_evaluations = false;  ///< the evaluation limit stopped the loop (see Evaluate)
+  bool interrupted = false;  ///< Ctrl-C or SIGTERM (solvers/solve_status.h) stopped the loop
   // The last evaluation, for a point NLopt asks for again (AUGLAG evaluates its start, then its
   // subsidiary BOBYQA evaluates it once more).
   std::vector<double> last_w, last_grad;
@@ -117,6 +118,12 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
   // The evaluation limit is enforced here, not only by NLopt: a subsidiary optimizer (BOBYQA
   // inside AUGLAG) evaluates its whole initial interpolation set (2n + 1 points) before it
   // looks at the outer limit.
+  if (Interrupted()) {
+    c.interrupted = true;
+    nlopt_force_stop(c.opt);
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
+  }
   if (c.result->evaluations >= c.options->max_evaluations) {
     c.out_of_evaluations = true;
     nlopt_force_stop(c.opt);
@@ -344,6 +351,9 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
   if (!ctx.error.empty()) {
     result.status = status::kEvaluationError;
     result.message += "; an evaluation threw: " + ctx.error;
+  } else if (ctx.interrupted) {
+    result.status = status::kInterrupted;
+    result.message = "NLopt " + name + ": interrupted by " + InterruptName(InterruptSignal());
   } else if (ctx.out_of_evaluations) {
     result.status = status::kMaximumEvaluations;
     result.message = "NLopt " + name + ": the evaluation limit (" +

@@ -38,6 +38,7 @@ class NlpAdapter : public Ipopt::TNLP {
   int last_iteration() const { return last_iteration_; }
   const std::string& callback_error() const { return callback_error_; }
   bool wall_time_exceeded() const { return wall_time_exceeded_; }
+  bool interrupted() const { return interrupted_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -139,6 +140,11 @@ class NlpAdapter : public Ipopt::TNLP {
                              Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     last_iteration_ = iter;
+    // Ctrl-C or SIGTERM (solvers/solve_status.h): stop here, with this iterate.
+    if (Interrupted()) {
+      interrupted_ = true;
+      return false;
+    }
     if (max_wall_time_ > 0 && Seconds(started_) > max_wall_time_) {
       wall_time_exceeded_ = true;
       return false;
@@ -201,6 +207,7 @@ class NlpAdapter : public Ipopt::TNLP {
   double max_wall_time_;
   Clock::time_point started_ = Clock::now();
   bool wall_time_exceeded_ = false;
+  bool interrupted_ = false;
   SolveReport* report_;
   double callback_s_ = 0.0;
   int last_iteration_ = 0;
@@ -330,7 +337,11 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   }
   const double ipopt_s = Seconds(ipopt_start);
   report.status = IpoptStatusWord(code, &report.message);
-  if (adapter->wall_time_exceeded()) {
+  if (adapter->interrupted()) {
+    report.status = status::kInterrupted;
+    report.message = "interrupted by " + InterruptName(InterruptSignal()) + " at iteration " +
+                     std::to_string(adapter->last_iteration());
+  } else if (adapter->wall_time_exceeded()) {
     report.status = status::kMaximumTime;
     report.message = "the wall-clock limit (" + std::to_string(options_.max_wall_time) +
                      " s) was reached";

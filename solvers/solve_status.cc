@@ -3,7 +3,10 @@
 #include <IpReturnCodes.hpp>
 #include <nlopt.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <csignal>
 
 namespace invoc::solvers {
 
@@ -36,6 +39,8 @@ const std::vector<std::pair<std::string, std::string>>& StatusVocabulary() {
       {s::kInternalError, "the solver failed internally (an exception inside it, out of memory)"},
       {s::kWorkerCrashed,
        "sweeps: the worker process died (a signal, or exited) while it ran this start"},
+      {s::kInterrupted,
+       "stopped by SIGINT (Ctrl-C) or SIGTERM; the files show the last iterate"},
   };
   return words;
 }
@@ -131,6 +136,39 @@ std::string NloptStatusWord(int code, std::string* message) {
   }
   if (message) *message = text;
   return word;
+}
+
+namespace {
+
+volatile std::sig_atomic_t interrupt_signal = 0;
+
+extern "C" void OnInterrupt(int sig) {
+  if (interrupt_signal != 0) {
+    // The second signal: the default action, now (signal() and raise() are async-signal-safe).
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+    return;
+  }
+  interrupt_signal = sig;
+}
+
+}  // namespace
+
+void InstallInterruptHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = OnInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // reads and writes go on; poll() still returns EINTR
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+int InterruptSignal() { return interrupt_signal; }
+
+std::string InterruptName(int signal) {
+  if (signal == SIGINT) return "SIGINT (Ctrl-C)";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
 }
 
 }  // namespace invoc::solvers

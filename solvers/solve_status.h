@@ -35,6 +35,7 @@ inline constexpr const char* kInvalidProblem = "invalid_problem";
 inline constexpr const char* kInvalidOption = "invalid_option";
 inline constexpr const char* kInternalError = "internal_error";
 inline constexpr const char* kWorkerCrashed = "worker_crashed";
+inline constexpr const char* kInterrupted = "interrupted";
 }  // namespace status
 
 /// Every status word with one sentence on what it means, in the order docs/formats.md lists them.
@@ -52,6 +53,21 @@ std::string IpoptStatusWord(int application_return_status, std::string* message 
 
 /// NLopt's nlopt_result (as its int value) → a status word and a sentence.
 std::string NloptStatusWord(int nlopt_result, std::string* message = nullptr);
+
+/// Ctrl-C and SIGTERM. InstallInterruptHandlers makes the first SIGINT or SIGTERM only set a
+/// flag (async-signal-safe: one store to a sig_atomic_t), which every solve checks — Ipopt's
+/// intermediate callback once per iteration, the nested methods' NLopt objective once per
+/// evaluation, a sweep's coordinator between runs — and then stops with status "interrupted",
+/// so that the command writes its last iterate or its finished runs. A second signal of either
+/// kind ends the process at once (the default action: a stuck command can still be stopped).
+/// Commands exit with 128 + the signal (130 for SIGINT, 143 for SIGTERM; docs/cli.md).
+void InstallInterruptHandlers();
+/// The signal that interrupted this process (SIGINT, SIGTERM), or 0.
+int InterruptSignal();
+/// InterruptSignal() != 0.
+inline bool Interrupted() { return InterruptSignal() != 0; }
+/// "SIGINT (Ctrl-C)", "SIGTERM", for messages.
+std::string InterruptName(int signal);
 
 }  // namespace invoc::solvers
 

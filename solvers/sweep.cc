@@ -7,13 +7,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -63,6 +68,20 @@ void Compositions(int n, int r, std::vector<int>* k, int at, std::vector<std::ve
     (*k)[at] = v;
     Compositions(n, r - v, k, at + 1, out);
   }
+}
+
+/// write(2) of all of `s`, retried after EINTR and short writes: 0, or the errno of the failure
+/// (EIO for a write that wrote nothing without an error).
+int WriteAllChecked(int fd, const std::string& s) {
+  std::size_t done = 0;
+  while (done < s.size()) {
+    const ssize_t k = ::write(fd, s.data() + done, s.size() - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) return errno;
+    if (k == 0) return EIO;
+    done += static_cast<std::size_t>(k);
+  }
+  return 0;
 }
 
 double Json(const nlohmann::json& j, const char* key) {
@@ -146,57 +165,275 @@ std::string SweepRunJson(const SweepRun& r) {
   j["iterations"] = r.iterations;
   j["seconds"] = r.seconds;
   j["worker"] = r.worker;
-  j["message"] = r.message;
+  j["attempts"] = r.attempts;
+  // A solver's message is a sentence; cut a runaway one so that a line stays far below the
+  // journal's line limit (kMaxJournalLine).
+  j["message"] = r.message.size() > 4096 ? r.message.substr(0, 4096) + "…" : r.message;
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-bool ParseSweepRunJson(const std::string& line, SweepRun* r) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-    if (!j.is_object() || !j.contains("run") || !j.contains("initial_weights") ||
-        !j.contains("status"))
-      return false;
-    SweepRun out;
-    out.index = j.at("run").get<int>();
-    out.status = j.at("status").get<std::string>();
-    out.success = j.value("success", false);
-    out.initial_weights = j.at("initial_weights").get<std::vector<double>>();
-    if (j.contains("final_weights") && j["final_weights"].is_array())
-      out.final_weights = j["final_weights"].get<std::vector<double>>();
-    out.objective = Json(j, "objective");
-    out.rmsd_mm = Json(j, "rmsd_mm");
-    out.iterations = j.value("iterations", 0);
-    out.seconds = j.value("seconds", 0.0);
-    out.worker = j.value("worker", -1);
-    out.message = j.value("message", std::string());
-    *r = std::move(out);
-    return true;
-  } catch (const std::exception&) {
-    return false;
+namespace {
+
+/// Weights: an array of finite numbers.
+bool WeightArray(const nlohmann::json& j, std::vector<double>* out) {
+  if (!j.is_array()) return false;
+  out->clear();
+  for (const auto& v : j) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) return false;
+    out->push_back(v.get<double>());
   }
+  return true;
+}
+
+}  // namespace
+
+bool ParseSweepRunLine(const std::string& line, int runs, int weights, SweepRun* r,
+                       std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return fail("not a JSON object (a damaged line?)");
+  if (!j.is_object()) return fail("not a JSON object");
+  for (const char* key : {"run", "status", "success", "initial_weights", "final_weights",
+                          "iterations", "seconds"})
+    if (!j.contains(key)) return fail(std::string("no '") + key + "'");
+  SweepRun out;
+  const auto& run = j["run"];
+  if (!run.is_number_integer()) return fail("'run' is not an integer");
+  const long long index = run.get<long long>();
+  if (index < 0 || index > 2000000000LL || (runs >= 0 && index >= runs))
+    return fail("run " + run.dump() + " is outside this sweep's runs 0…" +
+                std::to_string(runs - 1));
+  out.index = static_cast<int>(index);
+  if (!j["status"].is_string()) return fail("'status' is not a string");
+  out.status = j["status"].get<std::string>();
+  if (!IsStatusWord(out.status)) return fail("'" + out.status + "' is not a status word");
+  if (!j["success"].is_boolean()) return fail("'success' is not true or false");
+  out.success = j["success"].get<bool>();
+  if (!WeightArray(j["initial_weights"], &out.initial_weights))
+    return fail("'initial_weights' is not a list of finite numbers");
+  if (weights >= 0 && static_cast<int>(out.initial_weights.size()) != weights)
+    return fail("'initial_weights' has " + std::to_string(out.initial_weights.size()) +
+                " weights, this sweep " + std::to_string(weights));
+  if (!WeightArray(j["final_weights"], &out.final_weights))
+    return fail("'final_weights' is not a list of finite numbers");
+  if (weights >= 0 && !out.final_weights.empty() &&
+      static_cast<int>(out.final_weights.size()) != weights)
+    return fail("'final_weights' has " + std::to_string(out.final_weights.size()) +
+                " weights, this sweep " + std::to_string(weights));
+  for (const char* key : {"objective", "rmsd_mm"}) {
+    const auto it = j.find(key);
+    if (it != j.end() && !it->is_null() && !it->is_number())
+      return fail(std::string("'") + key + "' is not a number or null");
+  }
+  out.objective = Json(j, "objective");
+  out.rmsd_mm = Json(j, "rmsd_mm");
+  const auto& iterations = j["iterations"];
+  if (!iterations.is_number_integer() || iterations.get<long long>() < 0 ||
+      iterations.get<long long>() > 2000000000LL)
+    return fail("'iterations' is not a count");
+  out.iterations = iterations.get<int>();
+  const auto& seconds = j["seconds"];
+  if (!seconds.is_number() || !(seconds.get<double>() >= 0.0) ||
+      !std::isfinite(seconds.get<double>()))
+    return fail("'seconds' is not a duration");
+  out.seconds = seconds.get<double>();
+  if (j.contains("worker")) {
+    if (!j["worker"].is_number_integer() || std::abs(j["worker"].get<long long>()) > 1000000000LL)
+      return fail("'worker' is not an integer");
+    out.worker = j["worker"].get<int>();
+  }
+  if (j.contains("attempts")) {
+    if (!j["attempts"].is_number_integer() || j["attempts"].get<long long>() < 1 ||
+        j["attempts"].get<long long>() > 1000)
+      return fail("'attempts' is not a count of 1…1000");
+    out.attempts = j["attempts"].get<int>();
+  }
+  if (j.contains("message")) {
+    if (!j["message"].is_string()) return fail("'message' is not a string");
+    out.message = j["message"].get<std::string>();
+  }
+  *r = std::move(out);
+  return true;
+}
+
+bool ParseSweepRunJson(const std::string& line, SweepRun* r) {
+  return ParseSweepRunLine(line, -1, -1, r, nullptr);
+}
+
+namespace {
+
+constexpr const char* kJournalMagic = "invoc sweep results";
+constexpr int kJournalVersion = 1;
+
+std::string JournalHeader(int runs, int weights, const std::string& identity) {
+  nlohmann::json id = identity.empty() ? nlohmann::json::object()
+                                       : nlohmann::json::parse(identity);
+  nlohmann::json j = {{"journal", kJournalMagic},
+                      {"version", kJournalVersion},
+                      {"runs", runs},
+                      {"weights", weights},
+                      {"identity", id}};
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+/// Reads one line of at most `limit` bytes (without its newline) into *line. Returns false at
+/// the end of the file. *newline says whether the line ended in one (false: the file's torn
+/// last line); *too_long that it exceeded the limit (the rest of the line is not read).
+bool ReadBoundedLine(std::FILE* f, std::size_t limit, std::string* line, bool* newline,
+                     bool* too_long) {
+  line->clear();
+  *newline = false;
+  *too_long = false;
+  int c;
+  while ((c = std::getc(f)) != EOF) {
+    if (c == '\n') {
+      *newline = true;
+      return true;
+    }
+    if (line->size() >= limit) {
+      *too_long = true;
+      return true;
+    }
+    line->push_back(static_cast<char>(c));
+  }
+  return !line->empty();
+}
+
+}  // namespace
+
+SweepJournal ReadSweepJournal(const std::string& path, int runs, int weights, long max_lines) {
+  SweepJournal journal;
+  if (max_lines < 0) max_lines = 100000000L;
+  std::FILE* f = std::fopen(path.c_str(), "rbe");
+  if (!f) {
+    if (errno == ENOENT) return journal;
+    throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  }
+  journal.exists = true;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, std::fclose);
+  std::map<int, std::pair<SweepRun, long>> seen;  // index → last line of it, its line number
+  std::string line;
+  bool newline = false, too_long = false;
+  long number = 0;
+  auto where = [&](long n) { return path + ":" + std::to_string(n) + ": "; };
+  while (ReadBoundedLine(f, kMaxJournalLine, &line, &newline, &too_long)) {
+    ++number;
+    if (too_long)
+      throw std::runtime_error(where(number) + "a line longer than " +
+                               std::to_string(kMaxJournalLine >> 20) +
+                               " MiB: this is not a sweep journal (or it is damaged)");
+    if (!newline) {
+      // A kill inside a write: the run is not saved and will run again.
+      journal.notes.push_back(where(number) + "a torn last line (a write cut short) dropped; "
+                              "its run will run again");
+      break;
+    }
+    if (number == 1) {
+      const nlohmann::json h = nlohmann::json::parse(line, nullptr, false);
+      if (h.is_object() && h.contains("journal")) {
+        if (h["journal"] != kJournalMagic || h.value("version", 0) != kJournalVersion ||
+            !h.contains("runs") || !h["runs"].is_number_integer() || !h.contains("weights") ||
+            !h["weights"].is_number_integer() || !h.contains("identity") ||
+            !h["identity"].is_object())
+          throw std::runtime_error(where(1) + "not a header of this invoc's sweep journals "
+                                   "(journal '" + kJournalMagic + "', version " +
+                                   std::to_string(kJournalVersion) + ")");
+        journal.has_header = true;
+        journal.header_runs = h["runs"].get<int>();
+        journal.header_weights = h["weights"].get<int>();
+        journal.identity = h["identity"].dump();
+        continue;
+      }
+      throw std::runtime_error(where(1) + "no journal header (a file of an older invoc, or not "
+                               "a sweep journal); --overwrite starts the sweep again");
+    }
+    if (journal.lines >= max_lines)
+      throw std::runtime_error(where(number) + "more than " + std::to_string(max_lines) +
+                               " run lines, more than this sweep can have written");
+    ++journal.lines;
+    SweepRun r;
+    std::string error;
+    if (!ParseSweepRunLine(line, runs, weights, &r, &error))
+      throw std::runtime_error(where(number) + error);
+    const auto it = seen.find(r.index);
+    if (it != seen.end()) {
+      const SweepRun& first = it->second.first;
+      // The one legal repetition: a crashed run, then a later attempt of it (resume).
+      if (first.status != status::kWorkerCrashed || r.attempts <= first.attempts)
+        throw std::runtime_error(where(number) + "run " + std::to_string(r.index) +
+                                 " again (also at line " + std::to_string(it->second.second) +
+                                 ")");
+    }
+    seen[r.index] = {std::move(r), number};
+  }
+  if (std::ferror(f))
+    throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  for (auto& [i, r] : seen) journal.runs.push_back(std::move(r.first));
+  return journal;
 }
 
 std::vector<SweepRun> ReadSweepResults(const std::string& path) {
-  std::vector<SweepRun> runs;
-  std::ifstream in(path);
-  if (!in) return runs;
-  std::string line;
-  std::vector<bool> seen;
-  while (std::getline(in, line)) {
-    // A line without its newline is torn only if the file ends there; getline cannot tell, but
-    // a torn line does not parse as a complete JSON object.
-    SweepRun r;
-    if (!ParseSweepRunJson(line, &r) || r.index < 0) continue;
-    if (static_cast<std::size_t>(r.index) >= seen.size()) seen.resize(r.index + 1, false);
-    if (seen[r.index]) continue;
-    seen[r.index] = true;
-    runs.push_back(std::move(r));
-  }
-  std::sort(runs.begin(), runs.end(),
-            [](const SweepRun& a, const SweepRun& b) { return a.index < b.index; });
-  return runs;
+  return ReadSweepJournal(path).runs;
 }
+
+int SweepMpiRank() {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {
+    const char* v = std::getenv(var);
+    if (v && *v) return std::atoi(v);
+  }
+  return 0;
+}
+
+namespace {
+
+/// Writes `contents` to `path` through an exclusively created temporary (O_EXCL|O_NOFOLLOW: a
+/// planted file or symlink is never opened), fsync'd, then renamed over `path`. Throws.
+void ReplaceFile(const std::string& path, const std::string& contents) {
+  std::string tmp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+    tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
+          std::to_string(Mix(static_cast<std::uint64_t>(
+                             Clock::now().time_since_epoch().count()) + attempt) % 100000000);
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno != EEXIST)
+      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  }
+  if (fd < 0) throw std::runtime_error("cannot write " + path + ": no free temporary name");
+  int error = WriteAllChecked(fd, contents);
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
+  }
+}
+
+/// The keys of two identity objects that differ, "key: journal A, now B; …".
+std::string IdentityDifferences(const std::string& recorded, const std::string& now) {
+  const nlohmann::json a = recorded.empty() ? nlohmann::json::object()
+                                            : nlohmann::json::parse(recorded);
+  const nlohmann::json b = now.empty() ? nlohmann::json::object() : nlohmann::json::parse(now);
+  std::string out;
+  auto value = [](const nlohmann::json& j, const std::string& k) {
+    return j.contains(k) ? j[k].dump() : std::string("(none)");
+  };
+  std::set<std::string> keys;
+  for (auto it = a.begin(); it != a.end(); ++it) keys.insert(it.key());
+  for (auto it = b.begin(); it != b.end(); ++it) keys.insert(it.key());
+  for (const std::string& k : keys) {
+    if (a.contains(k) && b.contains(k) && a[k] == b[k]) continue;
+    if (!out.empty()) out += "; ";
+    out += k + ": journal " + value(a, k) + ", now " + value(b, k);
+  }
+  return out;
+}
+
+}  // namespace
 
 namespace internal {
 
@@ -206,35 +443,87 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
       total_(static_cast<int>(starts.size())),
       parallel_(std::max(1, parallel)),
       begin_(Clock::now()) {
-  if (options.resume && !options.results_path.empty()) {
-    for (SweepRun& r : ReadSweepResults(options.results_path)) {
-      if (r.index >= total_)
-        throw std::runtime_error(options.results_path + ": run " + std::to_string(r.index) +
-                                 " is outside this sweep of " + std::to_string(total_) +
-                                 " runs (another sweep's results?)");
+  const int weights = starts.empty() ? 0 : static_cast<int>(starts.front().size());
+  const std::string& path = options.results_path;
+  if (!path.empty() && !options.resume) {
+    // Refuse to delete finished runs by accident; the file is read leniently here (counting
+    // lines), since it is going to be replaced anyway with --overwrite.
+    std::FILE* f = std::fopen(path.c_str(), "rbe");
+    if (f) {
+      long lines = 0, number = 0;
+      std::string line;
+      bool newline = false, too_long = false;
+      while (number < 1000000 &&
+             ReadBoundedLine(f, kMaxJournalLine, &line, &newline, &too_long)) {
+        ++number;
+        if (number == 1 && line.find("\"journal\"") != std::string::npos) continue;
+        if (!line.empty()) ++lines;
+      }
+      std::fclose(f);
+      if (lines > 0 && !options.overwrite)
+        throw std::runtime_error(
+            path + " holds " + std::to_string(lines) + " run" + (lines == 1 ? "" : "s") +
+            " of an earlier sweep: --resume continues that sweep, --overwrite discards its "
+            "runs (nothing was changed)");
+    }
+  }
+  if (options.resume && !path.empty()) {
+    const long max_lines = static_cast<long>(total_) * std::max(1, options.max_attempts);
+    SweepJournal journal = ReadSweepJournal(path, total_, weights, max_lines);
+    for (const std::string& n : journal.notes)
+      if (options.note) options.note(n);
+    if (journal.exists && journal.has_header) {
+      if (journal.header_runs != total_ || journal.header_weights != weights)
+        throw std::runtime_error(path + ": the journal is of a sweep of " +
+                                 std::to_string(journal.header_runs) + " runs over " +
+                                 std::to_string(journal.header_weights) + " weights, this one " +
+                                 std::to_string(total_) + " over " + std::to_string(weights) +
+                                 " (another --inits or --init, or another problem?)");
+      const std::string differ = IdentityDifferences(journal.identity, options.identity);
+      if (!differ.empty())
+        throw std::runtime_error(path + ": the journal belongs to another sweep — " + differ +
+                                 "; resume with the journal's problem and options, or "
+                                 "--overwrite to start again");
+    } else if (journal.exists && !journal.runs.empty()) {
+      throw std::runtime_error(path + ": no journal header");
+    }
+    int retried = 0;
+    for (SweepRun& r : journal.runs) {
       const auto& w = starts[r.index];
       bool same = r.initial_weights.size() == w.size();
       for (std::size_t j = 0; same && j < w.size(); ++j)
         same = std::abs(r.initial_weights[j] - w[j]) <= 1e-12;
       if (!same)
-        throw std::runtime_error(options.results_path + ": run " + std::to_string(r.index) +
+        throw std::runtime_error(path + ": run " + std::to_string(r.index) +
                                  " started from other weights than this sweep's (another "
                                  "sweep's results, or another --seed or --init?)");
+      if (r.status == status::kWorkerCrashed && r.attempts < options.max_attempts) {
+        attempts_[r.index] = r.attempts + 1;
+        retry_[r.index] = std::move(r);
+        ++retried;
+        continue;
+      }
       if (!r.success) ++failed_;
       runs_[r.index] = std::move(r);
     }
     resumed_ = static_cast<int>(runs_.size());
+    if (retried > 0 && options.note)
+      options.note("running again " + std::to_string(retried) + " run" +
+                   (retried == 1 ? "" : "s") + " whose worker crashed (" +
+                   std::to_string(options.max_attempts) + " attempts per run)");
   }
-  if (!options.results_path.empty()) {
-    // Rewrite the kept lines (drops a torn tail and duplicates), then append.
-    const std::string tmp = options.results_path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    for (const auto& [i, r] : runs_) std::fprintf(f, "%s\n", SweepRunJson(r).c_str());
-    if (std::fclose(f) != 0 || std::rename(tmp.c_str(), options.results_path.c_str()) != 0)
-      throw std::runtime_error("cannot write " + options.results_path);
-    file_ = std::fopen(options.results_path.c_str(), "a");
-    if (!file_) throw std::runtime_error("cannot append to " + options.results_path);
+  if (!path.empty()) {
+    // Rewrite the header and the kept lines (drops a torn tail), then append.
+    std::string text = JournalHeader(total_, weights, options.identity) + "\n";
+    std::map<int, const SweepRun*> kept;
+    for (const auto& [i, r] : runs_) kept[i] = &r;
+    for (const auto& [i, r] : retry_) kept[i] = &r;
+    for (const auto& [i, r] : kept) text += SweepRunJson(*r) + "\n";
+    ReplaceFile(path, text);
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+    if (fd_ < 0)
+      throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+    size_ = static_cast<long long>(text.size());
   }
   for (int i = 0; i < total_; ++i)
     if (!runs_.count(i)) pending_.push_back(i);
@@ -245,23 +534,46 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
 }
 
 SweepLedger::~SweepLedger() {
-  if (file_) std::fclose(file_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void SweepLedger::Started() { ++running_; }
 
-void SweepLedger::Finished(const SweepRun& run) {
-  if (file_) {
-    const std::string line = SweepRunJson(run) + "\n";
-    // One fwrite of the whole line, then a flush: a reader (or a resume after a kill) sees the
-    // line complete or not at all, except for a kill inside the write, which resume drops.
-    std::fwrite(line.data(), 1, line.size(), file_);
-    std::fflush(file_);
+void SweepLedger::Abandoned() { --running_; }
+
+void SweepLedger::Append(const std::string& line) {
+  if (!write_error_.empty()) throw std::runtime_error(write_error_);
+  // One write of the whole line (O_APPEND), then fdatasync: the line is on disk before the run
+  // counts as saved. A short or failed write (a full disk, a file-size limit) is cut off again,
+  // so that the file ends in a complete line and resume finds every saved run.
+  int error = WriteAllChecked(fd_, line);
+  if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
+  if (error != 0) {
+    const int cut = ::ftruncate(fd_, static_cast<off_t>(size_));
+    write_error_ = "cannot write " + options_.results_path + ": " + std::strerror(error) +
+                   "; the sweep stopped. The journal keeps the " +
+                   std::to_string(runs_.size()) + " runs saved before" +
+                   (cut == 0 ? "" : " (and a cut-off line, which --resume drops)") +
+                   "; make room and continue with --resume";
+    throw std::runtime_error(write_error_);
   }
+  size_ += static_cast<long long>(line.size());
+}
+
+void SweepLedger::Finished(const SweepRun& given) {
+  SweepRun run = given;
+  const auto at = attempts_.find(run.index);
+  run.attempts = at == attempts_.end() ? 1 : at->second;
+  if (fd_ >= 0) Append(SweepRunJson(run) + "\n");
   --running_;
   ++completed_;
-  run_seconds_ += run.seconds;
+  // A crashed run's time is how long it ran until it died: not a time per run.
+  if (run.status != status::kWorkerCrashed) {
+    run_seconds_ += run.seconds;
+    ++timed_;
+  }
   if (!run.success) ++failed_;
+  retry_.erase(run.index);
   runs_[run.index] = run;
   Report();
 }
@@ -277,19 +589,22 @@ void SweepLedger::Report() {
   p.elapsed_s = Seconds(begin_);
   const int left = total_ - p.done;
   p.remaining_s =
-      completed_ > 0 ? run_seconds_ / completed_ * left / std::min(parallel_, std::max(left, 1))
-                     : std::nan("");
+      timed_ > 0 ? run_seconds_ / timed_ * left / std::min(parallel_, std::max(left, 1))
+                 : std::nan("");
   options_.progress(p);
 }
 
 SweepOutcome SweepLedger::Outcome(int workers) const {
   SweepOutcome o;
-  for (const auto& [i, r] : runs_) o.runs.push_back(r);
+  std::map<int, SweepRun> all = runs_;
+  for (const auto& [i, r] : retry_) all.emplace(i, r);  // a retry that did not run
+  for (const auto& [i, r] : all) o.runs.push_back(r);
   o.resumed = resumed_;
   o.completed = completed_;
   o.stopped = stopped_;
   o.workers = workers;
   o.wall_s = Seconds(begin_);
+  o.retried = static_cast<int>(attempts_.size());
   return o;
 }
 
@@ -297,7 +612,7 @@ SweepOutcome SweepLedger::Outcome(int workers) const {
 
 namespace {
 
-/// Runs one start on a worker, exceptions recorded as status "error".
+/// Runs one start on a worker, exceptions recorded as status "internal_error".
 SweepRun RunOne(SweepWorker& worker, int index, const std::vector<double>& start, int who) {
   const Clock::time_point t0 = Clock::now();
   SweepRun run;
@@ -315,16 +630,12 @@ SweepRun RunOne(SweepWorker& worker, int index, const std::vector<double>& start
   return run;
 }
 
-bool WriteAll(int fd, const std::string& s) {
-  std::size_t done = 0;
-  while (done < s.size()) {
-    const ssize_t k = ::write(fd, s.data() + done, s.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    done += static_cast<std::size_t>(k);
-  }
-  return true;
+/// A run cut short by Ctrl-C is not a result: it is left for resume.
+bool InterruptedRun(const SweepRun& run) {
+  return Interrupted() && run.status == status::kInterrupted;
 }
+
+bool WriteAll(int fd, const std::string& s) { return WriteAllChecked(fd, s) == 0; }
 
 /// A child: reads run indices (one per line) and answers each with its results line.
 [[noreturn]] void ChildMain(SweepWorker& worker, const std::vector<std::vector<double>>& starts,
@@ -336,20 +647,21 @@ bool WriteAll(int fd, const std::string& s) {
     if (nl == std::string::npos) {
       const ssize_t k = ::read(in, chunk, sizeof chunk);
       if (k < 0 && errno == EINTR) continue;
-      if (k <= 0) ::_exit(0);  // the parent is gone
+      if (k <= 0) ::_exit(0);  // the parent is gone, or has no more runs
       buf.append(chunk, static_cast<std::size_t>(k));
+      if (buf.size() > 64) ::_exit(1);  // not the parent's protocol
       continue;
     }
     const int index = std::atoi(buf.substr(0, nl).c_str());
     buf.erase(0, nl + 1);
     if (index < 0 || index >= static_cast<int>(starts.size())) ::_exit(0);
     const SweepRun run = RunOne(worker, index, starts[index], who);
-    if (!WriteAll(out, SweepRunJson(run) + "\n")) ::_exit(1);
+    if (!WriteAll(out, SweepRunJson(run) + "\n")) ::_exit(1);  // EPIPE: the parent is gone
   }
 }
 
 void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker& worker,
-                    internal::SweepLedger& ledger, int jobs) {
+                    internal::SweepLedger& ledger, int jobs, int* interrupted) {
   const std::vector<int>& pending = ledger.pending();
   struct Child {
     pid_t pid = -1;
@@ -359,13 +671,14 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
     bool open = true;
   };
   std::vector<Child> children(jobs);
+  const pid_t parent = ::getpid();
   // Forks child t (also to replace one that died: the parent still holds the set-up worker).
   auto spawn = [&](int t) {
     std::fflush(stdout);
     std::fflush(stderr);
     int down[2], up[2];
-    if (::pipe(down) != 0) throw std::runtime_error("sweep: pipe failed");
-    if (::pipe(up) != 0) {
+    if (::pipe2(down, O_CLOEXEC) != 0) throw std::runtime_error("sweep: pipe failed");
+    if (::pipe2(up, O_CLOEXEC) != 0) {
       ::close(down[0]), ::close(down[1]);
       throw std::runtime_error("sweep: pipe failed");
     }
@@ -375,7 +688,16 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
       throw std::runtime_error("sweep: fork failed");
     }
     if (pid == 0) {
-      ::signal(SIGINT, SIG_DFL);
+      // Die with the parent, whatever kills it (SIGKILL included): a worker must not go on
+      // computing for a sweep that is gone. The parent may have died before prctl took
+      // effect: then this child was already re-parented, and leaves.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(0);
+      // Ctrl-C goes to the whole foreground process group: the parent handles it (it kills
+      // the workers and writes the summary); a worker interrupted on its own would only turn
+      // its run into a crash. SIGTERM keeps its default: `kill PID` of a worker still works.
+      ::signal(SIGINT, SIG_IGN);
+      ::signal(SIGTERM, SIG_DFL);
       ::close(down[1]);
       ::close(up[0]);
       for (int u = 0; u < jobs; ++u) {  // the other children's pipes are not this child's
@@ -397,12 +719,29 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
   struct sigaction ignore {}, previous {};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &previous);
-  for (int t = 0; t < jobs; ++t) {
-    children[t].open = false;  // not yet forked: no pipes of its to close in the others
-    spawn(t);
-  }
   std::size_t next = 0;
+  std::exception_ptr failure;
+  bool stopping = false;  // interrupted, or a journal write failed: no run is recorded any more
+  // Stops the sweep now: no further runs, the running ones killed (they are not recorded, so
+  // resume runs them).
+  auto stop = [&] {
+    if (stopping) return;
+    stopping = true;
+    next = pending.size();
+    for (Child& c : children)
+      if (c.pid > 0) ::kill(c.pid, SIGKILL);
+  };
+  try {
+    for (int t = 0; t < jobs; ++t) {
+      children[t].open = false;  // not yet forked: no pipes of its to close in the others
+      spawn(t);
+    }
+  } catch (...) {
+    failure = std::current_exception();
+    stop();
+  }
   auto hand_out = [&](Child& c) {
+    if (c.to < 0) return;
     if (next < pending.size()) {
       c.running = pending[next++];
       ledger.Started();
@@ -414,20 +753,26 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
     c.to = -1;
   };
   for (Child& c : children) hand_out(c);
-  std::exception_ptr failure;
   for (;;) {
+    if (Interrupted() && !stopping) {
+      *interrupted = InterruptSignal();
+      stop();
+    }
     std::vector<pollfd> fds;
     std::vector<Child*> who;
     for (Child& c : children)
-      if (c.open) {
+      if (c.open && c.from >= 0) {
         fds.push_back({c.from, POLLIN, 0});
         who.push_back(&c);
       }
     if (fds.empty()) break;
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("sweep: poll failed");
+    // A timeout, so that a signal arriving just before poll() is seen within 0.2 s.
+    const int ready = ::poll(fds.data(), fds.size(), 200);
+    if (ready < 0 && errno != EINTR) {
+      failure = std::make_exception_ptr(std::runtime_error("sweep: poll failed"));
+      stop();
     }
+    if (ready <= 0) continue;
     for (std::size_t k = 0; k < fds.size(); ++k) {
       if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       Child& c = *who[k];
@@ -437,12 +782,16 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
       if (got <= 0) {  // the child has exited
         c.open = false;
         ::close(c.from);
+        c.from = -1;
         if (c.to >= 0) ::close(c.to);
         c.to = -1;
         int wstatus = 0;
         ::waitpid(c.pid, &wstatus, 0);
         c.pid = -1;
-        if (c.running >= 0) {  // it died inside a run: record that run as failed
+        if (c.running >= 0 && stopping) {  // killed by stop(): not a result
+          ledger.Abandoned();
+          c.running = -1;
+        } else if (c.running >= 0) {  // it died inside a run: record that run as failed
           SweepRun run;
           run.index = c.running;
           run.initial_weights = starts[c.running];
@@ -459,7 +808,7 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
             ledger.Finished(run);
           } catch (...) {
             if (!failure) failure = std::current_exception();
-            next = pending.size();
+            stop();
           }
           // The other runs go on: a new child takes this one's place while runs are left.
           if (next < pending.size()) {
@@ -469,24 +818,34 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
               hand_out(children[t]);
             } catch (...) {
               if (!failure) failure = std::current_exception();
-              next = pending.size();
+              stop();
             }
           }
         }
         continue;
       }
       c.buf.append(chunk, static_cast<std::size_t>(got));
+      if (c.buf.size() > 2 * kMaxJournalLine) {  // not a worker's line: treat it as a crash
+        ::kill(c.pid, SIGKILL);
+        c.buf.clear();
+        continue;
+      }
       for (auto nl = c.buf.find('\n'); nl != std::string::npos; nl = c.buf.find('\n')) {
         SweepRun run;
         const bool ok = ParseSweepRunJson(c.buf.substr(0, nl), &run);
         c.buf.erase(0, nl + 1);
         if (!ok) continue;
         c.running = -1;
+        if (stopping) {
+          ledger.Abandoned();
+          continue;
+        }
         try {
           ledger.Finished(run);
         } catch (...) {
           if (!failure) failure = std::current_exception();
-          next = pending.size();
+          stop();
+          continue;
         }
         hand_out(c);
       }
@@ -517,6 +876,7 @@ void RunInThreads(const std::vector<std::vector<double>>& starts,
       return;
     }
     for (;;) {
+      if (Interrupted()) break;
       const std::size_t k = next++;
       if (k >= pending.size()) break;
       const int index = pending[k];
@@ -527,10 +887,15 @@ void RunInThreads(const std::vector<std::vector<double>>& starts,
       }
       const SweepRun run = RunOne(*worker, index, starts[index], t);
       std::lock_guard<std::mutex> lock(mutex);
+      if (failure || InterruptedRun(run)) {
+        ledger.Abandoned();
+        continue;
+      }
       try {
         ledger.Finished(run);
       } catch (...) {
         if (!failure) failure = std::current_exception();
+        next = pending.size();
       }
     }
   };
@@ -549,21 +914,32 @@ SweepOutcome RunSweep(const std::vector<std::vector<double>>& starts,
       1, std::min(options.jobs, static_cast<int>(std::max<std::size_t>(ledger.pending().size(), 1))));
   ledger.Report();
   if (ledger.pending().empty()) return ledger.Outcome(jobs);
+  int interrupted = 0;
   if (jobs > 1 && options.parallelism == SweepParallelism::kThreads) {
     RunInThreads(starts, factory, ledger, jobs);
-    return ledger.Outcome(jobs);
-  }
-  const std::unique_ptr<SweepWorker> worker = factory(0);
-  if (jobs > 1) {
-    RunInProcesses(starts, *worker, ledger, jobs);
   } else {
-    for (int index : ledger.pending()) {
-      ledger.Started();
-      ledger.Report();
-      ledger.Finished(RunOne(*worker, index, starts[index], 0));
+    const std::unique_ptr<SweepWorker> worker = factory(0);
+    if (jobs > 1) {
+      RunInProcesses(starts, *worker, ledger, jobs, &interrupted);
+    } else {
+      for (int index : ledger.pending()) {
+        if (Interrupted()) break;
+        ledger.Started();
+        ledger.Report();
+        const SweepRun run = RunOne(*worker, index, starts[index], 0);
+        if (InterruptedRun(run)) {
+          ledger.Abandoned();
+          break;
+        }
+        ledger.Finished(run);
+      }
     }
   }
-  return ledger.Outcome(jobs);
+  SweepOutcome outcome = ledger.Outcome(jobs);
+  if (interrupted == 0) interrupted = InterruptSignal();
+  if (interrupted != 0 && static_cast<int>(outcome.runs.size()) < static_cast<int>(starts.size()))
+    outcome.interrupt_signal = interrupted;
+  return outcome;
 }
 
 std::vector<SweepSolution> ClusterSweepSolutions(const std::vector<SweepRun>& runs,

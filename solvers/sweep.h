@@ -12,9 +12,13 @@
 // thread-safe (SweepParallelism), so a worker — one per process, thread or rank — has its own
 // problem, built once, and reuses it for all its runs.
 //
-// Results stream to a JSON-lines file, one line per run as it finishes, written and flushed
-// under a mutex: a line is complete or absent (a torn last line from a killed process is dropped
-// on resume), and `resume` skips the runs the file already holds.
+// Results stream to a JSON-lines file (the journal), one line per run as it finishes, written
+// with one checked write(2) and fdatasync'd: a line is complete or absent (a failed write is cut
+// off again; a torn last line from a killed process is dropped on resume), and `resume` skips
+// the runs the file already holds. The journal's first line is a header naming the sweep it
+// belongs to (run count, weight count, and the caller's identity: the problem's content hash and
+// the options that determine the runs); resuming another sweep's journal is refused with what
+// differs, and every line is validated when read (SweepJournal below).
 #ifndef INVOC_SOLVERS_SWEEP_H_
 #define INVOC_SOLVERS_SWEEP_H_
 
@@ -59,12 +63,20 @@ struct SweepRun {
   double rmsd_mm = 0.0;
   double seconds = 0.0;    ///< wall time of the run
   int worker = -1;         ///< thread index, or MPI rank
+  /// 1 for a first attempt; a run whose worker crashed is run again by --resume, up to
+  /// SweepOptions::max_attempts in all, each attempt with the next number.
+  int attempts = 1;
 };
 
 /// One line of results.jsonl (no newline), doubles with 17 significant digits.
 std::string SweepRunJson(const SweepRun& run);
-/// Parses a line; false for a torn or malformed line.
+/// Parses a line; false for a torn or malformed line (a field of the wrong type included).
 bool ParseSweepRunJson(const std::string& line, SweepRun* run);
+/// The same, strictly, for a journal: every field of its type, `run` in [0, runs) and
+/// `initial_weights` of `weights` finite numbers when those are ≥ 0, `status` a status word.
+/// On failure returns false with the reason in *error.
+bool ParseSweepRunLine(const std::string& line, int runs, int weights, SweepRun* run,
+                       std::string* error);
 
 /// Runs identifications. One worker per thread (or rank), made by the factory.
 class SweepWorker {
@@ -103,7 +115,18 @@ struct SweepOptions {
   SweepParallelism parallelism = SweepParallelism::kProcesses;
   std::string results_path;  ///< results.jsonl; empty: nothing written
   bool resume = false;       ///< keep the runs of an existing results file and skip them
+  /// Without resume: replace a results file that holds runs. Without either, such a file is
+  /// refused (std::runtime_error): a sweep started by mistake must not delete finished runs.
+  bool overwrite = false;
+  /// A JSON object (text) that determines the runs besides the starts — the problem's content
+  /// hash, the method, the limits —, recorded in the journal's header; resume refuses a journal
+  /// whose identity differs, naming the keys that differ. "" is {}.
+  std::string identity;
+  /// Attempts per run: a worker_crashed run with fewer is run again on resume.
+  int max_attempts = 2;
   int stop_after = -1;       ///< ≥ 0: start at most this many new runs (to test resume)
+  /// Notes for the user (a torn last line dropped, crashed runs retried); may be empty.
+  std::function<void(const std::string&)> note;
   /// Called after every finished run (and once at the start), from one thread at a time.
   std::function<void(const SweepProgress&)> progress;
 };
@@ -113,13 +136,21 @@ struct SweepOutcome {
   int resumed = 0;             ///< runs read back from the file
   int completed = 0;           ///< runs finished in this session
   bool stopped = false;        ///< stop_after cut the sweep short
+  /// SIGINT or SIGTERM stopped it (solvers/solve_status.h): the runs that were running are not
+  /// recorded (resume runs them), the finished ones are.
+  int interrupt_signal = 0;
+  int retried = 0;             ///< crashed runs given another attempt in this session
   bool root = true;            ///< false on MPI ranks other than 0 (they write nothing)
   int workers = 1;
   double wall_s = 0.0;
 };
 
-/// The sweep on this machine (J processes or threads; J = 1 runs in this process). Throws std::runtime_error when the results file cannot be written, or
-/// when resuming from a file whose runs started from other weights (another sweep's file).
+/// The sweep on this machine (J processes or threads; J = 1 runs in this process). Throws
+/// std::runtime_error when the results file cannot be written (the sweep stops at the first
+/// failed write, killing its workers; the journal keeps every line written before), holds runs
+/// and neither resume nor overwrite is set, is damaged, or belongs to another sweep. Worker
+/// processes die with this one (PR_SET_PDEATHSIG) and ignore SIGINT: the coordinator handles
+/// Ctrl-C, kills them and returns the finished runs with interrupt_signal set.
 SweepOutcome RunSweep(const std::vector<std::vector<double>>& starts,
                       const SweepWorkerFactory& factory, const SweepOptions& options);
 
@@ -148,9 +179,31 @@ struct SweepSolution {
 std::vector<SweepSolution> ClusterSweepSolutions(const std::vector<SweepRun>& runs,
                                                  double tolerance);
 
-/// Reads the runs of a results file (torn or malformed lines skipped; the first line of an
-/// index wins). A missing file gives no runs.
+/// A journal as read: bounded (lines of at most kMaxJournalLine bytes, at most max_lines lines)
+/// and validated line by line. A torn last line (no newline: a kill inside a write) is dropped
+/// and noted; anything else wrong — a line that is not a run, a field of the wrong type, an index
+/// out of range, an index twice (except a worker_crashed run followed by a later attempt), a
+/// missing or foreign header — throws std::runtime_error "FILE:LINE: reason", since resuming
+/// past it would silently lose or repeat runs.
+struct SweepJournal {
+  bool exists = false;
+  bool has_header = false;
+  int header_runs = -1, header_weights = -1;
+  std::string identity;         ///< the header's identity object, as JSON text
+  std::vector<SweepRun> runs;   ///< the last line of each index, ascending
+  std::vector<std::string> notes;
+  long lines = 0;               ///< run lines read
+};
+inline constexpr std::size_t kMaxJournalLine = 1u << 20;
+/// `runs`, `weights` < 0: not checked; max_lines < 0: 10⁸.
+SweepJournal ReadSweepJournal(const std::string& path, int runs = -1, int weights = -1,
+                              long max_lines = -1);
+
+/// The runs of a results file (ReadSweepJournal's). A missing file gives no runs.
 std::vector<SweepRun> ReadSweepResults(const std::string& path);
+
+/// The rank of this process under mpirun (from the launcher's environment), 0 otherwise.
+int SweepMpiRank();
 
 }  // namespace invoc::solvers
 

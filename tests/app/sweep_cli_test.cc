@@ -23,9 +23,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "process_list.h"
 
 namespace {
 
+using invoc::testing::ChildrenOf;
 using invoc::testing::CliRun;
 using invoc::testing::InvocCommand;
 using invoc::testing::Shell;
@@ -37,14 +39,21 @@ namespace fs = std::filesystem;
 
 const std::string kFile = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/planar-sweep.yaml";
 
-/// results.jsonl: run index → its JSON line; fails the test on a duplicate or torn line.
+/// results.jsonl: run index → its JSON line; fails the test on a duplicate or torn line. The
+/// first line is the journal's header (the sweep it belongs to), not a run.
 std::map<int, nlohmann::json> Lines(const fs::path& path) {
   std::map<int, nlohmann::json> runs;
   std::ifstream in(path);
+  bool first = true;
   for (std::string line; std::getline(in, line);) {
     nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
     EXPECT_TRUE(j.is_object()) << "torn line: " << line;
     if (!j.is_object()) continue;
+    if (first) {
+      first = false;
+      EXPECT_TRUE(j.contains("journal")) << "no header: " << line;
+      continue;
+    }
     const int i = j["run"].get<int>();
     EXPECT_EQ(runs.count(i), 0u) << "run " << i << " repeated";
     runs[i] = j;
@@ -148,24 +157,6 @@ TEST_F(SweepCli, StoppedHalfWayAndResumedLosesAndRepeatsNothing) {
   const auto j = nlohmann::json::parse(Slurp(out / "result.json"));
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(j["resumed"], 7);
-}
-
-/// The pids whose parent is `parent` (from /proc/<pid>/stat: "pid (comm) state ppid …"; comm
-/// may hold spaces and parentheses, so the fields are counted after the last ')').
-std::vector<pid_t> ChildrenOf(pid_t parent) {
-  std::vector<pid_t> children;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::string stat = Slurp(entry.path() / "stat");
-    const auto close = stat.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(stat.substr(close + 1));
-    std::string state;
-    long ppid = 0;
-    if (rest >> state >> ppid && ppid == parent) children.push_back(std::stoi(name));
-  }
-  return children;
 }
 
 // A worker killed in the middle of a real sweep (issue 9): its run is recorded as worker_crashed

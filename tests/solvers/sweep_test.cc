@@ -165,7 +165,7 @@ TEST(RunSweep, StoppedAndResumedLosesAndRepeatsNothing) {
   std::ifstream in(o.results_path);
   int count = 0;
   for (std::string s; std::getline(in, s);) ++count;
-  EXPECT_EQ(count, 25);  // no duplicate, no torn line left
+  EXPECT_EQ(count, 1 + 25);  // the header; no duplicate, no torn line left
   for (int i = 0; i < 25; ++i) EXPECT_EQ(lines[i].index, i);
 
   // Resuming with another seed's starts is refused.
