@@ -156,13 +156,13 @@ std::vector<std::string> ReachingProblem::term_names() const {
   return names;
 }
 
-void ReachingProblem::ResolveEndpoints() {
-  const int n = spec_.model.dof();
+ReachPostures ResolveReachPostures(const ReachingSpec& spec, const models::ArmFunctions& arm) {
+  const int n = spec.model.dof();
   auto check_q = [&](const Endpoint& e, const char* which) {
     if (static_cast<int>(e.q.size()) != n) {
       std::ostringstream os;
-      os << which << ": expected " << n << " joint angles (model " << spec_.model.name << ": ";
-      const auto names = spec_.model.ActiveJointNames();
+      os << which << ": expected " << n << " joint angles (model " << spec.model.name << ": ";
+      const auto names = spec.model.ActiveJointNames();
       for (std::size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
       os << "), got " << e.q.size();
       throw std::invalid_argument(os.str());
@@ -174,37 +174,44 @@ void ReachingProblem::ResolveEndpoints() {
                                   std::to_string(e.position.size()));
   };
   std::vector<double> neutral(n, 0.0);
-  const auto lower = spec_.model.LowerLimits(), upper = spec_.model.UpperLimits();
+  const auto lower = spec.model.LowerLimits(), upper = spec.model.UpperLimits();
   for (int i = 0; i < n; ++i) {
     // Seed inverse kinematics inside the range: 0 if allowed, else the middle.
     if (lower[i] > 0.0 || upper[i] < 0.0) neutral[i] = 0.5 * (lower[i] + upper[i]);
   }
-  if (spec_.start.is_position()) {
-    check_position(spec_.start, "task.start");
-    start_q_ = ReachPosture(spec_.model, spec_.start.point, spec_.start.position, neutral,
-                            "task.start");
+  ReachPostures p;
+  if (spec.start.is_position()) {
+    check_position(spec.start, "task.start");
+    p.start_q = ReachPosture(spec.model, spec.start.point, spec.start.position, neutral,
+                             "task.start");
   } else {
-    check_q(spec_.start, "task.start");
-    start_q_ = spec_.start.q;
+    check_q(spec.start, "task.start");
+    p.start_q = spec.start.q;
   }
-  if (spec_.goal.is_position()) {
-    check_position(spec_.goal, "task.goal");
-    goal_q_ = ReachPosture(spec_.model, spec_.goal.point, spec_.goal.position, start_q_,
-                           "task.goal");
+  if (spec.goal.is_position()) {
+    check_position(spec.goal, "task.goal");
+    p.goal_q = ReachPosture(spec.model, spec.goal.point, spec.goal.position, p.start_q,
+                            "task.goal");
+    p.reference_goal_q = p.goal_q;
   } else {
-    check_q(spec_.goal, "task.goal");
-    goal_q_ = spec_.goal.q;
+    check_q(spec.goal, "task.goal");
+    p.goal_q = spec.goal.q;
+    // Reference end posture: for a joint goal, the IK posture of its point's position.
+    const auto hand = arm.PointPosition(spec.goal.point, p.goal_q);
+    p.reference_goal_q = ReachPosture(spec.model, spec.goal.point, hand, p.start_q, "task.goal");
   }
+  return p;
+}
+
+void ReachingProblem::ResolveEndpoints() {
+  ReachPostures p = ResolveReachPostures(spec_, *arm_);
+  start_q_ = std::move(p.start_q);
+  goal_q_ = std::move(p.goal_q);
+  reference_goal_q_ = std::move(p.reference_goal_q);
 }
 
 void ReachingProblem::BuildReferenceMotion() {
-  // Reference end posture: for a joint goal, the IK posture of its hand position (see header).
-  std::vector<double> q1 = goal_q_;
-  if (!spec_.goal.is_position()) {
-    const auto hand = arm_->PointPosition(spec_.goal.point, goal_q_);
-    q1 = ReachPosture(spec_.model, spec_.goal.point, hand, start_q_, "task.goal");
-  }
-  reference_nodes_ = MinimumJerkNodes(q1);
+  reference_nodes_ = MinimumJerkNodes(reference_goal_q_);
   guess_nodes_ = spec_.goal.is_position() ? reference_nodes_ : MinimumJerkNodes(goal_q_);
 }
 

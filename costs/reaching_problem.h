@@ -66,6 +66,21 @@ struct Motion {
   std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz]
 };
 
+/// The postures a ReachingProblem starts from, resolved as its constructor resolves them.
+struct ReachPostures {
+  std::vector<double> start_q, goal_q;
+  /// The reference motion's end posture: goal_q for a position goal, else the IK posture of the
+  /// joint goal's point position (seeded at start_q), see BuildReferenceMotion.
+  std::vector<double> reference_goal_q;
+};
+
+/// Resolves start, goal and reference end postures (inverse kinematics of position endpoints,
+/// joint-count checks). Throws std::invalid_argument as the ReachingProblem constructor does
+/// ("task.goal: hand position (…) m is out of reach …"). Needs only the arm's functions, no
+/// transcription: `invoc validate` runs it (dsl::MakeReachingSpec), so that what validate
+/// accepts the solve can build.
+ReachPostures ResolveReachPostures(const ReachingSpec& spec, const models::ArmFunctions& arm);
+
 class ReachingProblem {
  public:
   /// Builds the symbols, the transcription, the normalisation and the initial guess. Throws
@@ -105,7 +120,7 @@ class ReachingProblem {
   std::unique_ptr<models::ArmFunctions> arm_;
   std::unique_ptr<ArmSymbols> symbols_;
   std::unique_ptr<core::Transcription> transcription_;
-  std::vector<double> start_q_, goal_q_, references_;
+  std::vector<double> start_q_, goal_q_, reference_goal_q_, references_;
   std::vector<std::vector<double>> reference_nodes_, guess_nodes_;
 };
 

@@ -1,5 +1,6 @@
 #include "dsl/model_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -324,17 +325,38 @@ std::string ModelDirectory() {
   return env && *env ? std::string(env) : std::string(INVOC_MODEL_DIR);
 }
 
-std::string ResolveModelPath(const std::string& name_or_path) {
+bool IsModelPath(const std::string& value) {
+  auto ends_with = [&](const std::string& suffix) {
+    return value.size() >= suffix.size() &&
+           value.compare(value.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return value.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".urdf");
+}
+
+std::string ResolveModelPath(const std::string& value, const std::string& base_dir) {
   namespace fs = std::filesystem;
-  if (problems::IsRegularFile(name_or_path)) return name_or_path;
-  const fs::path shipped = fs::path(ModelDirectory()) / (name_or_path + ".yaml");
-  if (problems::IsRegularFile(shipped)) return shipped.string();
+  if (IsModelPath(value)) {
+    fs::path p(value);
+    if (p.is_relative() && !base_dir.empty()) p = (fs::path(base_dir) / p).lexically_normal();
+    if (problems::IsRegularFile(p)) return p.string();
+    throw InputError(value, 0, 0,
+                     problems::PathExists(p) ? "'" + p.string() + "' is not a regular file"
+                                             : "no such model file '" + p.string() + "'");
+  }
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(ModelDirectory(), ec))
     if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  throw InputError(name_or_path, 0, 0,
-                   "no such file, and not a shipped model name" + DidYouMean(name_or_path, names));
+  std::sort(names.begin(), names.end());
+  if (!value.empty() && std::find(names.begin(), names.end(), value) != names.end())
+    return (fs::path(ModelDirectory()) / (value + ".yaml")).string();
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError(value, 0, 0,
+                   "unknown model '" + value + "'" + DidYouMean(value, names) +
+                       " (shipped models: " + list +
+                       "; a model file needs a '/' or a .yaml/.urdf suffix, e.g. ./" + value +
+                       ".yaml)");
 }
 
 models::ArmModel ParseModel(const std::string& yaml_text, const std::string& file_label,

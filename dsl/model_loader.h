@@ -20,9 +20,18 @@ using ParameterOverrides = std::map<std::string, double>;
 /// variable INVOC_MODEL_DIR.
 std::string ModelDirectory();
 
-/// A path as given if such a file exists, else `ModelDirectory()/NAME.yaml` for a shipped model
-/// name. Throws InputError "unknown model 'x'; did you mean 'human-arm'?" otherwise.
-std::string ResolveModelPath(const std::string& name_or_path);
+/// Whether a model value names a file: it contains a '/' or ends in ".yaml" or ".urdf"
+/// (docs/dsl.md). Anything else is the name of a shipped model — never a file of that name in
+/// the current folder, which would otherwise replace the shipped model unnoticed.
+bool IsModelPath(const std::string& value);
+
+/// The file a model value names. A path (IsModelPath) is taken relative to `base_dir` (the
+/// folder of the file that names it; "" for the current folder, as for a command-line
+/// argument) unless absolute, and must be a regular file; a name must be a shipped model,
+/// `ModelDirectory()/NAME.yaml`. Throws InputError (file = the value, no line) otherwise:
+/// "no such model file 'dir/x.yaml'", or "unknown model 'human-amr'; did you mean 'human-arm'?
+/// (shipped models: ...; a model file needs a '/' or a .yaml/.urdf suffix)".
+std::string ResolveModelPath(const std::string& value, const std::string& base_dir = "");
 
 /// Reads and validates a model file.
 models::ArmModel LoadModelFile(const std::string& path, const ParameterOverrides& overrides = {});

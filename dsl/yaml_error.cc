@@ -31,7 +31,7 @@ std::string Printable(const std::string& s) {
 
 std::string Format(const std::string& file, int line, int column, const std::string& message) {
   std::ostringstream os;
-  os << file;
+  os << Printable(file);
   if (line > 0) os << ':' << line << ':' << column;
   os << ": " << message;
   return os.str();
@@ -76,6 +76,9 @@ int EditDistance(const std::string& a, const std::string& b) {
 }
 
 std::string ClosestMatch(const std::string& key, const std::vector<std::string>& allowed) {
+  // No typo is hundreds of characters long; and EditDistance is O(|key| · |name|) in time and
+  // memory, too much for a megabyte-long key from a hostile file.
+  if (key.size() > 256) return std::string();
   std::string best;
   int best_d = 1 << 30;
   for (const std::string& a : allowed) {

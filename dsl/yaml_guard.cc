@@ -1,5 +1,11 @@
 #include "dsl/yaml_guard.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +19,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "dsl/yaml_error.h"
+#include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
@@ -157,22 +164,35 @@ void CheckYamlText(const std::string& text, const std::string& file_label) {
 }
 
 std::string ReadInputFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a file");
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxInputFileBytes)
+  // Opened without blocking and checked (problems/path_checks.h): a FIFO would block the open
+  // until a writer appears, so it is refused rather than waited on.
+  std::string reason;
+  const int fd = problems::OpenInputFile(path, &reason);
+  if (fd < 0) throw InputError(path, 0, 0, reason);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uintmax_t>(st.st_size) > kMaxInputFileBytes) {
+    ::close(fd);
     throw InputError(path, 0, 0,
-                     std::to_string(size) + " bytes; input files are limited to " +
+                     std::to_string(st.st_size) + " bytes; input files are limited to " +
                          std::to_string(kMaxInputFileBytes >> 20) + " MiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot read the file");
-  // Read at most one chunk beyond the limit: /dev/zero, a pipe or a growing file have no size
-  // to check beforehand.
+  }
+  // Read at most one chunk beyond the limit: /dev/zero or a growing file have no size to check
+  // beforehand.
   std::string text;
   char chunk[1 << 16];
-  while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  while (text.size() <= kMaxInputFileBytes) {
+    const ssize_t got = ::read(fd, chunk, sizeof chunk);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw InputError(path, 0, 0, "cannot read the file: " + why);
+    }
+    if (got == 0) break;
+    text.append(chunk, static_cast<std::size_t>(got));
+  }
+  ::close(fd);
   if (text.size() > kMaxInputFileBytes)
     throw InputError(path, 0, 0,
                      "more than " + std::to_string(kMaxInputFileBytes >> 20) +

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "problems/path_checks.h"
+
 namespace invoc::problems {
 namespace {
 
@@ -74,7 +76,12 @@ CsvReader::CsvReader(const std::string& path, char delimiter, long max_rows)
     : path_(path),
       delimiter_(delimiter),
       max_rows_(max_rows),
-      in_(std::make_unique<std::ifstream>(path, std::ios::binary)) {
+      in_(nullptr) {
+  // Checked before the stream opens it: opening a FIFO would block until a writer appears
+  // (problems/path_checks.h).
+  const std::string refused = InputFileRefusal(path);
+  if (!refused.empty()) throw DataError(path, 0, refused);
+  in_ = std::make_unique<std::ifstream>(path, std::ios::binary);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw DataError(path, 0, "is a directory, not a file");

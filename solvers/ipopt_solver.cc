@@ -4,9 +4,14 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -215,41 +220,167 @@ class NlpAdapter : public Ipopt::TNLP {
   std::string callback_error_;
 };
 
-// Sets an option, typed by Ipopt's registry. Returns false (and fills *error) when the name is
-// unknown or the value does not parse or is rejected.
+/// The registry of the installed Ipopt's options, built once, for checks outside a solve
+/// (an IpoptApplication registers every option in its constructor). Ipopt's reference counts
+/// are not atomic, so every use holds RegistryMutex(); a solve checks against its own app's.
+Ipopt::RegisteredOptions& SharedRegistry() {
+  static const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = [] {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> a = IpoptApplicationFactory();
+    a->Options()->SetStringValue("sb", "yes");
+    return a;
+  }();
+  return *app->RegOptions();
+}
+std::mutex& RegistryMutex() {
+  static std::mutex m;
+  return m;
+}
+
+/// A whole-string integer within int, or false.
+bool ParseInt(const std::string& text, int* out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno == ERANGE || v < INT_MIN || v > INT_MAX)
+    return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+/// A whole-string finite number, or false.
+bool ParseNumber(const std::string& text, double* out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+/// "a number, 0 < tol <= 1e+20"-style text of an option's range, for messages.
+std::string RangeText(const Ipopt::RegisteredOption& o) {
+  std::ostringstream os;
+  if (o.Type() == Ipopt::OT_String) {
+    os << "one of";
+    for (const auto& s : o.GetValidStrings()) os << " " << s.value_;
+    return os.str();
+  }
+  const bool integer = o.Type() == Ipopt::OT_Integer;
+  os << (integer ? "an integer" : "a number");
+  if (!o.HasLower() && !o.HasUpper()) return os.str();
+  os << ", ";
+  if (o.HasLower()) {
+    if (integer)
+      os << o.LowerInteger() << " <= ";
+    else
+      os << o.LowerNumber() << (o.LowerStrict() ? " < " : " <= ");
+  }
+  os << o.Name();
+  if (o.HasUpper()) {
+    if (integer)
+      os << " <= " << o.UpperInteger();
+    else
+      os << (o.UpperStrict() ? " < " : " <= ") << o.UpperNumber();
+  }
+  return os.str();
+}
+
+// Sets an option, typed by Ipopt's registry, after CheckIpoptOption (so that Ipopt never prints
+// its own complaint). Returns false (and fills *error) when the option is refused.
+std::string CheckOption(Ipopt::RegisteredOptions& registry, const std::string& name,
+                        const std::string& value);
+
 bool SetTypedOption(Ipopt::IpoptApplication* app, const std::string& name, const std::string& value,
                     std::string* error) {
-  Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
-  if (!Ipopt::IsValid(option)) {
-    *error = "unknown Ipopt option '" + name + "'";
-    return false;
-  }
+  *error = CheckOption(*app->RegOptions(), name, value);
+  if (!error->empty()) return false;
   bool ok = false;
-  try {
-    std::size_t used = 0;
-    switch (option->Type()) {
-      case Ipopt::OT_Integer: {
-        const long v = std::stol(value, &used);
-        ok = used == value.size() && app->Options()->SetIntegerValue(name, static_cast<int>(v));
-        break;
-      }
-      case Ipopt::OT_Number: {
-        const double v = std::stod(value, &used);
-        ok = used == value.size() && app->Options()->SetNumericValue(name, v);
-        break;
-      }
-      default:
-        ok = app->Options()->SetStringValue(name, value);
-        break;
+  switch (app->RegOptions()->GetOption(name)->Type()) {
+    case Ipopt::OT_Integer: {
+      int v = 0;
+      ok = ParseInt(value, &v) && app->Options()->SetIntegerValue(name, v);
+      break;
     }
-  } catch (const std::exception&) {
-    ok = false;
+    case Ipopt::OT_Number: {
+      double v = 0.0;
+      ok = ParseNumber(value, &v) && app->Options()->SetNumericValue(name, v);
+      break;
+    }
+    default:
+      ok = app->Options()->SetStringValue(name, value);
+      break;
   }
   if (!ok) *error = "invalid value '" + value + "' for Ipopt option '" + name + "'";
   return ok;
 }
 
+bool IsFileOption(Ipopt::RegisteredOptions& registry, const std::string& name) {
+  static const char* const kFileOptions[] = {"output_file", "option_file_name", "hsllib",
+                                             "pardisolib"};
+  for (const char* f : kFileOptions)
+    if (name == f) return true;
+  // Any other string option that the registry describes as a file name or a library (none in
+  // Ipopt 3.11; a later Ipopt may add some).
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = registry.GetOption(name);
+  if (!Ipopt::IsValid(o) || o->Type() != Ipopt::OT_String) return false;
+  std::string text = o->ShortDescription() + " " + o->LongDescription();
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text.find("file name") != std::string::npos || text.find("filename") != std::string::npos ||
+         text.find("library") != std::string::npos;
+}
+
+std::string CheckOption(Ipopt::RegisteredOptions& registry, const std::string& name,
+                        const std::string& value) {
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = registry.GetOption(name);
+  if (!Ipopt::IsValid(o)) return "unknown Ipopt option '" + name + "'";
+  if (IsFileOption(registry, name))
+    return "Ipopt option '" + name +
+           "' names a file for Ipopt to open and is refused (a problem file may not make invoc "
+           "read or write files the command line did not name); for Ipopt's log set "
+           "solver.print_level (1..12) and redirect standard output";
+  bool ok = false;
+  switch (o->Type()) {
+    case Ipopt::OT_Integer: {
+      int v = 0;
+      ok = ParseInt(value, &v) && o->IsValidIntegerSetting(v);
+      break;
+    }
+    case Ipopt::OT_Number: {
+      double v = 0.0;
+      ok = ParseNumber(value, &v) && o->IsValidNumberSetting(v);
+      break;
+    }
+    default:
+      ok = o->IsValidStringSetting(value);
+      break;
+  }
+  if (ok) return "";
+  return "invalid value '" + value + "' for Ipopt option '" + name + "' (" + RangeText(*o) + ")";
+}
+
 }  // namespace
+
+bool IsFileIpoptOption(const std::string& name) {
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  return IsFileOption(SharedRegistry(), name);
+}
+
+std::string CheckIpoptOption(const std::string& name, const std::string& value) {
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  return CheckOption(SharedRegistry(), name, value);
+}
+
+const std::vector<std::string>& IpoptOptionNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    std::lock_guard<std::mutex> lock(RegistryMutex());
+    for (const auto& kv : SharedRegistry().RegisteredOptionsList()) v.push_back(kv.first);
+    return v;  // a std::map: already sorted
+  }();
+  return names;
+}
 
 const std::map<std::string, std::string>& IpoptSolver::Defaults() {
   static const std::map<std::string, std::string> defaults = {
@@ -319,7 +450,12 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
       return fail(status::kInvalidOption, error);
   if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
 
-  if (app->Initialize() != Ipopt::Solve_Succeeded)
+  // No options file: Initialize() would read ./ipopt.opt, so a file planted in the current
+  // folder could change the result or name an output_file. An empty option_file_name and an
+  // empty file name both disable reading (Ipopt 3.11.9, tested: a planted `max_iter 1` is
+  // ignored).
+  app->Options()->SetStringValue("option_file_name", "");
+  if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded)
     return fail(status::kInvalidOption, "Ipopt could not be initialised");
 
   Ipopt::SmartPtr<NlpAdapter> adapter =

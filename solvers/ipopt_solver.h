@@ -104,6 +104,23 @@ struct WarmStart {
   std::vector<double> z_upper;
 };
 
+/// Whether Ipopt option `name` names a file that Ipopt would open: `output_file` (written or
+/// truncated), `option_file_name` (read), and in later Ipopt versions the runtime libraries
+/// (`hsllib`, `pardisolib`). They are refused wherever options come from — a problem file must
+/// not make invoc write or read files outside what the user named on the command line.
+bool IsFileIpoptOption(const std::string& name);
+
+/// Checks one Ipopt option against the registry of the installed Ipopt without solving or
+/// printing: "" when `name` is a known option, not a file option, and `value` a valid setting
+/// (an integer or number in the option's range, one of its strings); otherwise the reason,
+/// e.g. "unknown Ipopt option 'tool'; did you mean 'tol'?" or "invalid value '-1' for Ipopt
+/// option 'tol' (a number, 0 < tol)". The problem loaders call it so that what `invoc validate`
+/// accepts the solve does not refuse.
+std::string CheckIpoptOption(const std::string& name, const std::string& value);
+
+/// The names of every option in the installed Ipopt's registry, sorted (for "did you mean").
+const std::vector<std::string>& IpoptOptionNames();
+
 /// Ipopt with invoc's defaults. Options the caller sets (in `ipopt`) override the defaults:
 ///
 ///   hessian_approximation exact, print_level 0, linear_solver mumps,
@@ -113,6 +130,10 @@ struct WarmStart {
 /// The MUMPS options are chosen, not inherited (DESIGN.md, numerics): with Debian's MUMPS the
 /// automatic scaling miscounts negative pivots of invoc's KKT matrices and Ipopt then
 /// regularises the Hessian in every iteration.
+///
+/// Ipopt reads no options file: not even an `ipopt.opt` in the current folder (Ipopt's default
+/// would read it and let a planted file change the result); a file option (IsFileIpoptOption)
+/// in `ipopt` ends the solve with status "invalid_option".
 class IpoptSolver {
  public:
   explicit IpoptSolver(IpoptSolverOptions options = {});

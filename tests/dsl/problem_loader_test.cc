@@ -158,7 +158,8 @@ TEST(ProblemLoader, AxesAsStringAndPointPosition) {
       "model: planar-2link\n"
       "discretization: { duration: 1.0 }\n"
       "task:\n"
-      "  start: { point: elbow, position: [0.2, 0.1, 0] }\n"
+      // MakeReachingSpec resolves the postures: the elbow (0.31 m from the shoulder) on its circle.
+      "  start: { point: elbow, position: [0.31, 0.0, 0] }\n"
       "  goal: { hand: [0.3, 0.3, 0] }\n"
       "costs:\n"
       "  planar_hand_jerk: { axes: \"yx\", reference: auto }\n",
@@ -166,7 +167,7 @@ TEST(ProblemLoader, AxesAsStringAndPointPosition) {
   EXPECT_EQ(spec.costs[0].options.String("axes"), "yx");
   EXPECT_FALSE(spec.costs[0].reference.has_value());
   EXPECT_EQ(spec.start->point, "elbow");
-  EXPECT_EQ(spec.start->position, (std::vector<double>{0.2, 0.1, 0.0}));
+  EXPECT_EQ(spec.start->position, (std::vector<double>{0.31, 0.0, 0.0}));
   const costs::ReachingSpec r = MakeReachingSpec(spec, LoadProblemModel(spec));
   EXPECT_EQ(r.start.point, "elbow");
 }

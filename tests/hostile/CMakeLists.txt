@@ -4,3 +4,15 @@
 invoc_test_executable(hostile_cli_test
   SOURCES hostile_cli_test.cc
   LIBS invoc_cli_runner)
+
+# Path-valued and planted inputs: Ipopt options naming files, ./ipopt.opt, a model file planted
+# under a shipped name, FIFOs and devices where a file is expected.
+invoc_test_executable(security_hostile_test
+  SOURCES security_hostile_test.cc
+  LIBS invoc_cli_runner)
+
+# URDFs shaped to break a graph walk or a recursive parser (deep, cyclic, wide, long).
+invoc_test_executable(graph_hostile_test
+  SOURCES graph_hostile_test.cc
+  LIBS invoc_cli_runner)
+target_include_directories(graph_hostile_test PRIVATE ${INVOC_ROOT})  # tests/models/urdf_samples.h
