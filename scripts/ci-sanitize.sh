@@ -23,7 +23,8 @@ SECONDS_PER_TARGET=${INVOC_FUZZ_SECONDS:-60}
 #   INVOC_FUZZ_SEED=0 INVOC_FUZZ_SECONDS=600 scripts/ci-sanitize.sh   (0: libFuzzer picks one)
 SEED=${INVOC_FUZZ_SEED:-20261216}
 STEPS=${INVOC_SANITIZE_STEPS:-tests fuzz}
-TARGETS=(problem_file_fuzz model_file_fuzz source_file_fuzz csv_fuzz tum_kitchen_fuzz)
+TARGETS=(problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_fuzz pipeline_file_fuzz
+         synth_file_fuzz transfer_file_fuzz csv_fuzz tum_kitchen_fuzz)
 
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DINVOC_SANITIZE=ON -DINVOC_FUZZ=ON \

@@ -2,8 +2,10 @@
 # (-fsanitize=fuzzer) and scripts/ci-sanitize.sh fuzzes it for a minute on its seed corpus;
 # otherwise each links replay_main.cc. In both builds CTest runs every target once over its
 # seed corpus (corpus/<target>/) and its regression inputs (regressions/<target>/: every input
-# a fuzz run ever found, kept after the fix).
-set(INVOC_FUZZ_TARGETS problem_file_fuzz model_file_fuzz source_file_fuzz csv_fuzz
+# a fuzz run ever found, kept after the fix). One target per file kind; scripts/ci-sanitize.sh
+# lists the same names.
+set(INVOC_FUZZ_TARGETS problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_fuzz
+                       pipeline_file_fuzz synth_file_fuzz transfer_file_fuzz csv_fuzz
                        tum_kitchen_fuzz)
 foreach(target ${INVOC_FUZZ_TARGETS})
   add_executable(${target} ${target}.cc)
