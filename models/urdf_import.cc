@@ -285,7 +285,7 @@ std::vector<int> Chain(const XmlDocument& doc, const std::string& label, const S
              "the chain from " + QuoteForMessage(o.base_link) + " to " +
                  QuoteForMessage(o.tip_link) + " has more than " +
                  std::to_string(o.max_chain_joints) +
-                 " joints (each costs symbolic work; a robot arm has fewer than 30)");
+                 " joints (each costs symbolic work; a robot arm has fewer than 20)");
     chain.push_back(pj);
     cur = r.link_index.at(r.joints[pj].parent_link);  // CheckTree: no cycle, this ends
   }
@@ -316,11 +316,17 @@ std::vector<int> Chain(const XmlDocument& doc, const std::string& label, const S
         FailAt(label, el[child.mass], "link " + QuoteForMessage(j.child_link) + ": negative mass");
     }
   }
-  bool active = false;
-  for (int k : chain) active = active || r.joints[k].type != "fixed";
-  if (!active)
+  int active = 0;
+  for (int k : chain) active += r.joints[k].type != "fixed";
+  if (active == 0)
     Fail(label, "the chain from " + QuoteForMessage(o.base_link) + " to " +
                     QuoteForMessage(o.tip_link) + " has no revolute or continuous joint");
+  if (active > o.max_active_joints)
+    FailAt(label, el[r.links[tip].element],
+           "the chain from " + QuoteForMessage(o.base_link) + " to " + QuoteForMessage(o.tip_link) +
+               " has " + std::to_string(active) + " revolute or continuous joints, more than " +
+               std::to_string(o.max_active_joints) +
+               " (the symbolic set-up grows steeply with them; a robot arm has 4-10)");
   std::reverse(chain.begin(), chain.end());
   return chain;
 }

@@ -9,7 +9,8 @@
 // (iteratively, in linear time: size, nesting depth, element and attribute counts), then the
 // robot's graph is checked on that scan — each link defined once, each joint's parent and child
 // links defined, no link the child of two joints, no cycle, one root, a tree at most
-// max_tree_depth deep, a chain of at most max_chain_joints joints, finite numbers of sane
+// max_tree_depth deep, a chain of at most max_chain_joints joints (max_active_joints of them
+// revolute or continuous), finite numbers of sane
 // magnitude — so that urdfdom, which recurses per nesting level and per level of the tree,
 // sees only small, shallow trees. Every
 // error is a std::invalid_argument (an XmlError) whose message starts with "FILE:LINE:COL: "
@@ -37,10 +38,13 @@ struct UrdfImportOptions {
   std::vector<PointSpec> points;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in the base link's frame
   std::string name;                          ///< model name; default: the URDF robot name
-  /// Joints (fixed ones included) on the chain from base to tip. Each costs symbolic work
-  /// (kinematics and dynamics are expressions in all joints above a point); arms have 4-10, a
-  /// humanoid's torso-to-hand chain with fixed frames under 30.
-  int max_chain_joints = 64;
+  /// Joints on the chain from base to tip, fixed ones included, and the active ones among them.
+  /// Each costs symbolic work (kinematics and dynamics are expressions in all joints above a
+  /// point), steeply: a transfer's set-up took 2 s and 160 MB for 8 revolute joints, 5 s and
+  /// 300 MB for 12 (or for 8 among 32), 14 s and 1.1 GB for 16, more than 2 minutes and 4 GB for
+  /// 32. Robot arms have 4-7 active joints, a humanoid's torso-to-hand chain about 10.
+  int max_chain_joints = 32;
+  int max_active_joints = 12;
   /// Levels of the whole link tree below its root: urdfdom recurses once per level.
   int max_tree_depth = 1000;
   XmlLimits xml;  ///< bounds of the text itself

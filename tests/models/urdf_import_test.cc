@@ -18,9 +18,13 @@
 #include "models/arm_functions.h"
 #include "models/xml_prescan.h"
 #include "tests/models/test_util.h"
+#include "tests/models/urdf_samples.h"
 
 namespace invoc::models {
 namespace {
+
+using invoc::testing::ChainUrdf;
+using invoc::testing::Replaced;
 
 const std::string kData = std::string(INVOC_SOURCE_DIR) + "/tests/data/models/";
 
@@ -57,29 +61,6 @@ TEST(UrdfImportTest, BadChainIsAnError) {
   opt.base_link = "base";
   opt.tip_link = "hnad";
   EXPECT_THROW(ImportUrdfFile(kData + "three-link.urdf", opt), std::invalid_argument);
-}
-
-/// A serial chain l0 → l1 → … → ln of revolute joints j1…jn, each child link 1 kg.
-std::string ChainUrdf(int n) {
-  std::ostringstream s;
-  s << "<robot name=\"chain\">\n<link name=\"l0\"/>\n";
-  for (int i = 1; i <= n; ++i) {
-    s << "<link name=\"l" << i << "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" "
-      << "ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\n"
-      << "<joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"l" << i - 1
-      << "\"/><child link=\"l" << i << "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/>"
-      << "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>\n";
-  }
-  s << "</robot>\n";
-  return s.str();
-}
-
-/// `text` with the first `from` replaced by `to` (which must be there).
-std::string Replaced(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
 }
 
 UrdfImportOptions Chain(const std::string& base, const std::string& tip) {
@@ -224,23 +205,37 @@ TEST(UrdfImportTest, ChainEndsAreChecked) {
       << e;
 }
 
-// The chain length is bounded (each joint costs symbolic work); the file may hold more links.
+// The chain is bounded (each joint costs symbolic work, active ones most): 32 joints, 12 of them
+// active. The file may hold more links.
 TEST(UrdfImportTest, ChainLengthIsBounded) {
-  const std::string text = ChainUrdf(1000);
-  UrdfImportOptions o = Chain("l0", "l64");
-  EXPECT_EQ(ImportUrdf(text, o).dof(), 64);  // the default limit, exactly
-  o.tip_link = "l65";
-  std::string e = ImportError(text, o);
-  EXPECT_NE(e.find("has more than 64 joints"), std::string::npos) << e;
-  ExpectLocatedAtLine(e, LineOf(text, "<link name=\"l65\""));
+  const std::string all_active = ChainUrdf(1000);
+  UrdfImportOptions o = Chain("l0", "l12");
+  EXPECT_EQ(ImportUrdf(all_active, o).dof(), 12);  // the default limit, exactly
+  o.tip_link = "l13";
+  std::string e = ImportError(all_active, o);
+  EXPECT_NE(e.find("has 13 revolute or continuous joints, more than 12"), std::string::npos) << e;
+  ExpectLocatedAtLine(e, LineOf(all_active, "<link name=\"l13\""));
+
+  const std::string sparse = ChainUrdf(1000, 4);  // j1, j5, j9, … revolute
+  o.tip_link = "l32";
+  const ArmModel m = ImportUrdf(sparse, o);
+  EXPECT_EQ(m.joints.size(), 32u);
+  EXPECT_EQ(m.dof(), 8);
+  o.tip_link = "l33";
+  e = ImportError(sparse, o);
+  EXPECT_NE(e.find("has more than 32 joints"), std::string::npos) << e;
+  ExpectLocatedAtLine(e, LineOf(sparse, "<link name=\"l33\""));
   o.tip_link = "l1000";
   const auto t0 = std::chrono::steady_clock::now();
-  e = ImportError(text, o);
-  EXPECT_NE(e.find("has more than 64 joints"), std::string::npos) << e;
+  EXPECT_NE(ImportError(sparse, o).find("has more than 32 joints"), std::string::npos);
   EXPECT_LT(Seconds(t0), 5.0);
   o.max_chain_joints = 3;
   o.tip_link = "l4";
-  EXPECT_NE(ImportError(text, o).find("more than 3 joints"), std::string::npos);
+  EXPECT_NE(ImportError(sparse, o).find("more than 3 joints"), std::string::npos);
+
+  o = Chain("l1", "l4");  // j2, j3, j4 all fixed
+  EXPECT_EQ(ImportError(sparse, o),
+            "robot.urdf: the chain from 'l1' to 'l4' has no revolute or continuous joint");
 }
 
 TEST(UrdfImportTest, NumbersMustBeFiniteAndSane) {
