@@ -65,6 +65,14 @@ std::vector<double> CheckNumbers(const std::string& label, const XmlElement& e, 
   return v;
 }
 
+/// A joint or link name that can be a CSV column (q_<joint>) and a JSON key as it is.
+bool IsPlainName(const std::string& name) {
+  if (name.empty() || name.size() > 128) return false;
+  for (const char c : name)
+    if (c < 0x20 || c > 0x7E || c == ',' || c == '"' || c == '\\') return false;
+  return true;
+}
+
 /// The robot as scanned: what urdfdom is about to build, checked first.
 struct ScannedJoint {
   int element = -1, parent = -1, child = -1, axis = -1, limit = -1;  // element indices
@@ -293,6 +301,12 @@ std::vector<int> Chain(const XmlDocument& doc, const std::string& label, const S
     const ScannedJoint& j = r.joints[*it];
     const XmlElement& je = el[j.element];
     const std::string jn = "joint " + QuoteForMessage(j.name);
+    for (const std::string* name : {&j.name, &j.child_link})
+      if (!IsPlainName(*name))
+        FailAt(label, *name == j.name ? je : el[r.links[r.link_index.at(j.child_link)].element],
+               "the name " + QuoteForMessage(*name) +
+                   " on the chain: names become CSV columns and JSON keys, so at most 128 "
+                   "printable ASCII characters without ',', '\"' or '\\'");
     if (j.type != "revolute" && j.type != "continuous" && j.type != "fixed")
       FailAt(label, je,
              jn + " is " +

@@ -257,6 +257,8 @@ TEST(UrdfImportTest, NumbersMustBeFiniteAndSane) {
       {"lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\"",
        "joint 'j1': lower limit above the upper limit"},
       {"type=\"revolute\"", "type=\"prismatic\"", "joint 'j1' is of type 'prismatic'"},
+      // Joint and link names on the chain become CSV columns (q_<joint>) and JSON keys.
+      {"<joint name=\"j1\"", "<joint name=\"j,1\"", "the name 'j,1' on the chain"},
   };
   for (const Case& c : cases) {
     const std::string text = Replaced(base, c.from, c.to);
@@ -265,6 +267,16 @@ TEST(UrdfImportTest, NumbersMustBeFiniteAndSane) {
     // The line of the first changed element (the first link's or joint's).
     ExpectLocatedAtLine(e, LineOf(text, c.to));
   }
+}
+
+// A link name with a newline (a character reference) would split a CSV header row.
+TEST(UrdfImportTest, NamesOnTheChainArePlain) {
+  std::string text = ChainUrdf(2);
+  for (std::size_t at; (at = text.find("\"l1\"")) != std::string::npos;)
+    text.replace(at, 4, "\"l&#10;1\"");
+  const std::string e = ImportError(text, Chain("l0", "l2"));
+  EXPECT_NE(e.find("the name 'l\\x0A1' on the chain"), std::string::npos) << e;
+  ExpectLocatedAtLine(e, LineOf(text, "<link name=\"l&#10;1\""));
 }
 
 TEST(UrdfImportTest, XmlLimitsAreLocated) {
