@@ -112,9 +112,11 @@ class Scanner {
                                        : "'>' inside a processing instruction");
         MoveTo(gt + 1);
       } else if (StartsWith("<!DOCTYPE")) {
+        // '[' looked for before the '>' only: a search to the end of the text for each of many
+        // DOCTYPEs would be quadratic.
         const std::size_t gt = t_.find('>', p_);
-        const std::size_t bracket = t_.find('[', p_);
-        if (bracket != std::string::npos && (gt == std::string::npos || bracket < gt))
+        const std::size_t end = gt == std::string::npos ? t_.size() : gt;
+        if (std::memchr(t_.data() + p_, '[', end - p_))
           Fail(line, column,
                "a DOCTYPE with an internal subset (entity declarations) is not supported: a "
                "URDF needs none");

@@ -337,6 +337,17 @@ TEST(UrdfImportTest, MalformedXmlIsLocated) {
     EXPECT_EQ(ImportError(c.text, o).rfind(c.message, 0), 0u) << ImportError(c.text, o);
 }
 
+// Each construct is scanned to its own end only: a million DOCTYPEs (12 MB) take one pass, not a
+// search to the end of the text for each.
+TEST(UrdfImportTest, ScanIsLinear) {
+  std::string text;
+  for (int i = 0; i < 1000000; ++i) text += "<!DOCTYPE a>";
+  text += ChainUrdf(2);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(ImportUrdf(text, Chain("l0", "l2")).dof(), 2);
+  EXPECT_LT(Seconds(t0), 5.0);  // measured: well under a second
+}
+
 // Comments, CDATA, processing instructions, '>' and '<'-free markup in quoted attributes,
 // entities and multi-line tags are read as urdfdom reads them: the decorated file imports to the
 // same model, and a later error still names the right line.
