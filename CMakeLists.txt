@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(invoc VERSION 0.1.0 LANGUAGES CXX)
 
-# Layers (DESIGN.md): core <- models <- costs ; core <- solvers ; dsl -> everything ; app -> dsl.
+# Layers (docs/architecture.md): core <- models <- costs ; core <- solvers ; dsl -> everything ; app -> dsl.
 option(INVOC_BUILD_TESTS "Build the test suite" ON)
 option(INVOC_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(INVOC_WITH_MPI "Build MPI sweeps when MPI is found" ON)

@@ -2,17 +2,17 @@
 add_executable(core_benchmark core_benchmark.cc)
 target_link_libraries(core_benchmark PRIVATE invoc::core benchmark::benchmark)
 
-# BENCHMARKS.md B3: DTW ns per cell and the 200 × 150 pairwise matrix on 1 and 2 threads.
+# B3 (docs/benchmarks.md): DTW ns per cell and the 200 × 150 pairwise matrix on 1 and 2 threads.
 add_executable(dtw_benchmark dtw_benchmark.cc)
 target_link_libraries(dtw_benchmark PRIVATE invoc::problems benchmark::benchmark)
 
-# BENCHMARKS.md B1-inverse (N = 25, 50, 100) and B2-inverse (N = 40): set-up, KKT Hessian per
-# call, whole identification, a sweep run with the set-up shared.
+# B1-inverse (N = 25, 50, 100) and B2-inverse (N = 40) of docs/benchmarks.md: set-up, KKT
+# Hessian per call, whole identification, a sweep run with the set-up shared.
 add_executable(kkt_benchmark kkt_benchmark.cc)
 target_link_libraries(kkt_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers
                       benchmark::benchmark)
 
-# BENCHMARKS.md B1-forward (N = 25…200) and B2-minjerk / B2-forward: a program printing the
+# B1-forward (N = 25…200) and B2-minjerk / B2-forward (docs/benchmarks.md): a program printing the
 # anchor table's columns (not Google Benchmark: each row is a whole process step).
 add_executable(forward_benchmark forward_benchmark.cc)
 target_link_libraries(forward_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers)

@@ -1,4 +1,4 @@
-// BENCHMARKS.md B3: DTW of 3-D random-walk paths, Euclidean local cost, no final root.
+// B3 of docs/benchmarks.md: DTW of 3-D random-walk paths, Euclidean local cost, no final root.
 //   BM_DtwCell/n        one n × n DTW; counter time_per_cell = time / n² (printed in s with an
 //                       SI prefix: 487p = 0.487 ns).
 //   BM_TwoRowLoop/n     the plain two-row loop (the 3.8 ns/cell anchor), for comparison.

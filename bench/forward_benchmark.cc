@@ -1,8 +1,9 @@
-// BENCHMARKS.md B1-forward: the planar 2-link reach of examples/planar-reach.yaml (fixed term
-// scales, no regularisation) at N = 25, 50, 100, 200, with the columns of the anchor table:
-// NLP size, non-zeros, Ipopt iterations, objective (against the reference objectives), derivative
-// set-up, solve, function evaluations, whole process, and peak memory. Also B2-minjerk and
-// B2-forward on the human arm (examples/reach-minjerk.yaml, examples/reach-mixed.yaml).
+// B1-forward of docs/benchmarks.md: the planar 2-link reach of examples/planar-reach.yaml
+// (fixed term scales, no regularisation) at N = 25, 50, 100, 200, with the columns of the anchor
+// table: NLP size, non-zeros, Ipopt iterations, objective (against the reference objectives),
+// derivative set-up, solve, function evaluations, whole process, and peak memory. Also
+// B2-minjerk and B2-forward on the human arm (examples/reach-minjerk.yaml,
+// examples/reach-mixed.yaml).
 //
 //   ./build/bench/forward_benchmark [--repeat 3]
 //

@@ -1,8 +1,8 @@
-// BENCHMARKS.md B1-inverse (planar arm, KKT single level) at N = 25, 50, 100, and B2-inverse
-// (human arm with the benchmark's task, N = 40): derivative set-up, one evaluation of the KKT
-// problem's Lagrangian Hessian, the whole identification, and a sweep run with the set-up
-// shared. Counters carry iterations and the recovered weights, to be read beside the anchors
-// (bench/README.md).
+// B1-inverse of docs/benchmarks.md (planar arm, KKT single level) at N = 25, 50, 100, and
+// B2-inverse (human arm with the benchmark's task, N = 40): derivative set-up, one evaluation of
+// the KKT problem's Lagrangian Hessian, the whole identification, and a sweep run with the
+// set-up shared. Counters carry iterations and the recovered weights, to be read beside the
+// anchors (bench/README.md).
 #include <benchmark/benchmark.h>
 
 #include <chrono>

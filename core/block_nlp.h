@@ -59,7 +59,8 @@ class BlockKind {
 
 /// Where one block's outputs go. `rows[o] < 0` sends output o to the objective. An objective
 /// output may belong to a weighted term: its coefficient is then c_o · w[weight_index[o]], with
-/// the weight vector w of the BlockNlp (the named weighted sum of STYLE.md point 5).
+/// the weight vector w of the BlockNlp — one named, weighted sum, so that the bilevel solvers
+/// only rewrite w and ∂f/∂wᵢ is term i's own value.
 struct BlockInstance {
   std::vector<int> vars;          ///< global variable index of each local variable
   std::vector<double> params;     ///< parameter values

@@ -46,7 +46,7 @@ struct KktLayout {
 
 /// Builds the reformulated problem's blocks (not finalized: the caller adds the upper-level
 /// objective blocks, sets the initial guess, then calls Finalize()). Bounds: 0 ≤ w ≤ 1, X and λ
-/// free (the llp's own bounds are dropped — DESIGN.md: bounds would make the conditions a
+/// free (the llp's own bounds are dropped — docs/method.md: bounds would make the conditions a
 /// complementarity problem). Throws std::invalid_argument if an llp kind's instances do not share
 /// their output roles.
 /// `extra_variables` and `extra_constraints` reserve room for the upper level's own variables

@@ -1,6 +1,6 @@
-// Cost terms by name, each with a documented option table (STYLE.md point 3). dsl/ validates a
-// problem file's `costs:` entries against these tables before anything is built; `invoc list
-// costs` prints them; docs/dsl.md is checked against them by a test.
+// Cost terms by name, each with a documented option table (key, type, default, doc). dsl/
+// validates a problem file's `costs:` entries against these tables before anything is built;
+// `invoc list costs` prints them; docs/dsl.md is checked against them by a test.
 //
 // Every term is a node-local integrand ℓ(s, u) ≥ 0 of the reaching problem; the lower-level cost
 // is Σᵢ wᵢ σᵢ ∫ ℓᵢ dt with σᵢ = 1 / (reference value of ∫ ℓᵢ dt) (see costs/normalization.h).

@@ -160,7 +160,7 @@ IdentifyProblem::IdentifyProblem(const IdentifySpec& spec) : spec_(spec) {
       throw std::invalid_argument("recording: times must increase (sample " + std::to_string(j) +
                                   ")");
   // KKT conditions of a bounded lower level would be complementarity conditions: the bounds
-  // are dropped and checked after the solve instead (DESIGN.md).
+  // are dropped and checked after the solve instead (docs/method.md).
   spec_.llp.joint_bounds = false;
   spec_.llp.velocity_bounds = false;
   reaching_ = std::make_unique<ReachingProblem>(spec_.llp);

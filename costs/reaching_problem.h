@@ -13,7 +13,7 @@
 // start posture and the goal hand position — what a recording fixes too — so weights identified
 // from a solved motion's recording come back unscaled. The ε terms regularise the modes that no
 // cost term sees (redundant muscle forces, the alternating mode of Ḟ, the joint null space of a
-// hand-only cost); DESIGN.md's numerics section gives ε ≈ 1e-6.
+// hand-only cost); docs/method.md ("Regularisation") says why the default ε is 1e-4.
 #ifndef INVOC_COSTS_REACHING_PROBLEM_H_
 #define INVOC_COSTS_REACHING_PROBLEM_H_
 

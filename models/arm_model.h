@@ -88,7 +88,9 @@ struct ArmModel {
   std::vector<Body> bodies;
   std::vector<Point> points;
   std::vector<MusclePair> muscles;
-  double muscle_regularization = 0.0;  ///< ε of ε‖F‖² (see DESIGN.md)
+  /// ε of ε‖F‖², as the model file declares it: printed in the summary; the solves take ε from
+  /// the problem file's `regularization` (docs/models.md, "muscles").
+  double muscle_regularization = 0.0;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in B (m/s²)
   std::map<std::string, double> parameters;
 

@@ -1,0 +1,5 @@
+# The docs match the project (tests/docs/docs_links_test.cc): relative Markdown links and their
+# anchors resolve, cited docs pages and sections exist, docs/models.md documents every model-file
+# key, and no file points outside the project. Reads the source tree only: no library.
+invoc_test_executable(docs_links_test
+  SOURCES docs_links_test.cc)
