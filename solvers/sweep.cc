@@ -630,10 +630,10 @@ SweepRun RunOne(SweepWorker& worker, int index, const std::vector<double>& start
   return run;
 }
 
-/// A run cut short by Ctrl-C is not a result: it is left for resume.
-bool InterruptedRun(const SweepRun& run) {
-  return Interrupted() && run.status == status::kInterrupted;
-}
+/// A run cut short by Ctrl-C is not a result: it is left for resume. Its status need not say
+/// "interrupted" (a KKT run whose lower level was stopped says lower_level_failed), so any run
+/// that did not succeed once the signal came is left: run again, it gives its own result.
+bool InterruptedRun(const SweepRun& run) { return Interrupted() && !run.success; }
 
 bool WriteAll(int fd, const std::string& s) { return WriteAllChecked(fd, s) == 0; }
 

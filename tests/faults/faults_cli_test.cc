@@ -357,32 +357,37 @@ TEST(Faults, WorkersDieWithTheirParent) {
 
 // Ctrl-C (SIGINT to the process group, as a terminal sends it) in the middle of a sweep: exit
 // 130, result.json summarises the finished runs and says how to resume; --resume then completes
-// to the runs of an uninterrupted sweep.
+// to the runs of an uninterrupted sweep. With worker processes (--jobs 2: the coordinator kills
+// them) and in one process (--jobs 1: the running solve stops at its next iteration).
 TEST(Faults, CtrlCDuringASweepSummarisesAndResumes) {
   TestFolder dir;
-  const fs::path file = SweepProblem(dir.path()), out = dir / "out";
+  const fs::path file = SweepProblem(dir.path());
   ASSERT_LE(Invoc(SweepArgs(file, dir / "reference", 16, 1), dir.path()).status, 1);
-  fs::create_directories(dir / "log");
-  const pid_t pid = SpawnInvoc(SweepArgs(file, out, 16, 2), dir / "log");
-  ASSERT_TRUE(WaitFor([&] {
-    return fs::exists(out / "results.jsonl") && Runs(out / "results.jsonl").size() >= 3;
-  }, 60));
-  ASSERT_EQ(::kill(-pid, SIGINT), 0);
-  const CliRun r = WaitInvoc(pid, dir / "log");
-  EXPECT_EQ(r.signal, 0);
-  ASSERT_EQ(r.status, 130) << r.err;
-  EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
-  const auto saved = Runs(out / "results.jsonl");
-  const Json summary = Json::parse(Slurp(out / "result.json"));
-  EXPECT_EQ(summary["interrupted"], true);
-  EXPECT_EQ(summary["runs_done"].get<std::size_t>(), saved.size());
-  EXPECT_LT(saved.size(), 16u) << "the sweep finished before the interrupt: nothing tested";
-  for (const auto& [i, run] : saved) EXPECT_NE(run["status"], "worker_crashed") << i;
-  EXPECT_TRUE(ChildrenOf(pid).empty());
-  const CliRun resumed = Invoc(SweepArgs(file, out, 16, 2) + " --resume", dir.path());
-  ASSERT_LE(resumed.status, 1) << resumed.err;
-  ExpectSameRuns(Runs(dir / "reference/results.jsonl"), Runs(out / "results.jsonl"), 16);
+  for (int jobs : {2, 1}) {
+    SCOPED_TRACE("--jobs " + std::to_string(jobs));
+    const fs::path out = dir / ("out" + std::to_string(jobs)), log = dir / ("log" + std::to_string(jobs));
+    fs::create_directories(log);
+    const pid_t pid = SpawnInvoc(SweepArgs(file, out, 16, jobs), log);
+    ASSERT_TRUE(WaitFor([&] {
+      return fs::exists(out / "results.jsonl") && Runs(out / "results.jsonl").size() >= 3;
+    }, 60));
+    ASSERT_EQ(::kill(-pid, SIGINT), 0);
+    const CliRun r = WaitInvoc(pid, log);
+    EXPECT_EQ(r.signal, 0);
+    ASSERT_EQ(r.status, 130) << r.err;
+    EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+    const auto saved = Runs(out / "results.jsonl");
+    const Json summary = Json::parse(Slurp(out / "result.json"));
+    EXPECT_EQ(summary["interrupted"], true);
+    EXPECT_EQ(summary["runs_done"].get<std::size_t>(), saved.size());
+    EXPECT_LT(saved.size(), 16u) << "the sweep finished before the interrupt: nothing tested";
+    for (const auto& [i, run] : saved) EXPECT_EQ(run["status"], "solved") << i;
+    EXPECT_TRUE(ChildrenOf(pid).empty());
+    const CliRun resumed = Invoc(SweepArgs(file, out, 16, jobs) + " --resume", dir.path());
+    ASSERT_LE(resumed.status, 1) << resumed.err;
+    ExpectSameRuns(Runs(dir / "reference/results.jsonl"), Runs(out / "results.jsonl"), 16);
+  }
 }
 
 // Ctrl-C during `invoc solve`: the last iterate is written with status interrupted, exit 130.

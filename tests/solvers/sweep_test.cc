@@ -107,6 +107,7 @@ TEST_P(Parallel, GivesTheSerialResults) {
   const auto starts = SweepStarts(SweepInit::kRandom, 3, 40, 3);
   SweepOptions serial;
   serial.results_path = TempPath("serial.jsonl");
+  serial.overwrite = true;  // both parameters write these files: the second replaces the first's
   SweepOptions parallel = serial;
   parallel.results_path = TempPath("parallel.jsonl");
   parallel.jobs = 4;
