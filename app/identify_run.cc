@@ -254,7 +254,7 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
   }
   // Ctrl-C or SIGTERM stopped a solve (the lower level, the KKT NLP or an inner solve): say so,
   // whatever word the method made of the stopped solve; the last iterate is written.
-  if (solvers::Interrupted() && !converged) {
+  if (solvers::Interrupted() && !converged && report.status != solvers::status::kInterrupted) {
     report.message = "interrupted by " + solvers::InterruptName(solvers::InterruptSignal()) +
                      " (" + report.status + ": " + report.message + ")";
     report.status = solvers::status::kInterrupted;

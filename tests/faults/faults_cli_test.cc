@@ -390,8 +390,9 @@ TEST(Faults, CtrlCDuringASweepSummarisesAndResumes) {
   }
 }
 
-// Ctrl-C during `invoc solve`: the last iterate is written with status interrupted, exit 130.
-TEST(Faults, CtrlCDuringASolveWritesTheLastIterate) {
+// Ctrl-C during `invoc solve` and `invoc identify`: the last iterate is written with status
+// interrupted, exit 130.
+TEST(Faults, CtrlCDuringASolveOrIdentifyWritesTheLastIterate) {
   TestFolder dir;
   // A solve that cannot converge (tol 1e-30) and so runs until interrupted.
   std::string text = Slurp(kPlanarReach);
@@ -419,6 +420,23 @@ TEST(Faults, CtrlCDuringASolveWritesTheLastIterate) {
   const std::string csv = Slurp(out / "trajectory.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), j["intervals"].get<int>() + 2);
   EXPECT_EQ(j["files"]["trajectory.csv"]["bytes"].get<std::size_t>(), csv.size());
+
+  // identify with the nested method on the human arm (~60 inner solves, a few seconds): the
+  // NLopt loop stops at its next evaluation; its files are written, status interrupted.
+  const fs::path id_out = dir / "identify";
+  fs::create_directories(dir / "log-identify");
+  const pid_t id = SpawnInvoc("identify " +
+                                  Quote(fs::path(kSourceDir) / "examples/identify-reach.yaml") +
+                                  " --method nested --quiet --out " + Quote(id_out),
+                              dir / "log-identify");
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ASSERT_EQ(::kill(id, SIGINT), 0);
+  const CliRun ri = WaitInvoc(id, dir / "log-identify");
+  EXPECT_EQ(ri.status, 130) << ri.err;
+  const Json ji = Json::parse(Slurp(id_out / "result.json"));
+  EXPECT_EQ(ji["status"], "interrupted") << ji["message"];
+  for (const char* name : {"trajectory.csv", "paths.svg", "single_terms.svg"})
+    EXPECT_EQ(ji["files"][name]["bytes"].get<std::size_t>(), Slurp(id_out / name).size()) << name;
 }
 
 // A full disk (RLIMIT_FSIZE): the sweep stops at the first failed journal write with a clear
