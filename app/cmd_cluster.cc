@@ -154,6 +154,12 @@ int RunCluster(const ClusterCommandOptions& opts) {
     recordings.push_back(r.recording);
   }
   const Clock::time_point t_load = Clock::now();
+  try {  // the work of the clustering, before any DTW runs (core/work_budget.h)
+    dsl::CheckClusterBudget(spec, paths);
+  } catch (const dsl::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
   const problems::DistanceMatrix d =
       problems::PairwiseDtw(paths, spec.cluster.dtw, spec.cluster.threads);
   const Clock::time_point t_matrix = Clock::now();
@@ -230,7 +236,8 @@ void RegisterClusterCommand(CommandRegistry& registry) {
       [&opts] { return RunCluster(opts); });
   cmd->add_option("FILE", opts.file, "cluster file (YAML, docs/sources.md)")->required();
   cmd->add_option("--out", opts.out, "output folder (default: results/<FILE stem>)");
-  cmd->add_option("--threads", opts.threads, "threads of the DTW matrix (default: all cores)");
+  cmd->add_option("--threads", opts.threads, "threads of the DTW matrix (default: all cores)")
+      ->check(CLI::Range(0, 256));
   cmd->footer("Writes clusters.csv, distances.csv, result.json, cluster_<c>.csv and clusters.svg "
               "into --out. Exit status: 0 success, 2 bad input.");
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "core/work_budget.h"
 #include "problems/dtw.h"
 #include "problems/trajectory_csv.h"
 
@@ -31,6 +32,9 @@ int RunDtw(const DtwOptions& opts) {
   } catch (const problems::DataError& e) {
     std::cerr << "invoc dtw: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const core::WorkBudgetError& e) {  // n·m cells beyond --max-work
+    std::cerr << "invoc dtw: --window: " << e.what() << "\n";
+    return kExitBadInput;
   }
 }
 }  // namespace
@@ -43,8 +47,9 @@ void RegisterDtwCommand(CommandRegistry& registry) {
       ->required();
   cmd->add_option("B", opts.b, "second trajectory CSV")->required();
   cmd->add_option("--window", opts.window,
-                  "Sakoe-Chiba band |i - j| <= W, widened by the length difference")
-      ->check(CLI::NonNegativeNumber);
+                  "Sakoe-Chiba band |i - j| <= W, widened by the length difference; bounds the "
+                  "work (n x (2W + 1) cells, checked against --max-work)")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--normalize-start", opts.normalize_start,
                 "subtract each path's first point before comparing");
   cmd->footer(

@@ -174,6 +174,12 @@ int RunPipeline(const PipelineOptions& opts) {
     paths.push_back(r.recording.hand);
     recordings.push_back(r.recording);
   }
+  try {  // the work of the clustering, before any DTW runs (core/work_budget.h)
+    dsl::CheckClusterBudget(spec.cluster, paths);
+  } catch (const dsl::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
   const problems::DistanceMatrix d = problems::PairwiseDtw(paths, copts.dtw, copts.threads);
   const problems::ClusterResult cl = problems::ClusterWithMatrix(paths, d, copts);
   const std::vector<costs::Recording> reps =
@@ -383,7 +389,8 @@ void RegisterPipelineCommand(CommandRegistry& registry) {
       [&opts] { return RunPipeline(opts); });
   cmd->add_option("FILE", opts.file, "pipeline file (YAML, docs/sources.md)")->required();
   cmd->add_option("--out", opts.out, "output folder (default: results/<FILE stem>)");
-  cmd->add_option("--threads", opts.threads, "threads of the DTW matrix (default: all cores)");
+  cmd->add_option("--threads", opts.threads, "threads of the DTW matrix (default: all cores)")
+      ->check(CLI::Range(0, 256));
   AddSolveLimitOptions(cmd, &opts.limits, true);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "core/work_budget.h"
 #include "app/identify_input.h"
 #include "app/output_folder.h"
 #include "app/result_files.h"
@@ -266,6 +267,13 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     input = LoadIdentifyInput(opts.file);
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
+    // --inits sizes the starts and one result record (~1 KiB) per run: checked before any
+    // allocation (core/work_budget.h).
+    const std::string excess = core::MemoryExcess(
+        core::NestedVectorBytes(opts.inits, input.spec.costs.size()) + 1024.0 * opts.inits,
+        "--inits " + std::to_string(opts.inits) + " (the runs' starts and results)",
+        "give fewer --inits");
+    if (!excess.empty()) throw std::invalid_argument(excess);
     starts = solvers::SweepStarts(init, static_cast<int>(input.spec.costs.size()), opts.inits,
                                   opts.seed);
   } catch (const dsl::InputError& e) {
@@ -517,8 +525,8 @@ void RegisterSweepCommand(CommandRegistry& registry) {
                                        "on the seed and i)");
   cmd->add_option("--jobs,-j", opts.jobs,
                   "parallel workers (forked processes sharing the set-up; default: the number "
-                  "of cores)")
-      ->check(CLI::NonNegativeNumber);
+                  "of cores; at most 256)")
+      ->check(CLI::Range(0, 256));
   cmd->add_flag("--resume", opts.resume,
                 "keep the runs already in DIR/results.jsonl and run only the missing ones (and "
                 "those whose worker crashed, up to 2 attempts per run); the journal must be of "

@@ -11,6 +11,7 @@ add_library(invoc_core
   block_nlp_stack.cc
   transcription.cc
   kkt.cc
+  work_budget.cc
 )
 add_library(invoc::core ALIAS invoc_core)
 target_include_directories(invoc_core PUBLIC ${INVOC_ROOT})

@@ -1,5 +1,7 @@
 #include "dsl/problem_loader.h"
 
+#include "core/work_budget.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -23,6 +25,9 @@ namespace fs = std::filesystem;
 /// Upper bound of discretization.intervals (docs/formats.md, "Input limits"); the benchmarks
 /// use N ≤ 200.
 constexpr int kMaxIntervals = 10000;
+
+/// Upper bound of discretization.duration (s).
+constexpr double kMaxDuration = 3600.0;
 
 Location LocationOf(const YAML::Node& n) {
   if (!n.IsDefined()) return {};
@@ -71,6 +76,11 @@ class ProblemParser {
     ParseSource(root["source"], &spec);
     ParseIdentify(root["identify"], &spec);
     if (root["transfer"]) spec.transfer = ParseTransferBlock(file_, root["transfer"]);
+    // The duration search starts at the given duration: beyond max_duration, it sets the
+    // transfer's samples.
+    if (spec.transfer && spec.duration && *spec.duration > spec.transfer->max_duration)
+      CheckTransferBudget(file_, root["discretization"]["duration"], *spec.transfer,
+                          *spec.duration);
     return spec;
   }
 
@@ -176,6 +186,7 @@ class ProblemParser {
     spec->discretization_where = LocationOf(d);
     if (d["intervals"]) {
       spec->intervals = Integer(d["intervals"], "discretization.intervals");
+      spec->intervals_where = LocationOf(d["intervals"]);
       // The NLP has O(N) variables and a KKT system of O(N) non-zeros per variable block: a
       // mistyped 1e9 would exhaust memory long before Ipopt could report anything.
       if (spec->intervals < 1 || spec->intervals > kMaxIntervals)
@@ -190,6 +201,10 @@ class ProblemParser {
     if (d["duration"]) {
       const double t = Number(d["duration"], "discretization.duration");
       if (!(t > 0.0)) throw Error(d["duration"], "discretization.duration: must be positive (s)");
+      // A reach of an hour is no reach; the bound keeps the transfer's samples (T × rate) and
+      // the identify source's resampling finite.
+      if (t > kMaxDuration)
+        throw Error(d["duration"], "discretization.duration: at most 3600 s, got " + d["duration"].Scalar());
       spec->duration = t;
     }
   }
@@ -337,7 +352,8 @@ class ProblemParser {
     }
     if (s["max_iter"]) {
       spec->solver.max_iter = Integer(s["max_iter"], "solver.max_iter");
-      if (spec->solver.max_iter < 0) throw Error(s["max_iter"], "solver.max_iter: must be >= 0");
+      if (spec->solver.max_iter < 0 || spec->solver.max_iter > 1000000)
+        throw Error(s["max_iter"], "solver.max_iter: must be in 0..1000000");
     }
     if (s["max_cpu_time"]) {
       spec->solver.max_cpu_time = Number(s["max_cpu_time"], "solver.max_cpu_time");
@@ -401,6 +417,8 @@ class ProblemParser {
     if (t["rate"]) {
       src.rate = Number(t["rate"], "source.tracking.rate");
       if (!(src.rate > 0.0)) throw Error(t["rate"], "source.tracking.rate: must be positive (Hz)");
+      if (src.rate > 100000.0)
+        throw Error(t["rate"], "source.tracking.rate: at most 100000 Hz, got " + t["rate"].Scalar());
     }
     spec->source = src;
   }
@@ -428,8 +446,8 @@ class ProblemParser {
                                 solvers::NloptAlgorithmNames());
     if (i["max_evaluations"]) {
       id.max_evaluations = Integer(i["max_evaluations"], "identify.max_evaluations");
-      if (id.max_evaluations < 1)
-        throw Error(i["max_evaluations"], "identify.max_evaluations: must be at least 1");
+      if (id.max_evaluations < 1 || id.max_evaluations > 1000000)
+        throw Error(i["max_evaluations"], "identify.max_evaluations: must be in 1..1000000");
     }
     if (i["max_time"]) {
       id.max_time = Number(i["max_time"], "identify.max_time");
@@ -556,6 +574,20 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
       throw spec.ErrorAt(c.where, "costs." + c.name + ": " + e.what());
     }
   }
+  // intervals × the model's state per node (s = 4·dof + 2·muscle pairs variables) sets the NLP
+  // and Ipopt's factorisation. Measured peak per interval (N 250..2000, 3 iterations): planar
+  // 2-link (s = 8) 14 KB, human arm (s = 34) 92 KB, i.e. ≈ 1460·s + 37·s² bytes; estimated at
+  // about twice that, 3000·s + 80·s², over a base of 32 MiB.
+  const double state = 4.0 * model.dof() + 2.0 * model.muscles.size();
+  const std::string excess = core::MemoryExcess(
+      32.0 * (1 << 20) + spec.intervals * (3000.0 * state + 80.0 * state * state),
+      "the NLP of " + std::to_string(spec.intervals) + " intervals of model " + model.name,
+      "lower discretization.intervals");
+  if (!excess.empty())
+    throw spec.ErrorAt(spec.intervals_where.line ? spec.intervals_where
+                       : spec.discretization_where.line ? spec.discretization_where
+                                                        : spec.root_where,
+                       "discretization.intervals: " + excess);
 }
 
 costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {

@@ -142,6 +142,7 @@ struct ProblemSpec {
   core::Scheme scheme = core::Scheme::kTrapezoidal;
   std::optional<double> duration;  ///< s; required for solve
   Location discretization_where;
+  Location intervals_where;  ///< the `intervals` value (unset: the default N)
 
   std::optional<EndpointSpec> start, goal;
   Location task_where;

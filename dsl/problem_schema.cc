@@ -11,11 +11,12 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"parameters", "map", "{}",
        "overrides of the model file's parameters, name: number (SI units, as in the model file)"},
       {"discretization", "map", "{}", "time grid of the transcription"},
-      {"discretization.intervals", "integer", "50", "number of intervals N (nodes 0..N), >= 1"},
+      {"discretization.intervals", "integer", "50", "number of intervals N (nodes 0..N), 1..10000: the NLP grows as N x the model's state"},
       {"discretization.scheme", "string", "trapezoidal",
        "integration scheme: trapezoidal | euler | hermite-simpson"},
       {"discretization.duration", "number", "",
-       "duration T of the motion (s), > 0; required for solve, an identify source may supply it"},
+       "duration T of the motion (s), > 0 and <= 3600; required for solve, an identify source may "
+       "supply it"},
       {"task", "map", "",
        "start and goal of the reach, both at rest (zero velocity and acceleration); required "
        "for solve"},
@@ -41,7 +42,7 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"solver.ipopt", "map", "{}",
        "Ipopt options, name: value; any option passes through to Ipopt (tol, "
        "obj_scaling_factor, mumps_pivot_order, ...)"},
-      {"solver.max_iter", "integer", "3000", "iteration limit (Ipopt's max_iter)"},
+      {"solver.max_iter", "integer", "3000", "iteration limit (Ipopt's max_iter), 0..1000000"},
       {"solver.max_cpu_time", "number", "1e6", "CPU-time limit in seconds (Ipopt's max_cpu_time)"},
       {"solver.max_wall_time", "number", "",
        "wall-clock limit of each solve in seconds (checked by invoc once per Ipopt iteration)"},
@@ -67,7 +68,7 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"source.tracking.time_unit", "string", "s",
        "unit of the time column of a column-mapped file: s | ms (converted to s)"},
       {"source.tracking.rate", "number", "",
-       "sampling rate (Hz) of a file without a time column, > 0"},
+       "sampling rate (Hz) of a file without a time column, > 0 and <= 100000"},
       {"source.robot", "map", "",
        "transfer: the robot task (identified weights, start and goal on the robot, or a human "
        "reach mapped into the robot's workspace)"},
@@ -118,7 +119,7 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "nested methods: the NLopt algorithm (LN_COBYLA for nested, LD_SLSQP for "
        "nested-gradient when absent)"},
       {"identify.max_evaluations", "integer", "300",
-       "nested methods: the limit of outer objective evaluations, >= 1"},
+       "nested methods: the limit of outer objective evaluations, 1..1000000"},
       {"identify.max_time", "number", "",
        "nested methods: wall-clock limit of the whole outer loop in seconds (NLopt's maxtime)"},
       {"identify.initial_weights", "string or map", "costs",
@@ -136,16 +137,17 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "constrain the smoothing fit to zero velocity and acceleration at both ends (the lower "
        "level's own boundary conditions)"},
       {"transfer", "map", "{}", "transfer: duration search, controller and margins"},
-      {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0"},
+      {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0 and <= 10000; (max_duration + settle) x "
+       "rate controller samples, checked against --max-memory and --max-work"},
       {"transfer.kp", "number", "20", "P gain (1/s) of the simulated joint controller, > 0"},
       {"transfer.duration_factor", "number", "1.25",
-       "growth of the duration per round while a velocity limit is active, > 1"},
-      {"transfer.max_duration", "number", "30", "longest duration tried (s)"},
+       "growth of the duration per round while a velocity limit is active, > 1 and <= 10"},
+      {"transfer.max_duration", "number", "30", "longest duration tried (s), > 0 and <= 3600"},
       {"transfer.velocity_margin", "number", "0.01",
        "accept a duration when peak |dq/dt| / limit < 1 - margin on the sampled output"},
       {"transfer.joint_margin", "number", "0.1",
        "deg: the OCP's joint ranges are the model's shrunk by this at both ends, >= 0"},
-      {"transfer.settle", "number", "1", "s simulated after the reference has stopped, >= 0"},
+      {"transfer.settle", "number", "1", "s simulated after the reference has stopped, 0..3600"},
   };
   return schema;
 }

@@ -3,13 +3,16 @@
 #include <Eigen/Dense>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "dsl/model_loader.h"
 #include "dsl/problem_schema.h"
 #include "models/urdf_import.h"
+#include "core/work_budget.h"
 #include "problems/path_checks.h"
+#include "problems/robot_execution.h"
 
 namespace invoc::dsl {
 namespace {
@@ -19,6 +22,12 @@ namespace fs = std::filesystem;
 Location Where(const YAML::Node& n) {
   if (!n.IsDefined() || n.Mark().line < 0) return {};
   return {n.Mark().line + 1, n.Mark().column + 1};
+}
+
+std::string Short(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 class Reader {
@@ -236,15 +245,25 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
   CheckMapKeys(file, node, "transfer", SectionKeys("transfer"));
   TransferSpec t;
   t.where = Where(node);
-  if (node["rate"]) t.rate = r.Positive(node["rate"], "transfer.rate");
+  // Ranges (docs/dsl.md): the rate, the longest duration and the settling time set the number
+  // of controller samples, (max_duration + settle) × rate, checked against the memory and work
+  // budget below.
+  auto at_most = [&](const char* key, double v, double hi, const char* unit) {
+    if (v > hi)
+      throw r.Error(node[key], std::string("transfer.") + key + ": at most " + Short(hi) + " " +
+                                   unit + ", got " + node[key].Scalar());
+    return v;
+  };
+  if (node["rate"]) t.rate = at_most("rate", r.Positive(node["rate"], "transfer.rate"), 10000, "Hz");
   if (node["kp"]) t.kp = r.Positive(node["kp"], "transfer.kp");
   if (node["duration_factor"]) {
     t.duration_factor = r.Number(node["duration_factor"], "transfer.duration_factor");
-    if (!(t.duration_factor > 1.0))
-      throw r.Error(node["duration_factor"], "transfer.duration_factor: must be > 1");
+    if (!(t.duration_factor > 1.0) || t.duration_factor > 10.0)
+      throw r.Error(node["duration_factor"], "transfer.duration_factor: must be > 1 and <= 10");
   }
   if (node["max_duration"])
-    t.max_duration = r.Positive(node["max_duration"], "transfer.max_duration");
+    t.max_duration = at_most(
+        "max_duration", r.Positive(node["max_duration"], "transfer.max_duration"), 3600, "s");
   if (node["velocity_margin"]) {
     t.velocity_margin = r.Number(node["velocity_margin"], "transfer.velocity_margin");
     if (t.velocity_margin < 0 || t.velocity_margin >= 1)
@@ -258,8 +277,30 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
   if (node["settle"]) {
     t.settle = r.Number(node["settle"], "transfer.settle");
     if (t.settle < 0) throw r.Error(node["settle"], "transfer.settle: must be >= 0 (s)");
+    at_most("settle", t.settle, 3600, "s");
   }
+  CheckTransferBudget(file, node, t, t.max_duration);
   return t;
+}
+
+void CheckTransferBudget(const std::string& file, const YAML::Node& at, const TransferSpec& t,
+                         double duration) {
+  const problems::ExecutionEstimate e =
+      problems::EstimateExecution(duration, t.settle, t.rate, kNominalTransferJoints);
+  const std::string what = "the transfer's execution (" + Short(e.executed_samples) +
+                           " controller samples: " + Short(duration) + " s + settle " +
+                           Short(t.settle) + " s at " + Short(t.rate) + " Hz)";
+  const std::string remedy = "lower transfer.rate, transfer.settle or transfer.max_duration";
+  std::string excess = core::MemoryExcess(e.bytes, what, remedy);
+  if (excess.empty()) excess = core::WorkExcess(e.steps, what, remedy);
+  if (excess.empty()) return;
+  // At the key that contributes most: the rate if given, else the settling time, else the
+  // longest duration, else the block.
+  YAML::Node key = at;
+  if (at.IsMap())
+    for (const char* k : {"max_duration", "settle", "rate"})
+      if (at[k]) key.reset(at[k]);  // reset: Node's operator= would assign into `at`
+  throw ErrorAt(file, key, excess);
 }
 
 bool IsUrdfPath(const std::string& path) { return fs::path(path).extension() == ".urdf"; }

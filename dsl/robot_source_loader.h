@@ -26,8 +26,20 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
                                  const costs::CostRegistry& registry,
                                  std::vector<CostSpec>* costs);
 
-/// Parses the `transfer:` block.
+/// Parses the `transfer:` block (ranges in docs/dsl.md) and checks its controller samples at the
+/// longest duration, max_duration, with CheckTransferBudget.
 TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node);
+
+/// Joints assumed when a transfer's samples are estimated before the robot is loaded (the
+/// iCub arm has 7; the run checks again with the robot's own count).
+inline constexpr int kNominalTransferJoints = 7;
+
+/// Throws an InputError at `at` (the transfer block's rate, settle or max_duration key when it
+/// is a map, else the node itself) when the transfer's execution at `duration` s
+/// (problems::EstimateExecution) exceeds the memory or work budget (core/work_budget.h); the
+/// message names the keys that shrink it and --max-memory / --max-work.
+void CheckTransferBudget(const std::string& file, const YAML::Node& at, const TransferSpec& t,
+                         double duration);
 
 /// True for a path ending in ".urdf".
 bool IsUrdfPath(const std::string& path);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,12 +11,20 @@
 #include "dsl/model_loader.h"
 #include "dsl/yaml_error.h"
 #include "dsl/yaml_guard.h"
+#include "core/work_budget.h"
 #include "problems/path_checks.h"
 
 namespace invoc::dsl {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Ranges of the clustering keys (docs/sources.md): k beyond 1000 clusters is no longer a
+/// grouping; a window beyond the 10^6 rows of a CSV file is no band; threads beyond 256 only
+/// add stacks.
+constexpr int kMaxClusters = 1000;
+constexpr int kMaxWindow = 1000000;
+constexpr int kMaxThreads = 256;
 
 /// Typed scalar access with errors at the node.
 class Reader {
@@ -58,6 +67,34 @@ class Reader {
       throw ErrorAt(file_, n,
                     where + ": expected an integer (|n| <= 1e9), got '" + n.Scalar() + "'");
     return static_cast<int>(v);
+  }
+  /// An integer in [lo, hi] (docs/sources.md lists each key's range).
+  int IntegerIn(const YAML::Node& n, const std::string& where, int lo, int hi) const {
+    const int v = Integer(n, where);
+    if (v < lo || v > hi)
+      throw ErrorAt(file_, n, where + ": must be in " + std::to_string(lo) + ".." +
+                                  std::to_string(hi) + ", got " + n.Scalar());
+    return v;
+  }
+  /// A number in (0, hi] or [0, hi] (rates, durations).
+  double PositiveUpTo(const YAML::Node& n, const std::string& where, double hi,
+                      const std::string& unit) const {
+    return AtMost(Positive(n, where), n, where, hi, unit);
+  }
+  double NonNegativeUpTo(const YAML::Node& n, const std::string& where, double hi,
+                         const std::string& unit) const {
+    return AtMost(NonNegative(n, where), n, where, hi, unit);
+  }
+  double AtMost(double v, const YAML::Node& n, const std::string& where, double hi,
+                const std::string& unit) const {
+    if (v > hi)
+      throw ErrorAt(file_, n, where + ": at most " + Short(hi) + " " + unit + ", got " + n.Scalar());
+    return v;
+  }
+  static std::string Short(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
   }
   /// A random seed: an integer in 0..2^53 (every such double is exact).
   std::uint64_t Seed(const YAML::Node& n, const std::string& where) const {
@@ -127,30 +164,36 @@ void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& wher
     } else {
       o->k = r.Integer(c["k"], where + ".k");
       if (o->k < 1) throw ErrorAt(r.file(), c["k"], where + ".k: must be >= 1 or 'auto'");
+      if (o->k > kMaxClusters)
+        throw ErrorAt(r.file(), c["k"], where + ".k: must be in 1.." +
+                                            std::to_string(kMaxClusters) + " or 'auto'");
     }
   }
   if (c["k_range"]) {
     r.Numbers(c["k_range"], where + ".k_range", 2);  // a list of two numbers
     o->k_min = r.Integer(c["k_range"][0], where + ".k_range[0]");
     o->k_max = r.Integer(c["k_range"][1], where + ".k_range[1]");
-    if (o->k_min < 2 || o->k_max < o->k_min)
-      throw ErrorAt(r.file(), c["k_range"], where + ".k_range: expected [min, max] with 2 <= min <= max");
+    if (o->k_min < 2 || o->k_max < o->k_min || o->k_max > kMaxClusters)
+      throw ErrorAt(r.file(), c["k_range"],
+                    where + ".k_range: expected [min, max] with 2 <= min <= max <= " +
+                        std::to_string(kMaxClusters));
   }
   if (c["method"])
     o->method = problems::ParseClusterMethod(
         r.Enum(c["method"], where + ".method", {"kmeans", "kmedoids"}));
-  if (c["window"]) o->dtw.window = r.Integer(c["window"], where + ".window");
+  // The band bounds the DTW work (and DBA's memory): -1 is no band.
+  if (c["window"]) o->dtw.window = r.IntegerIn(c["window"], where + ".window", -1, kMaxWindow);
   if (c["normalize_start"])
     o->dtw.normalize_start = r.Bool(c["normalize_start"], where + ".normalize_start");
   if (c["seed"]) o->seed = r.Seed(c["seed"], where + ".seed");
-  if (c["restarts"]) o->restarts = r.Integer(c["restarts"], where + ".restarts");
+  if (c["restarts"]) o->restarts = r.IntegerIn(c["restarts"], where + ".restarts", 1, 1000);
   if (c["max_iterations"])
-    o->max_iterations = r.Integer(c["max_iterations"], where + ".max_iterations");
+    o->max_iterations = r.IntegerIn(c["max_iterations"], where + ".max_iterations", 1, 10000);
   if (c["dba_iterations"])
-    o->dba_iterations = r.Integer(c["dba_iterations"], where + ".dba_iterations");
-  if (c["threads"]) o->threads = r.Integer(c["threads"], where + ".threads");
+    o->dba_iterations = r.IntegerIn(c["dba_iterations"], where + ".dba_iterations", 0, 1000);
+  if (c["threads"]) o->threads = r.IntegerIn(c["threads"], where + ".threads", 0, kMaxThreads);
   if (c["representative_rate"])
-    *rate = r.Positive(c["representative_rate"], where + ".representative_rate");
+    *rate = r.PositiveUpTo(c["representative_rate"], where + ".representative_rate", 10000, "Hz");
 }
 
 }  // namespace
@@ -214,14 +257,17 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
       r.Keys(s, w + ".speed", {"low", "high", "smoothing"});
       if (s["low"]) k.speed_low = r.Positive(s["low"], w + ".speed.low");
       if (s["high"]) k.speed_high = r.Positive(s["high"], w + ".speed.high");
-      if (s["smoothing"]) k.smoothing = r.Integer(s["smoothing"], w + ".speed.smoothing");
+      if (s["smoothing"])
+        k.smoothing = r.IntegerIn(s["smoothing"], w + ".speed.smoothing", 0, 100000);
     }
-    if (t["min_duration"]) k.min_duration = r.NonNegative(t["min_duration"], w + ".min_duration");
+    if (t["min_duration"])
+      k.min_duration = r.NonNegativeUpTo(t["min_duration"], w + ".min_duration", 3600, "s");
     if (t["shoulder_origin"])
       k.shoulder_origin = problems::ParseShoulderOrigin(
           r.Enum(t["shoulder_origin"], w + ".shoulder_origin", {"frame", "mean", "median"}));
-    if (t["rest_window"]) k.rest_window = r.NonNegative(t["rest_window"], w + ".rest_window");
-    if (t["rate"]) k.rate = r.NonNegative(t["rate"], w + ".rate");
+    if (t["rest_window"])
+      k.rest_window = r.NonNegativeUpTo(t["rest_window"], w + ".rest_window", 3600, "s");
+    if (t["rate"]) k.rate = r.NonNegativeUpTo(t["rate"], w + ".rate", 10000, "Hz");
     return o;
   }
   o.format = t["columns"] ? problems::TrackingFormat::kColumns
@@ -236,7 +282,7 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     for (std::size_t i = 0; i < fs_node.size(); ++i)
       o.files.push_back(r.Path(fs_node[i], w + ".files[" + std::to_string(i) + "]", true));
   }
-  if (t["rate"]) o.rate = r.NonNegative(t["rate"], w + ".rate");
+  if (t["rate"]) o.rate = r.NonNegativeUpTo(t["rate"], w + ".rate", 100000, "Hz");
   if (o.format == problems::TrackingFormat::kColumns) {
     const YAML::Node c = RequireKey(file, t, w, "columns");
     r.Keys(c, w + ".columns", {"time", "hand", "elbow", "delimiter"});
@@ -296,7 +342,18 @@ ClusterFileSpec ParseClusterFile(const std::string& text, const std::string& lab
       ParseClusterOptions(r, root["cluster"], "cluster", &spec.cluster,
                           &spec.representative_rate, false);
   }
+  // Where a clustering beyond the work budget is reported: the window (the key that bounds it
+  // most), else the options, else the source.
+  const YAML::Node c = src["cluster"] ? src["cluster"] : root["cluster"];
+  spec.budget_mark = c && c["window"] ? c["window"].Mark() : c ? c.Mark() : src.Mark();
   return spec;
+}
+
+void CheckClusterBudget(const ClusterFileSpec& spec, const std::vector<problems::Path3>& paths) {
+  const problems::ClusterEstimate e = problems::EstimateCluster(paths, spec.cluster);
+  std::string excess = core::MemoryExcess(e.bytes, e.what, e.remedy);
+  if (excess.empty()) excess = core::WorkExcess(e.cells, e.what, e.remedy);
+  if (!excess.empty()) throw ErrorAt(spec.file, spec.budget_mark, excess);
 }
 
 ClusterFileSpec LoadClusterFile(const std::string& path) {
@@ -323,11 +380,11 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
     throw;
   }
   if (root["seed"]) s.seed = r.Seed(root["seed"], "seed");
-  if (root["intervals"]) s.intervals = r.Integer(root["intervals"], "intervals");
+  if (root["intervals"]) s.intervals = r.IntegerIn(root["intervals"], "intervals", 1, 10000);
   if (root["regularization"]) s.regularization = r.Positive(root["regularization"], "regularization");
   if (const YAML::Node t = root["tracker"]) {
     r.Keys(t, "tracker", {"rate", "noise_mm", "joints", "shoulder_width"});
-    if (t["rate"]) s.rate = r.Positive(t["rate"], "tracker.rate");
+    if (t["rate"]) s.rate = r.PositiveUpTo(t["rate"], "tracker.rate", 1000, "Hz");
     if (t["noise_mm"]) s.noise_mm = r.NonNegative(t["noise_mm"], "tracker.noise_mm");
     if (t["shoulder_width"]) s.shoulder_width = r.Positive(t["shoulder_width"], "tracker.shoulder_width");
     if (const YAML::Node j = t["joints"]) {
@@ -343,8 +400,9 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
   r.Keys(sub, "subjects",
          {"count", "repetitions", "start_q", "start_spread", "goal_spread", "duration_spread",
           "time_warp", "rest", "shoulder", "position_spread", "heading_spread"});
-  if (sub["count"]) s.subjects = r.Integer(sub["count"], "subjects.count");
-  if (sub["repetitions"]) s.repetitions = r.Integer(sub["repetitions"], "subjects.repetitions");
+  if (sub["count"]) s.subjects = r.IntegerIn(sub["count"], "subjects.count", 1, 10000);
+  if (sub["repetitions"])
+    s.repetitions = r.IntegerIn(sub["repetitions"], "subjects.repetitions", 1, 10000);
   const YAML::Node q = RequireKey(path, sub, "subjects", "start_q");
   s.start_q = r.Numbers(q, "subjects.start_q");
   if (static_cast<int>(s.start_q.size()) != s.model.dof())
@@ -363,7 +421,7 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
     if (s.time_warp >= 1)
       throw ErrorAt(path, sub["time_warp"], "subjects.time_warp: must be < 1 (monotone warp)");
   }
-  if (sub["rest"]) s.rest = r.NonNegative(sub["rest"], "subjects.rest");
+  if (sub["rest"]) s.rest = r.NonNegativeUpTo(sub["rest"], "subjects.rest", 60, "s");
   if (sub["shoulder"]) s.shoulder = r.Point(sub["shoulder"], "subjects.shoulder");
   if (sub["position_spread"])
     s.position_spread = r.NonNegative(sub["position_spread"], "subjects.position_spread");
@@ -379,7 +437,8 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
     const std::string w = "motions." + m.name;
     r.Keys(kv.second, w, {"goal", "duration", "weights"});
     m.goal = r.Point(RequireKey(path, kv.second, w, "goal"), w + ".goal");
-    m.duration = r.Positive(RequireKey(path, kv.second, w, "duration"), w + ".duration");
+    m.duration =
+        r.PositiveUpTo(RequireKey(path, kv.second, w, "duration"), w + ".duration", 600, "s");
     const YAML::Node ws = RequireKey(path, kv.second, w, "weights");
     if (!ws.IsMap() || ws.size() == 0)
       throw ErrorAt(path, ws, w + ".weights: expected a map term -> weight");
@@ -395,12 +454,26 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
   }
   if (const YAML::Node sv = root["solver"]) {
     r.Keys(sv, "solver", {"ipopt", "max_iter"});
-    if (sv["max_iter"]) out.max_iter = r.Integer(sv["max_iter"], "solver.max_iter");
+    if (sv["max_iter"]) out.max_iter = r.IntegerIn(sv["max_iter"], "solver.max_iter", 1, 1000000);
     if (sv["ipopt"]) {
       if (!sv["ipopt"].IsMap()) throw ErrorAt(path, sv["ipopt"], "solver.ipopt: expected a map");
       for (const auto& kv : sv["ipopt"]) out.ipopt[kv.first.Scalar()] = kv.second.Scalar();
     }
   }
+  // The set's size follows from several keys; the message points at the count of subjects (or
+  // the subjects map) and names the others.
+  const problems::SyntheticEstimate e = problems::EstimateSynthetic(s);
+  const YAML::Node at = sub["count"] ? sub["count"] : sub;
+  if (e.demonstrations > problems::kMaxDemonstrations)
+    throw ErrorAt(path, at,
+                  "subjects: " + std::to_string(static_cast<long long>(e.demonstrations)) +
+                      " demonstrations (count x repetitions x " + std::to_string(s.types.size()) +
+                      " motion types), each a forward solve; at most 10000 in one set (split it "
+                      "into several files with different seeds)");
+  const std::string excess = core::MemoryExcess(
+      e.bytes, "the set's " + std::to_string(static_cast<long long>(e.frames)) + " frames",
+      "lower tracker.rate or subjects.count");
+  if (!excess.empty()) throw ErrorAt(path, at, "subjects: " + excess);
   return out;
 }
 

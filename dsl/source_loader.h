@@ -28,6 +28,7 @@ struct ClusterFileSpec {
   problems::TrackingSourceOptions tracking;
   problems::ClusterOptions cluster;
   double representative_rate = 50.0;        ///< Hz of the representatives' recordings
+  YAML::Mark budget_mark;  ///< the `window` key, else the cluster options: CheckClusterBudget
 };
 
 /// An `invoc synth` file: the set's description and the forward solver's Ipopt options.
@@ -49,6 +50,11 @@ ClusterFileSpec LoadClusterFile(const std::string& path);
 ClusterFileSpec ParseClusterFile(const std::string& yaml_text, const std::string& file_label,
                                  const std::string& directory,
                                  const std::vector<std::string>& extra_keys = {});
+
+/// Checks the clustering of `paths` (the recordings the source gave) against the work budget
+/// (core/work_budget.h) before any DTW runs: an InputError at the file's `window` key (or its
+/// cluster options) that names the keys that shrink the work and --max-memory / --max-work.
+void CheckClusterBudget(const ClusterFileSpec& spec, const std::vector<problems::Path3>& paths);
 
 /// Loads the model too (the file's `model:`, default human-arm).
 SynthFileSpec LoadSynthFile(const std::string& path);

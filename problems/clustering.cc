@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/work_budget.h"
 #include "problems/tum_kitchen.h"
 
 namespace invoc::problems {
@@ -268,9 +269,54 @@ Path3 DbaBarycentre(const std::vector<const Path3*>& members_in, Path3 centre, i
   return centre;
 }
 
+ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& o) {
+  ClusterEstimate e;
+  const PairwiseEstimate matrix = EstimatePairwiseDtw(paths, o.dtw);
+  const double n = paths.size();
+  std::size_t longest = 0;
+  for (const Path3& p : paths) longest = std::max(longest, p.size());
+  // k values tried and the largest.
+  const int n_int = static_cast<int>(std::min<std::size_t>(paths.size(), 1 << 30));
+  const int lo = o.k > 0 ? o.k : std::max(2, o.k_min);
+  const int hi = o.k > 0 ? o.k : std::max(lo, std::min(n_int - 1, o.k_max));
+  const double ks = hi - lo + 1.0, k_sum = ks * (lo + hi) / 2.0;
+  // One DTW between two paths, at most (a centre is as long as the path it started from).
+  const double pair = DtwCells(longest, longest, o.dtw.window);
+  double rounds = 0.0;
+  if (o.method == ClusterMethod::kKMeans) {
+    // Per round: n assignments to each of k centres, and per DBA iteration one alignment of
+    // each member plus the two DTW sums that accept or reject the update.
+    const double per_round_k = n * pair;  // × (k + dba_iterations + 2)
+    rounds = std::max(1, o.restarts) * double(std::max(0, o.max_iterations) + 1) * per_round_k *
+             (k_sum + ks * (std::max(0, o.dba_iterations) + 2.0));
+  } else {
+    // PAM: BUILD k·n² look-ups, then ≤ 100 passes of k·n swaps of an n·k total.
+    rounds = 101.0 * n * n * (k_sum * hi);
+  }
+  e.cells = matrix.cells + rounds + ks * n * n * hi;  // + silhouettes
+  e.bytes = matrix.bytes + core::VectorBytes(n * n) +
+            DtwAlignmentBytes(longest, longest, o.dtw.window) +
+            // the restarts' labels and centres (k paths of the longest length, twice)
+            2.0 * hi * core::VectorBytes(double(longest), 24.0);
+  e.what = "clustering " + std::to_string(paths.size()) + " motions of up to " +
+           std::to_string(longest) + " samples (k " + std::to_string(lo) + ".." +
+           std::to_string(hi) + ", window " +
+           (o.dtw.window < 0 ? std::string("none") : std::to_string(o.dtw.window)) + ")";
+  e.remedy = o.method == ClusterMethod::kKMeans
+                 ? "set a DTW window, fewer restarts, max_iterations or dba_iterations, a "
+                   "smaller k_range, or downsample the recordings"
+                 : "set a DTW window, a smaller k_range, or cluster fewer motions";
+  return e;
+}
+
 ClusterResult ClusterWithMatrix(const std::vector<Path3>& paths, const DistanceMatrix& d,
                                 const ClusterOptions& o) {
   const int n = paths.size();
+  {
+    const ClusterEstimate e = EstimateCluster(paths, o);
+    core::CheckMemory(e.bytes, e.what, e.remedy);
+    core::CheckWork(e.cells, e.what, e.remedy);
+  }
   if (n < 2) throw std::invalid_argument("clustering needs at least 2 motions, got " +
                                          std::to_string(n));
   if (d.n != paths.size()) throw std::invalid_argument("distance matrix of the wrong size");

@@ -55,7 +55,19 @@ struct ClusterResult {
   DistanceMatrix distances;
 };
 
-/// Clusters `paths` (needs n ≥ 2; k ≤ n). std::invalid_argument for bad sizes.
+/// The work of Cluster (the matrix included) on `paths`: an upper bound on its DTW cells
+/// (restarts × max_iterations rounds of assignment and DBA for every k tried, PAM's swaps as
+/// distance look-ups) and on its peak memory (the matrix twice — the caller's and the result's
+/// copy — and the largest warping path of DBA).
+struct ClusterEstimate {
+  double cells = 0.0, bytes = 0.0;
+  std::string what;    ///< "clustering 40 motions of up to 300 samples (k 2..8, ...)"
+  std::string remedy;  ///< the keys that shrink it
+};
+ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& options);
+
+/// Clusters `paths` (needs n ≥ 2; k ≤ n). std::invalid_argument for bad sizes;
+/// core::WorkBudgetError (before the work starts) when EstimateCluster exceeds the budget.
 ClusterResult Cluster(const std::vector<Path3>& paths, const ClusterOptions& options = {});
 
 /// Same with a precomputed matrix of the same paths (saves the O(n²) DTW runs).

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/work_budget.h"
+
 namespace invoc::problems {
 namespace {
 
@@ -136,6 +138,8 @@ Path3 StartNormalized(const Path3& path) {
 }
 
 double Dtw(const Path3& a, const Path3& b, const DtwOptions& options) {
+  core::CheckWork(DtwCells(a.size(), b.size(), options.window), DtwSizeText(a.size(), b.size(), options.window),
+                  "set a DTW window or downsample the recordings");
   return DtwKernel(a, b, options, kInf, &ThreadScratch());
 }
 
@@ -203,11 +207,31 @@ double LbKeogh(const Path3& a_in, const Envelope& env, const DtwOptions& options
   return sum;
 }
 
+PairwiseEstimate EstimatePairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& options) {
+  PairwiseEstimate e;
+  const double n = paths.size();
+  double longest = 0;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    longest = std::max<double>(longest, paths[i].size());
+    for (std::size_t j = i + 1; j < paths.size(); ++j)
+      e.cells += DtwCells(paths[i].size(), paths[j].size(), options.window);
+  }
+  // The matrix, and per thread the kernel's scratch: both paths as six coordinate arrays and
+  // three anti-diagonals (at most 9 arrays of the longest length).
+  e.bytes = core::VectorBytes(n * n) + 9 * core::VectorBytes(longest + 2) *
+                                           std::max(1u, std::thread::hardware_concurrency());
+  return e;
+}
+
 DistanceMatrix PairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& options,
                            int threads) {
+  const PairwiseEstimate e = EstimatePairwiseDtw(paths, options);
+  const std::string what = "the DTW matrix of " + std::to_string(paths.size()) + " motions";
+  core::CheckMemory(e.bytes, what, "cluster fewer motions");
+  core::CheckWork(e.cells, what, "set a DTW window (window:) or downsample the recordings");
   DistanceMatrix out;
   out.n = paths.size();
-  out.values.assign(out.n * out.n, 0.0);
+  out.values.assign(core::CheckedMul(out.n, out.n, "DTW matrix"), 0.0);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(out.n, 1)));
   // Rows are handed out one at a time (row i holds the pairs (i, j > i), so early rows are the
@@ -259,35 +283,84 @@ int NearestByDtw(const Path3& query, const std::vector<Path3>& candidates,
   return best;
 }
 
+double DtwCells(std::size_t n, std::size_t m, int window) {
+  if (n == 0 || m == 0) return 0.0;
+  const double w = EffectiveWindow(window, n, m);
+  return double(n) * std::min(double(m), 2.0 * w + 1.0);
+}
+
+double DtwAlignmentBytes(std::size_t n, std::size_t m, int window) {
+  if (n == 0 || m == 0) return 0.0;
+  // The direction bytes of the band, two cost rows, the copies of both paths (start-normalised
+  // or not) and the path itself (at most n + m − 1 cells of two ints, with push_back's 2×).
+  return core::VectorBytes(DtwCells(n, m, window), 1.0) + 2 * core::VectorBytes(double(m) + 1) +
+         core::VectorBytes(double(n) + m, 24.0) + core::VectorBytes(double(n) + m, 16.0);
+}
+
+std::string DtwSizeText(std::size_t n, std::size_t m, int window) {
+  return "DTW of " + std::to_string(n) + " x " + std::to_string(m) + " samples" +
+         (window < 0 ? std::string(" (no window)")
+                     : " (window " + std::to_string(EffectiveWindow(window, n, m)) + ")");
+}
+
+// The warping path needs the argmin of every cell it may pass through, so some O(band) memory
+// per row is unavoidable for a one-pass backtrack. Kept here: the Sakoe–Chiba band of the
+// options, one direction byte per band cell (the choice the backtrack makes, taken during the
+// forward pass from the same three values) and two rows of costs. Memory n·min(m, 2W'+1)
+// bytes: linear in the length for a window W, n·m bytes (an eighth of the former full matrix of
+// doubles) without one. Hirschberg's divide and conquer would reach O(n + m) without a window
+// but doubles the time and breaks ties along a different order; this form reproduces the
+// full-matrix path and distance bit for bit (same sums, same comparisons) and the budget check
+// below tells a user beyond the limit to set `window`.
 std::vector<std::pair<int, int>> DtwAlignment(const Path3& a_in, const Path3& b_in,
                                               const DtwOptions& options, double* distance) {
-  const Path3 a = options.normalize_start ? StartNormalized(a_in) : a_in;
-  const Path3 b = options.normalize_start ? StartNormalized(b_in) : b_in;
-  const long n = a.size(), m = b.size();
+  const long n = a_in.size(), m = b_in.size();
   if (n == 0 || m == 0) {
     if (distance) *distance = (n == 0 && m == 0) ? 0.0 : kInf;
     return {};
   }
+  core::CheckMemory(DtwAlignmentBytes(n, m, options.window),
+                    "the warping path of a " + DtwSizeText(n, m, options.window),
+                    "set a smaller DTW window (window:) or downsample the recordings");
+  core::CheckWork(DtwCells(n, m, options.window),
+                  "the warping path of a " + DtwSizeText(n, m, options.window),
+                  "set a smaller DTW window (window:) or downsample the recordings");
+  const Path3 a = options.normalize_start ? StartNormalized(a_in) : a_in;
+  const Path3 b = options.normalize_start ? StartNormalized(b_in) : b_in;
   const long w = EffectiveWindow(options.window, a.size(), b.size());
-  std::vector<double> g((n + 1) * (m + 1), kInf);
-  auto at = [&](long i, long j) -> double& { return g[i * (m + 1) + j]; };
-  at(0, 0) = 0.0;
-  for (long i = 1; i <= n; ++i)
-    for (long j = std::max(1L, i - w); j <= std::min(m, i + w); ++j) {
+  const long width = std::min<long>(m, 2 * w + 1);
+  // Row i (1-based) holds the cells j ∈ [lo(i), hi(i)]; its directions start at i·width.
+  auto lo_of = [&](long i) { return std::max(1L, i - w); };
+  auto hi_of = [&](long i) { return std::min(m, i + w); };
+  enum : unsigned char { kDiag = 0, kUp = 1, kLeft = 2 };
+  std::vector<unsigned char> dir(core::CheckedMul(n, width, "DTW alignment"));
+  // prev = row i − 1, cur = row i; only [lo − 1, hi + 1] of a row is ever read by the next one
+  // (lo never decreases, hi grows by at most one), and those ends are set to +∞ below.
+  std::vector<double> prev(m + 1, kInf), cur(m + 1, kInf);
+  prev[0] = 0.0;
+  for (long i = 1; i <= n; ++i) {
+    const long lo = lo_of(i), hi = hi_of(i);
+    unsigned char* row = dir.data() + (i - 1) * width - lo;
+    cur[lo - 1] = kInf;
+    for (long j = lo; j <= hi; ++j) {
       const double dx = a[i - 1][0] - b[j - 1][0], dy = a[i - 1][1] - b[j - 1][1],
                    dz = a[i - 1][2] - b[j - 1][2];
-      at(i, j) = std::sqrt(dx * dx + dy * dy + dz * dz) +
-                 std::min({at(i - 1, j), at(i, j - 1), at(i - 1, j - 1)});
+      const double d = prev[j - 1], u = prev[j], l = cur[j - 1];
+      cur[j] = std::sqrt(dx * dx + dy * dy + dz * dz) + std::min({u, l, d});
+      row[j] = (d <= u && d <= l) ? kDiag : (u <= l ? kUp : kLeft);
     }
-  if (distance) *distance = at(n, m);
+    if (hi + 1 <= m) cur[hi + 1] = kInf;
+    std::swap(prev, cur);
+  }
+  if (distance) *distance = prev[m];
   std::vector<std::pair<int, int>> path;
   long i = n, j = m;
   while (i > 0 && j > 0) {
     path.emplace_back(i - 1, j - 1);
-    const double d = at(i - 1, j - 1), u = at(i - 1, j), l = at(i, j - 1);
-    if (d <= u && d <= l) {
+    const unsigned char step = dir[(i - 1) * width + (j - lo_of(i))];
+    if (step == kDiag) {
       --i, --j;
-    } else if (u <= l) {
+    } else if (step == kUp) {
       --i;
     } else {
       --j;

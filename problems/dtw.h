@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -70,8 +71,24 @@ struct DistanceMatrix {
   double operator()(std::size_t i, std::size_t j) const { return values[i * n + j]; }
 };
 
+/// The cells of one DTW run (work and, for the warping path, memory): n·min(m, 2W' + 1).
+double DtwCells(std::size_t n, std::size_t m, int window);
+/// Peak bytes of DtwAlignment for lengths n, m (its band of direction bytes, two cost rows and
+/// copies of the paths); DtwAlignment checks it against core::MaxMemory() before allocating.
+double DtwAlignmentBytes(std::size_t n, std::size_t m, int window);
+/// "DTW of 300 x 280 samples (window 20)", for messages.
+std::string DtwSizeText(std::size_t n, std::size_t m, int window);
+
+/// The work of PairwiseDtw: Σ over pairs of DtwCells, and its peak memory (the matrix and the
+/// per-thread scratch).
+struct PairwiseEstimate {
+  double cells = 0.0, bytes = 0.0;
+};
+PairwiseEstimate EstimatePairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& options);
+
 /// All pairwise distances (n(n−1)/2 DTW runs) on `threads` threads (≤ 0: all hardware
 /// threads). Deterministic: each pair is computed once, by whichever thread takes its row.
+/// core::WorkBudgetError (before any allocation) when the estimate exceeds the budget.
 DistanceMatrix PairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& options = {},
                            int threads = 0);
 
@@ -82,8 +99,10 @@ int NearestByDtw(const Path3& query, const std::vector<Path3>& candidates,
                  const DtwOptions& options, double* distance, int* pruned = nullptr);
 
 /// The optimal warping path of Dtw (same options): the cells (i, j), 0-based, from (0, 0) to
-/// (n−1, m−1), each step one of (1, 0), (0, 1), (1, 1). Full-matrix DP (O(nm) memory), for
-/// barycentre averaging; `distance` receives γ(n, m). Empty for an empty path.
+/// (n−1, m−1), each step one of (1, 0), (0, 1), (1, 1), for barycentre averaging; `distance`
+/// receives γ(n, m). Empty for an empty path. Memory DtwAlignmentBytes: one direction byte per
+/// cell of the band and two rows of costs (linear in the length for a window);
+/// core::WorkBudgetError before allocating when it or DtwCells exceeds the budget.
 std::vector<std::pair<int, int>> DtwAlignment(const Path3& a, const Path3& b,
                                               const DtwOptions& options = {},
                                               double* distance = nullptr);

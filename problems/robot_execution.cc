@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
+
+#include "core/work_budget.h"
 
 namespace invoc::problems {
 namespace {
@@ -103,14 +107,54 @@ void EvaluateReference(const NodeTrajectory& nodes, double t, std::vector<double
   }
 }
 
+double SampledTrajectoryBytesPerSample(int joints) {
+  // t: 8 bytes, q and q̇: a vector object (24) and its heap block (8n rounded up to 16, plus a
+  // 16-byte header) each; the outer vectors grow by doubling (up to 2× slack).
+  const double row = 24.0 + 16.0 * std::ceil(8.0 * std::max(joints, 1) / 16.0) + 16.0;
+  return 2.0 * (8.0 + 2.0 * row);
+}
+
+ExecutionEstimate EstimateExecution(double duration, double settle, double rate, int joints) {
+  ExecutionEstimate e;
+  e.reference_samples = std::ceil(std::max(0.0, duration) * rate - 1e-9) + 1.0;
+  e.executed_samples = e.reference_samples + std::ceil(std::max(0.0, settle) * rate - 1e-9);
+  const double per = SampledTrajectoryBytesPerSample(joints);
+  // Reference and execution, and the hand path of each (Eigen::Vector3d, reserved exactly).
+  e.bytes = (e.reference_samples + e.executed_samples) * (per + 24.0);
+  e.steps = e.executed_samples * std::max(joints, 1) * 1002.0 +
+            e.reference_samples * e.executed_samples;
+  return e;
+}
+
+namespace {
+
+std::string Approx(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+/// Refuses sample counts beyond the memory budget (before any allocation) and returns them as
+/// size_t.
+std::size_t CheckedSamples(double samples, int joints, const char* what) {
+  core::CheckMemory(samples * SampledTrajectoryBytesPerSample(joints),
+                    std::string(what) + " of " + Approx(samples) + " samples",
+                    "lower transfer.rate, transfer.settle or transfer.max_duration");
+  return static_cast<std::size_t>(samples);
+}
+
+}  // namespace
+
 SampledTrajectory SampleReference(const NodeTrajectory& nodes, double rate) {
   if (!(rate > 0)) throw std::invalid_argument("controller rate must be positive");
   if (nodes.t.size() < 2) throw std::invalid_argument("reference: fewer than two nodes");
   SampledTrajectory s;
   s.dt = 1.0 / rate;
   const double T = nodes.t.back() - nodes.t.front();
-  const int J = static_cast<int>(std::ceil(T * rate - 1e-9));
-  for (int j = 0; j <= J; ++j) {
+  const int joints = nodes.q.empty() ? 1 : static_cast<int>(nodes.q[0].size());
+  const std::size_t J =
+      CheckedSamples(std::ceil(T * rate - 1e-9) + 1.0, joints, "the sampled reference") - 1;
+  for (std::size_t j = 0; j <= J; ++j) {
     const double t = j * s.dt;
     std::vector<double> q, qd;
     EvaluateReference(nodes, nodes.t.front() + t, &q, &qd);
@@ -127,10 +171,13 @@ SampledTrajectory SimulatePController(const SampledTrajectory& ref,
   out.dt = ref.dt;
   if (ref.q.empty()) return out;
   const int n = static_cast<int>(ref.q[0].size());
-  const int J = static_cast<int>(ref.q.size()) - 1;
-  const int total = J + static_cast<int>(std::ceil(options.settle / ref.dt - 1e-9));
+  const std::size_t J = ref.q.size() - 1;
+  // In double first: settle / dt (3e7 s at 100 Hz) overflowed an int sample count.
+  const std::size_t total =
+      CheckedSamples(double(J) + 1.0 + std::ceil(std::max(0.0, options.settle) / ref.dt - 1e-9),
+                     n, "the simulated execution") - 1;
   std::vector<double> q = ref.q[0];
-  for (int j = 0; j <= total; ++j) {
+  for (std::size_t j = 0; j <= total; ++j) {
     const std::vector<double>& target = ref.q[std::min(j, J)];
     std::vector<double> cmd(n);
     for (int i = 0; i < n; ++i) {
@@ -162,6 +209,9 @@ Deviation PathDeviation(const std::vector<Eigen::Vector3d>& a,
                         const std::vector<Eigen::Vector3d>& b) {
   Deviation d;
   if (a.empty() || b.empty()) return d;
+  core::CheckWork(double(a.size()) * double(b.size()),
+                  "the path deviation of " + Approx(a.size()) + " x " + Approx(b.size()) + " samples",
+                  "lower transfer.rate, transfer.settle or transfer.max_duration");
   double sum = 0.0;
   for (const Eigen::Vector3d& p : b) {
     double best = (p - a[0]).norm();
@@ -240,11 +290,14 @@ ControllerLag ComputeLag(const SampledTrajectory& reference, const SampledTrajec
   ControllerLag lag;
   if (reference.q.size() < 2 || executed.q.empty()) return lag;
   const double dt = reference.dt;
-  const int J = static_cast<int>(reference.q.size()) - 1;
+  const long J = static_cast<long>(reference.q.size()) - 1;
   const std::size_t n = reference.q[0].size();
+  core::CheckWork((max_delay / 5e-4 + 1) * double(executed.q.size()) * double(n),
+                  "the controller-lag search over " + Approx(executed.q.size()) + " samples",
+                  "lower transfer.rate or transfer.settle");
   auto ref_at = [&](double t, std::size_t i) {
     const double x = std::clamp(t / dt, 0.0, static_cast<double>(J));
-    const int j = std::min(static_cast<int>(x), J - 1);
+    const long j = std::min(static_cast<long>(x), J - 1);
     const double f = x - j;
     return (1 - f) * reference.q[j][i] + f * reference.q[j + 1][i];
   };

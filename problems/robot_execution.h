@@ -42,8 +42,22 @@ struct SampledTrajectory {
   std::vector<std::vector<double>> q, qd;
 };
 
+/// The size of one transfer's execution, in doubles (a product of user numbers cannot overflow
+/// there): samples of the reference at `rate` over `duration` (⌈T·rate⌉ + 1) and of the
+/// executed trajectory (+ ⌈settle·rate⌉), the peak bytes of both with their hand paths, and the
+/// steps of the simulation, the lag search (1000 delays × samples × joints) and the geometric
+/// path deviation (samples²).
+struct ExecutionEstimate {
+  double reference_samples = 0, executed_samples = 0, bytes = 0, steps = 0;
+};
+ExecutionEstimate EstimateExecution(double duration, double settle, double rate, int joints);
+/// Bytes per sample of a SampledTrajectory of `joints` joints (t, q and q̇ as vectors of
+/// vectors, with the slack of push_back's doubling).
+double SampledTrajectoryBytesPerSample(int joints);
+
 /// The degree-7 Hermite reference (above) at t_j = j/rate, j = 0 … ⌈T·rate⌉ (the last sample at
-/// or after T, at the goal). Throws std::invalid_argument for rate ≤ 0 or fewer than two nodes.
+/// or after T, at the goal). Throws std::invalid_argument for rate ≤ 0 or fewer than two nodes,
+/// core::WorkBudgetError before allocating when the samples exceed the memory budget.
 SampledTrajectory SampleReference(const NodeTrajectory& nodes, double rate);
 
 /// q, q̇, q̈ of the reference at one time t (clamped to [t₀, T]); for tests and plots.
@@ -57,6 +71,7 @@ struct ControllerOptions {
 };
 
 /// The executed trajectory on the reference's grid, extended by `settle` (q̇ is the command).
+/// core::WorkBudgetError before allocating when the samples exceed the memory budget.
 SampledTrajectory SimulatePController(const SampledTrajectory& reference,
                                       const ControllerOptions& options);
 

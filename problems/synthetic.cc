@@ -1,5 +1,7 @@
 #include "problems/synthetic.h"
 
+#include "core/work_budget.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,7 +54,34 @@ void WriteAtomically(const std::filesystem::path& path, const std::string& text)
 
 }  // namespace
 
+SyntheticEstimate EstimateSynthetic(const SyntheticSpec& spec) {
+  SyntheticEstimate e;
+  e.demonstrations = double(std::max(spec.subjects, 0)) * std::max(spec.repetitions, 0) *
+                     spec.types.size();
+  double longest = 0.0;
+  for (const MotionType& m : spec.types) longest = std::max(longest, m.duration);
+  longest *= 1.0 + std::max(0.0, spec.duration_spread);
+  const double per_demo = std::ceil(0.8 * spec.rate) + 2.0 * std::round(spec.rest * spec.rate) +
+                          std::floor(longest * spec.rate + 1e-9) + 1.0;
+  e.frames = e.demonstrations * per_demo;
+  // Per frame: the time (8), the four joints' points (a vector: 24 + 96 + 16), the label (a
+  // string of up to 25 characters: 32 + 48), each with push_back's 2× slack; then ~180
+  // characters of CSV text, with std::string's 2× slack.
+  e.bytes = e.frames * (2.0 * (8 + 136 + 80) + 2.0 * 180);
+  return e;
+}
+
 SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& solve) {
+  {
+    const SyntheticEstimate e = EstimateSynthetic(spec);
+    if (e.demonstrations > kMaxDemonstrations)
+      throw core::WorkBudgetError(
+          "synthetic: " + std::to_string(static_cast<long long>(e.demonstrations)) +
+          " demonstrations (subjects x repetitions x motion types), each a forward solve; at "
+          "most 10000 in one set");
+    core::CheckMemory(e.bytes, "the synthetic set's " + std::to_string(long(e.frames)) + " frames",
+                      "lower tracker.rate or subjects.count");
+  }
   if (spec.types.empty()) throw std::invalid_argument("synthetic: no motion types");
   if (static_cast<int>(spec.start_q.size()) != spec.model.dof())
     throw std::invalid_argument("synthetic: start_q has " + std::to_string(spec.start_q.size()) +

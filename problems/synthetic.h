@@ -88,8 +88,21 @@ struct SyntheticSet {
 /// status word.
 using ForwardSolve = std::function<std::vector<double>(core::Nlp& nlp, std::string* status)>;
 
+/// The size of a set, in doubles (no overflow): demonstrations (subjects × repetitions ×
+/// types, one forward solve each), frames (per demonstration the walk back, the two rests and
+/// the reach at its longest duration, at the tracker rate) and the peak bytes of the frames
+/// with the text of poses.csv and labels.csv.
+struct SyntheticEstimate {
+  double demonstrations = 0, frames = 0, bytes = 0;
+};
+SyntheticEstimate EstimateSynthetic(const SyntheticSpec& spec);
+/// Most demonstrations (forward solves) of one set: at ~0.1 s a solve, about 20 minutes.
+inline constexpr double kMaxDemonstrations = 1e4;
+
 /// Generates the set (deterministic for spec.seed and a deterministic solver). Throws
-/// std::invalid_argument for an inconsistent spec, std::runtime_error when a solve fails.
+/// std::invalid_argument for an inconsistent spec, std::runtime_error when a solve fails,
+/// core::WorkBudgetError (before the first solve) beyond kMaxDemonstrations or the memory
+/// budget.
 SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& solve);
 
 /// Writes poses.csv and labels.csv into `folder` (created), atomically per file.

@@ -16,3 +16,6 @@ invoc_test_executable(graph_hostile_test
   SOURCES graph_hostile_test.cc
   LIBS invoc_cli_runner)
 target_include_directories(graph_hostile_test PRIVATE ${INVOC_ROOT})  # tests/models/urdf_samples.h
+
+# Sizes computed from user numbers: ranges and the work budget (core/work_budget.h).
+invoc_test_executable(size_hostile_test SOURCES size_hostile_test.cc LIBS invoc_cli_runner)
