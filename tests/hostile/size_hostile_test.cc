@@ -75,7 +75,7 @@ TEST(SizeHostile, TransferSettleOutOfRange) {
 
 TEST(SizeHostile, TransferSamplesBeyondTheMemoryBudget) {
   TestFolder dir;
-  // In range, but (30 + 3000) s × 10 kHz = 3·10^7 controller samples: ~20 GiB.
+  // In range, but (30 + 3000) s × 10 kHz = 3·10^7 controller samples: ~13 GiB.
   const fs::path f =
       Write(dir, "t.yaml",
             Edited("examples/transfer-icub.yaml", "  rate: 100 ",
