@@ -143,40 +143,12 @@ int RunTransfer(const TransferOptions& opts) {
   try {
     spec = dsl::LoadProblemFile(opts.file);
     ApplySolveLimits(opts.limits, &spec);
-    if (!spec.source || !spec.source->robot)
-      throw spec.ErrorAt(spec.root_where,
-                         "the problem file: invoc transfer needs a robot source (source: robot: "
-                         "or source: icub:)");
-    robot = dsl::LoadProblemModel(spec);
-    dsl::CheckAgainstModel(spec, robot);
-    if (spec.transfer) tr = *spec.transfer;
-    const dsl::RobotSourceSpec& src = *spec.source->robot;
-    // The OCP's joint ranges: the model's, shrunk by the margin, so that the interpolated output
-    // between nodes stays inside the model's own ranges.
-    const models::ArmModel ocp_model = problems::ShrinkJointRanges(robot, tr.joint_margin / kDeg);
-    double human_reach = 0.0;
-    if (src.options.human && !src.options.scale && !(src.options.human->reach > 0)) {
-      try {
-        human_reach = problems::ArmReach(dsl::LoadHumanModel(spec));
-      } catch (const std::invalid_argument& e) {
-        throw dsl::RobotSourceErrorAt(spec, problems::RobotSourceError("human", e.what()));
-      }
-    }
-    try {
-      task = problems::ResolveRobotTask(ocp_model, src.options, human_reach);
-    } catch (const problems::RobotSourceError& e) {
-      throw dsl::RobotSourceErrorAt(spec, e);
-    }
-    if (spec.duration) {
-      initial_duration = *spec.duration;
-    } else if (task.human_duration) {
-      initial_duration = *task.human_duration;
-    } else {
-      throw spec.ErrorAt(spec.discretization_where.line ? spec.discretization_where
-                                                        : spec.root_where,
-                         "discretization: missing 'duration' (s): the human reach gives none");
-    }
-    robot = ocp_model;
+    // The same resolution as `invoc validate` (dsl/robot_source_loader.h).
+    dsl::TransferTask resolved = dsl::ResolveTransferTask(spec);
+    robot = std::move(resolved.robot);  // the OCP's joint ranges
+    task = std::move(resolved.task);
+    tr = resolved.transfer;
+    initial_duration = resolved.initial_duration;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

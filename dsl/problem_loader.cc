@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "costs/arm_symbols.h"
-#include "dsl/model_catalog.h"
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
+#include "models/arm_functions.h"
 #include "solvers/bilevel_nested.h"
 #include "problems/path_checks.h"
 
@@ -26,6 +26,8 @@ namespace fs = std::filesystem;
 /// use N ≤ 200.
 constexpr int kMaxIntervals = 10000;
 
+/// Largest joint angle of an endpoint (rad): 159 turns, far beyond any joint.
+constexpr double kMaxJointAngle = 1000.0;
 /// Upper bound of discretization.duration (s).
 constexpr double kMaxDuration = 3600.0;
 
@@ -157,18 +159,12 @@ class ProblemParser {
     const YAML::Node m = RequireKey(file_, root, "the problem file", "model");
     spec->model = String(m, "model");
     spec->model_where = LocationOf(m);
-    // A path relative to the problem file's folder if such a file exists, else a shipped name.
-    const std::string relative = Path(spec->model);
-    const std::string candidate = problems::PathExists(relative) ? relative : spec->model;
+    // A path (a '/' or a .yaml/.urdf suffix) relative to this file's folder, else a shipped
+    // name: a file in the current folder never stands in for a shipped model.
     try {
-      spec->model_path = ResolveModelPath(candidate);
-    } catch (const InputError&) {
-      std::vector<std::string> names;
-      for (const ModelEntry& e : ShippedModels()) names.push_back(e.name);
-      throw Error(m, "model: unknown model '" + spec->model + "'" +
-                         DidYouMean(spec->model, names) + " (no such file in " +
-                         (directory_.empty() ? std::string(".") : directory_) +
-                         "; shipped models: " + Join(names) + ")");
+      spec->model_path = ResolveModelPath(spec->model, directory_);
+    } catch (const InputError& e) {
+      throw Error(m, "model: " + e.message());
     }
     if (const YAML::Node p = root["parameters"]) {
       if (!p.IsMap()) throw Error(p, "parameters: expected a map of name: number");
@@ -224,6 +220,13 @@ class ProblemParser {
     if (has_q) {
       out.q = Numbers(e["q"], where + ".q");
       if (out.q.empty()) throw Error(e["q"], where + ".q: expected at least one joint angle");
+      // No posture is a thousand radians; inverse kinematics seeded there (the goal's, from
+      // the start) would lose all precision and report a reachable goal as out of reach.
+      for (std::size_t i = 0; i < out.q.size(); ++i)
+        if (std::abs(out.q[i]) > kMaxJointAngle)
+          throw Error(e["q"][i], where + ".q[" + std::to_string(i) + "]: " +
+                                     e["q"][i].Scalar() + " rad is not a joint angle (|q| <= " +
+                                     std::to_string(static_cast<int>(kMaxJointAngle)) + " rad)");
       out.values = LocationOf(e["q"]);
     } else {
       const YAML::Node p = has_hand ? e["hand"] : e["position"];
@@ -341,15 +344,8 @@ class ProblemParser {
   void ParseSolver(const YAML::Node& s, ProblemSpec* spec) const {
     if (!s) return;
     Section(s, "solver");
-    if (const YAML::Node ip = s["ipopt"]) {
-      if (!ip.IsMap()) throw Error(ip, "solver.ipopt: expected a map of Ipopt option: value");
-      for (const auto& kv : ip) {
-        const std::string key = kv.first.as<std::string>();
-        if (!kv.second.IsScalar())
-          throw Error(kv.second, "solver.ipopt." + key + ": expected a number or a string");
-        spec->solver.ipopt[key] = kv.second.Scalar();
-      }
-    }
+    if (const YAML::Node ip = s["ipopt"])
+      spec->solver.ipopt = ParseIpoptOptions(file_, ip, "solver.ipopt");
     if (s["max_iter"]) {
       spec->solver.max_iter = Integer(s["max_iter"], "solver.max_iter");
       if (spec->solver.max_iter < 0 || spec->solver.max_iter > 1000000)
@@ -395,9 +391,20 @@ class ProblemParser {
     const YAML::Node f = RequireKey(file_, t, "source.tracking", "file");
     src.file = Path(String(f, "source.tracking.file"));
     src.file_where = LocationOf(f);
-    if (!problems::PathExists(src.file))
-      throw Error(f, "source.tracking.file: no such file '" + src.file + "'");
-    if (t["format"]) src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
+    // A regular file: a FIFO or a device would block or never end the read.
+    if (const std::string why = problems::NotRegularFileReason(src.file); !why.empty())
+      throw Error(f, "source.tracking.file: " + (why == "no such file"
+                                                     ? "no such file '" + src.file + "'"
+                                                     : "'" + src.file + "' " + why));
+    if (t["format"]) {
+      src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
+      // Checked here, not first by identify, so that what validate accepts identify reads.
+      if (src.format != "csv")
+        throw Error(t["format"], "source.tracking.format: " + src.format +
+                                     " recordings are read by cluster and pipeline files "
+                                     "(invoc cluster, invoc pipeline; docs/sources.md); a "
+                                     "problem file's source reads csv");
+    }
     if (const YAML::Node c = t["columns"]) {
       Section(c, "source.tracking.columns");
       ColumnMapSpec map;
@@ -539,23 +546,50 @@ ProblemSpec LoadProblemFile(const std::string& path, const costs::CostRegistry& 
 }
 
 models::ArmModel LoadProblemModel(const ProblemSpec& spec) {
-  if (IsUrdfPath(spec.model_path)) return LoadUrdfRobot(spec);  // dsl/robot_source_loader.h
+  if (IsUrdfPath(spec.model_path)) {
+    if (!spec.parameters.empty())
+      throw spec.ErrorAt(spec.parameter_locations.begin()->second,
+                         "parameters: a URDF model has no parameters to override");
+    return LoadUrdfRobot(spec);  // dsl/robot_source_loader.h
+  }
   if (spec.parameters.empty()) return LoadModelFile(spec.model_path);
   // Check the override names here, so that an unknown one is reported at its key in the
   // problem file rather than in the model file.
   const models::ArmModel plain = LoadModelFile(spec.model_path);
   std::vector<std::string> names;
   for (const auto& kv : plain.parameters) names.push_back(kv.first);
-  if (!names.empty()) {
-    for (const auto& kv : spec.parameters) {
-      if (plain.parameters.count(kv.first)) continue;
-      throw spec.ErrorAt(spec.parameter_locations.at(kv.first),
-                         "parameters: model " + plain.name + " has no parameter '" + kv.first +
-                             "'" + DidYouMean(kv.first, names) + " (parameters: " + Join(names) +
-                             ")");
-    }
+  for (const auto& kv : spec.parameters) {
+    if (plain.parameters.count(kv.first)) continue;
+    throw spec.ErrorAt(spec.parameter_locations.at(kv.first),
+                       "parameters: model " + plain.name + " has no parameter '" + kv.first +
+                           "'" + DidYouMean(kv.first, names) +
+                           (names.empty() ? " (it has no parameters)"
+                                          : " (parameters: " + Join(names) + ")"));
   }
-  return LoadModelFile(spec.model_path, spec.parameters);
+  // The model file is valid as shipped, so an error now comes from the overrides (a negative
+  // mass, a lower limit above the upper one): report it at the override's key in this file, not
+  // at a line of the model file the user did not write. One override at a time finds the cause.
+  try {
+    return LoadModelFile(spec.model_path, spec.parameters);
+  } catch (const InputError& e) {
+    std::string culprit = spec.parameters.begin()->first;
+    for (const auto& kv : spec.parameters) {
+      try {
+        LoadModelFile(spec.model_path, {{kv.first, kv.second}});
+      } catch (const InputError&) {
+        culprit = kv.first;
+        break;
+      }
+    }
+    std::ostringstream value;
+    value.precision(17);
+    value << spec.parameters.at(culprit);
+    throw spec.ErrorAt(spec.parameter_locations.at(culprit),
+                       "parameters." + culprit + ": the value " + value.str() +
+                           " makes model " + plain.name + " invalid: " + e.message() + " (" +
+                           e.file() + ":" + std::to_string(e.line()) + ":" +
+                           std::to_string(e.column()) + ")");
+  }
 }
 
 void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
@@ -621,6 +655,16 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
   r.regularization = spec.regularization;
   r.joint_bounds = spec.joint_bounds;
   r.velocity_bounds = spec.velocity_bounds;
+  // The postures the solve starts from (inverse kinematics of position endpoints, and of a
+  // joint goal's hand for the reference motion), found here so that validate refuses an
+  // unreachable goal at its key exactly where the solve would.
+  try {
+    costs::ResolveReachPostures(r, models::ArmFunctions(r.model));
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const EndpointSpec& at = what.rfind("task.start", 0) == 0 ? *spec.start : *spec.goal;
+    throw spec.ErrorAt(at.where, what);
+  }
   return r;
 }
 
@@ -644,6 +688,29 @@ std::vector<double> InitialWeights(const ProblemSpec& spec) {
                        "identify.initial_weights: the initial weights sum to zero");
   for (double& x : w) x /= sum;
   return w;
+}
+
+std::map<std::string, std::string> ParseIpoptOptions(const std::string& file,
+                                                     const YAML::Node& node,
+                                                     const std::string& where) {
+  if (!node.IsMap()) throw ErrorAt(file, node, where + ": expected a map of Ipopt option: value");
+  std::map<std::string, std::string> out;
+  const std::vector<std::string>& names = solvers::IpoptOptionNames();
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    const std::string w = where + "." + key;
+    if (!std::binary_search(names.begin(), names.end(), key))
+      throw ErrorAt(file, kv.first, w + ": unknown Ipopt option '" + key + "'" +
+                                        DidYouMean(key, names));
+    if (solvers::IsFileIpoptOption(key))
+      throw ErrorAt(file, kv.first, w + ": " + solvers::CheckIpoptOption(key, ""));
+    if (!kv.second.IsScalar())
+      throw ErrorAt(file, kv.second, w + ": expected a number or a string");
+    const std::string error = solvers::CheckIpoptOption(key, kv.second.Scalar());
+    if (!error.empty()) throw ErrorAt(file, kv.second, w + ": " + error);
+    out[key] = kv.second.Scalar();
+  }
+  return out;
 }
 
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {

@@ -193,6 +193,13 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
 /// normalised to sum 1, in the order of `spec.costs`. InputError where they sum to zero.
 std::vector<double> InitialWeights(const ProblemSpec& spec);
 
+/// A `solver.ipopt` map (`where` names it in messages): each key a known Ipopt option and each
+/// value a valid setting (solvers::CheckIpoptOption), so that the solve cannot refuse later; an
+/// option that names a file (`output_file`, `option_file_name`) is refused at its key.
+std::map<std::string, std::string> ParseIpoptOptions(const std::string& file,
+                                                     const YAML::Node& node,
+                                                     const std::string& where);
+
 /// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time,
 /// max_wall_time, ipopt map).
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec);

@@ -192,14 +192,13 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
     if (h["duration"]) o.human_duration = r.Positive(h["duration"], w + ".human.duration");
     if (h["reach"]) reach.reach = r.Positive(h["reach"], w + ".human.reach");
     if (h["model"]) {
-      out.human_model = r.String(h["model"], w + ".human.model");
-      const fs::path rel = path(out.human_model);
+      // As `model`: a path relative to this file's folder, else a shipped name; stored resolved.
+      const std::string value = r.String(h["model"], w + ".human.model");
       try {
-        ResolveModelPath(problems::PathExists(rel) ? rel.string() : out.human_model);
-      } catch (const InputError&) {
-        throw r.Error(h["model"], w + ".human.model: unknown model '" + out.human_model + "'");
+        out.human_model = ResolveModelPath(value, directory);
+      } catch (const InputError& e) {
+        throw r.Error(h["model"], w + ".human.model: " + e.message());
       }
-      if (problems::PathExists(rel)) out.human_model = rel.string();
     }
     o.human = reach;
   }
@@ -352,6 +351,44 @@ InputError RobotSourceErrorAt(const ProblemSpec& spec, const problems::RobotSour
       return spec.ErrorAt(it->second, prefix + (keyed ? what : e.key() + ": " + what));
   }
   return spec.ErrorAt(spec.root_where, e.what());
+}
+
+TransferTask ResolveTransferTask(const ProblemSpec& spec) {
+  if (!spec.source || !spec.source->robot)
+    throw spec.ErrorAt(spec.root_where,
+                       "the problem file: invoc transfer needs a robot source (source: robot: "
+                       "or source: icub:)");
+  TransferTask out;
+  const models::ArmModel robot = LoadProblemModel(spec);
+  CheckAgainstModel(spec, robot);
+  if (spec.transfer) out.transfer = *spec.transfer;
+  const RobotSourceSpec& src = *spec.source->robot;
+  // The OCP's joint ranges: the model's, shrunk by the margin (deg), so that the interpolated
+  // output between nodes stays inside the model's own ranges.
+  out.robot = problems::ShrinkJointRanges(robot, out.transfer.joint_margin / (180.0 / M_PI));
+  double human_reach = 0.0;
+  if (src.options.human && !src.options.scale && !(src.options.human->reach > 0)) {
+    try {
+      human_reach = problems::ArmReach(LoadHumanModel(spec));
+    } catch (const std::invalid_argument& e) {
+      throw RobotSourceErrorAt(spec, problems::RobotSourceError("human", e.what()));
+    }
+  }
+  try {
+    out.task = problems::ResolveRobotTask(out.robot, src.options, human_reach);
+  } catch (const problems::RobotSourceError& e) {
+    throw RobotSourceErrorAt(spec, e);
+  }
+  if (spec.duration) {
+    out.initial_duration = *spec.duration;
+  } else if (out.task.human_duration) {
+    out.initial_duration = *out.task.human_duration;
+  } else {
+    throw spec.ErrorAt(spec.discretization_where.line ? spec.discretization_where
+                                                      : spec.root_where,
+                       "discretization: missing 'duration' (s): the human reach gives none");
+  }
+  return out;
 }
 
 costs::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,

@@ -55,6 +55,21 @@ models::ArmModel LoadHumanModel(const ProblemSpec& spec);
 /// A problems::RobotSourceError placed at the option it names (or the source block).
 InputError RobotSourceErrorAt(const ProblemSpec& spec, const problems::RobotSourceError& e);
 
+/// What `invoc transfer` resolves from a file before it solves. `invoc validate` runs it on
+/// transfer files too, so that what validate accepts transfer does not refuse.
+struct TransferTask {
+  models::ArmModel robot;  ///< the OCP's robot: the model's joint ranges shrunk by joint_margin
+  problems::RobotTask task;
+  TransferSpec transfer;  ///< the file's `transfer` block, or the defaults
+  double initial_duration = 0.0;  ///< s: discretization.duration, else the human reach's
+};
+
+/// Loads the robot (checking the file against it), resolves start, goal and map
+/// (problems::ResolveRobotTask: the start within the ranges, the goal inside the workspace and
+/// reachable) and the initial duration. InputError at the option concerned; a file without a
+/// robot source is an error at its root.
+TransferTask ResolveTransferTask(const ProblemSpec& spec);
+
 /// The robot's forward problem for a resolved task and a duration: the file's terms and
 /// discretisation on `robot`, start q = task.start_q, goal = the task's hand position.
 costs::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,

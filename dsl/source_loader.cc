@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dsl/model_loader.h"
+#include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
 #include "dsl/yaml_guard.h"
 #include "core/work_budget.h"
@@ -139,11 +140,19 @@ class Reader {
     const auto v = Numbers(n, where, 3);
     return {v[0], v[1], v[2]};
   }
-  /// A path relative to the file's folder.
-  std::string Path(const YAML::Node& n, const std::string& where, bool must_exist) const {
+  /// A path relative to the file's folder that must name a regular file (`folder` false) or a
+  /// folder: a FIFO or device there would block or never end a read.
+  std::string Path(const YAML::Node& n, const std::string& where, bool folder) const {
     const std::string s = String(n, where);
     const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(dir_) / s;
-    if (must_exist && !problems::PathExists(p)) throw ErrorAt(file_, n, where + ": no such file '" + s + "'");
+    if (folder) {
+      std::error_code ec;
+      if (problems::HasNulByte(p) || !fs::is_directory(p, ec) || ec)
+        throw ErrorAt(file_, n, where + ": no such folder '" + s + "'");
+    } else if (const std::string why = problems::NotRegularFileReason(p); !why.empty()) {
+      throw ErrorAt(file_, n, where + (why == "no such file" ? ": no such file '" + s + "'"
+                                                             : ": '" + s + "' " + why));
+    }
     return p.lexically_normal().string();
   }
 
@@ -225,13 +234,13 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
     if (t["folder"] && t["file"])
       throw ErrorAt(file, t["file"], w + ": give folder or file (its poses.csv), not both");
     if (t["file"]) {  // the poses file; labels.csv next to it
-      const std::string poses = r.Path(t["file"], w + ".file", true);
+      const std::string poses = r.Path(t["file"], w + ".file", false);
       o.folder = fs::path(poses).parent_path().string();
       k.poses_file = fs::path(poses).filename().string();
     } else {
       const YAML::Node f = RequireKey(file, t, w, "folder");
       o.folder = r.Path(f, w + ".folder", true);
-      if (!problems::PathExists(fs::path(o.folder) / "poses.csv"))
+      if (!problems::IsRegularFile(fs::path(o.folder) / "poses.csv"))
         throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
     }
     if (t["joints"]) {
@@ -274,13 +283,13 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
                           : problems::TrackingFormat::kTrajectoryCsv;
   if (t["file"] && t["files"]) throw ErrorAt(file, t["files"], w + ": give file or files, not both");
   if (t["file"]) {
-    o.files.push_back(r.Path(t["file"], w + ".file", true));
+    o.files.push_back(r.Path(t["file"], w + ".file", false));
   } else {
     const YAML::Node fs_node = RequireKey(file, t, w, "files");
     if (!fs_node.IsSequence() || fs_node.size() == 0)
       throw ErrorAt(file, fs_node, w + ".files: expected a list of CSV files");
     for (std::size_t i = 0; i < fs_node.size(); ++i)
-      o.files.push_back(r.Path(fs_node[i], w + ".files[" + std::to_string(i) + "]", true));
+      o.files.push_back(r.Path(fs_node[i], w + ".files[" + std::to_string(i) + "]", false));
   }
   if (t["rate"]) o.rate = r.NonNegativeUpTo(t["rate"], w + ".rate", 100000, "Hz");
   if (o.format == problems::TrackingFormat::kColumns) {
@@ -373,10 +382,16 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
          {"description", "model", "seed", "intervals", "regularization", "tracker", "subjects",
           "motions", "solver"});
   const std::string model = root["model"] ? r.String(root["model"], "model") : "human-arm";
-  try {
-    s.model = LoadModel(model);
+  std::string model_path;
+  try {  // a path relative to this file's folder, else a shipped name (docs/dsl.md)
+    model_path = ResolveModelPath(model, dir);
   } catch (const InputError& e) {
-    if (e.file() == model || e.line() == 0) throw ErrorAt(path, root["model"], e.message());
+    throw ErrorAt(path, root["model"], "model: " + e.message());
+  }
+  try {
+    s.model = LoadModelFile(model_path);
+  } catch (const InputError& e) {
+    if (e.line() == 0) throw ErrorAt(path, root["model"], std::string("model: ") + e.what());
     throw;
   }
   if (root["seed"]) s.seed = r.Seed(root["seed"], "seed");
@@ -455,10 +470,7 @@ SynthFileSpec LoadSynthFile(const std::string& path) {
   if (const YAML::Node sv = root["solver"]) {
     r.Keys(sv, "solver", {"ipopt", "max_iter"});
     if (sv["max_iter"]) out.max_iter = r.IntegerIn(sv["max_iter"], "solver.max_iter", 1, 1000000);
-    if (sv["ipopt"]) {
-      if (!sv["ipopt"].IsMap()) throw ErrorAt(path, sv["ipopt"], "solver.ipopt: expected a map");
-      for (const auto& kv : sv["ipopt"]) out.ipopt[kv.first.Scalar()] = kv.second.Scalar();
-    }
+    if (sv["ipopt"]) out.ipopt = ParseIpoptOptions(path, sv["ipopt"], "solver.ipopt");
   }
   // The set's size follows from several keys; the message points at the count of subjects (or
   // the subjects map) and names the others.

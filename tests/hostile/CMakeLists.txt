@@ -17,5 +17,12 @@ invoc_test_executable(graph_hostile_test
   LIBS invoc_cli_runner)
 target_include_directories(graph_hostile_test PRIVATE ${INVOC_ROOT})  # tests/models/urdf_samples.h
 
+# Bad inputs that once ended in a library message, an unlocated one, a place in the shipped
+# model instead of the user's file, or a refusal by the solving command of what validate had
+# accepted; and that property over mutated example files.
+invoc_test_executable(message_hostile_test
+  SOURCES message_hostile_test.cc
+  LIBS invoc_cli_runner)
+
 # Sizes computed from user numbers: ranges and the work budget (core/work_budget.h).
 invoc_test_executable(size_hostile_test SOURCES size_hostile_test.cc LIBS invoc_cli_runner)
