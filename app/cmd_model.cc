@@ -55,6 +55,36 @@ std::vector<double> ParseList(const std::string& text, const char* what, int n,
   return out;
 }
 
+/// The model with the --param overrides. An error that only the overrides cause (a negative
+/// mass) is reported as the flag's, not at a line of the model file the user did not write.
+models::ArmModel LoadWithOverrides(const ModelOptions& o,
+                                   const dsl::ParameterOverrides& overrides) {
+  const std::string path = dsl::ResolveModelPath(o.model);
+  if (overrides.empty()) return dsl::LoadModelFile(path);
+  const models::ArmModel plain = dsl::LoadModelFile(path);  // errors of the file itself
+  try {
+    return dsl::LoadModelFile(path, overrides);
+  } catch (const dsl::InputError& e) {
+    std::string culprit;
+    for (const auto& kv : overrides) {
+      try {
+        dsl::LoadModelFile(path, {{kv.first, kv.second}});
+      } catch (const dsl::InputError&) {
+        culprit = kv.first;
+        break;
+      }
+    }
+    if (e.message().rfind("unknown parameter", 0) == 0)
+      throw std::invalid_argument("--param " + culprit + ": " + e.message());
+    throw std::invalid_argument(
+        "--param " + (culprit.empty() ? std::string("values") : culprit) + " makes model " +
+        plain.name + " invalid: " + e.message() +
+        (e.line() > 0 ? " (" + e.file() + ":" + std::to_string(e.line()) + ":" +
+                            std::to_string(e.column()) + ")"
+                      : std::string()));
+  }
+}
+
 int RunModel(const ModelOptions& o) {
   try {
     dsl::ParameterOverrides overrides;
@@ -74,7 +104,7 @@ int RunModel(const ModelOptions& o) {
         throw std::invalid_argument("--param " + p + ": value is not a number");
       overrides[p.substr(0, eq)] = v;
     }
-    const models::ArmModel model = dsl::LoadModel(o.model, overrides);
+    const models::ArmModel model = LoadWithOverrides(o, overrides);
     const int n = model.dof();
     if (!o.fk.empty() && o.id)
       throw std::invalid_argument("give either --fk or --id, not both");

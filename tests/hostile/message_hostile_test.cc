@@ -158,6 +158,20 @@ TEST(MessageHostile, ParameterOverrideErrorsPointAtTheOverride) {
            {kValidate}, "3:15", "parameters: model planar-2link has no parameter 'm3'"});
 }
 
+TEST(MessageHostile, ModelCommandParamErrorsNameTheFlag) {
+  // `invoc model NAME --param`: the override, not the shipped file's line, is the cause.
+  TestFolder dir;
+  const BoundedRun r = InvocBounded({"model", "human-arm", "--param", "body_mass=-5"}, dir.path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("invoc model: --param body_mass makes model human-arm invalid: "),
+            std::string::npos)
+      << r.err;
+  const BoundedRun u = InvocBounded({"model", "human-arm", "--param", "bogus=1"}, dir.path());
+  EXPECT_EQ(u.status, 2) << u.err;
+  EXPECT_NE(u.err.find("invoc model: --param bogus: unknown parameter 'bogus'"), std::string::npos)
+      << u.err;
+}
+
 // --- odd but parseable values -----------------------------------------------------------------
 
 TEST(MessageHostile, HugeUnknownKeyGivesAShortMessageQuickly) {
