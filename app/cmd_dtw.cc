@@ -1,5 +1,5 @@
 // invoc dtw A.csv B.csv [--window W] [--normalize-start]: the DTW distance of two recorded hand
-// paths (DESIGN.md, "Contracts"): γ(n, m) of the recurrence
+// paths (docs/cli.md, "Contracts"): γ(n, m) of the recurrence
 //   γ(i, j) = ‖a_i − b_j‖ + min(γ(i−1, j), γ(i, j−1), γ(i−1, j−1))
 // on the position columns (hand_x,hand_y,hand_z, else x,y,z), no final root, printed alone on
 // stdout with 17 significant digits. Exit status 0, or 2 for bad input (message on stderr).

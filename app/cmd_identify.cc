@@ -1,6 +1,6 @@
 // invoc identify FILE [--out DIR] [--method M] [--quiet]: the inverse problem — the convex
 // combination of the file's candidate cost terms whose optimal motion reproduces the recorded
-// motion of `source:` best (DESIGN.md, "Mathematics"). Duration, start and goal come from the
+// motion of `source:` best (docs/method.md, "The upper level"). Duration, start and goal come from the
 // recording: the first and last rows of its q_<joint> columns where it has them, else inverse
 // kinematics of its first and last hand (and elbow) positions. Methods: kkt (the paper's
 // single-level reformulation), nested, nested-gradient.

@@ -26,7 +26,7 @@
 
 namespace invoc::app {
 
-/// Exit statuses of every command (DESIGN.md, "Contracts").
+/// Exit statuses of every command (docs/cli.md, "Exit statuses").
 inline constexpr int kExitSuccess = 0;       ///< success
 inline constexpr int kExitNotConverged = 1;  ///< the solver did not converge (results written)
 inline constexpr int kExitBadInput = 2;      ///< bad input: file, option, or unavailable command

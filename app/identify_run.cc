@@ -38,7 +38,7 @@ void PrintIteration(const solvers::IterationInfo& it) {
 }
 
 /// Joints of the identified motion outside the model's ranges: the KKT lower level has no
-/// bounds (DESIGN.md), so they are checked afterwards.
+/// bounds (docs/method.md), so they are checked afterwards.
 std::vector<std::string> RangeCheck(const costs::Motion& m, const models::ArmModel& model) {
   std::vector<std::string> warnings;
   const auto names = model.ActiveJointNames();

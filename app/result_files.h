@@ -1,4 +1,4 @@
-// The files the solving commands write (DESIGN.md, "Contracts"): result.json, trajectory.csv and
+// The files the solving commands write (docs/cli.md, "Contracts"): result.json, trajectory.csv and
 // the hand-path figure, each written atomically (a temporary file in the same folder, then a
 // rename), so a reader never sees half a file and an interrupted run leaves the previous one.
 #ifndef INVOC_APP_RESULT_FILES_H_

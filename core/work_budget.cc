@@ -87,9 +87,22 @@ std::string FormatBytes(double bytes) {
   return buf;
 }
 
+namespace {
+
+/// An estimate that is NaN or infinite came from user numbers whose product overflowed (or from
+/// an infinite one): no limit would do, so the message says what to shrink, not what to raise.
+std::string OverflowExcess(const std::string& what, const char* kind, const std::string& remedy) {
+  return what + " needs an amount of " + kind +
+         " that overflows the numbers given (the estimate is not finite)" +
+         (remedy.empty() ? "" : "; " + remedy);
+}
+
+}  // namespace
+
 std::string MemoryExcess(double bytes, const std::string& what, const std::string& remedy) {
   const double limit = MaxMemory();
   if (bytes <= limit) return "";
+  if (!std::isfinite(bytes)) return OverflowExcess(what, "memory", remedy);
   return what + " needs about " + FormatBytes(bytes) + " of memory (limit " +
          FormatBytes(limit) + "); " + (remedy.empty() ? "" : remedy + ", or ") +
          "raise the limit with --max-memory " + SuggestedLimit(bytes);
@@ -98,6 +111,7 @@ std::string MemoryExcess(double bytes, const std::string& what, const std::strin
 std::string WorkExcess(double steps, const std::string& what, const std::string& remedy) {
   const double limit = MaxWork();
   if (steps <= limit) return "";
+  if (!std::isfinite(steps)) return OverflowExcess(what, "work", remedy);
   return what + " needs about " + Steps(steps) + " steps (limit " + Steps(limit) + ", --max-work); " +
          (remedy.empty() ? "" : remedy + ", or ") + "raise the limit with --max-work " +
          Steps(std::ceil(steps));
@@ -106,13 +120,11 @@ std::string WorkExcess(double steps, const std::string& what, const std::string&
 void CheckMemory(double bytes, const std::string& what, const std::string& remedy) {
   const std::string m = MemoryExcess(bytes, what, remedy);
   if (!m.empty()) throw WorkBudgetError(m);
-  if (std::isnan(bytes)) throw WorkBudgetError(what + ": the memory estimate is not a number");
 }
 
 void CheckWork(double steps, const std::string& what, const std::string& remedy) {
   const std::string m = WorkExcess(steps, what, remedy);
   if (!m.empty()) throw WorkBudgetError(m);
-  if (std::isnan(steps)) throw WorkBudgetError(what + ": the work estimate is not a number");
 }
 
 std::size_t CheckedMul(std::size_t a, std::size_t b, const char* what) {

@@ -55,7 +55,8 @@ class WorkBudgetError : public std::length_error {
 /// Throws WorkBudgetError unless `bytes` ≤ MaxMemory():
 ///   "<what> needs about 3.1 GiB of memory (limit 2 GiB); <remedy>, or raise the limit with
 ///    --max-memory 4G"
-/// `remedy` may be empty. NaN counts as beyond the limit.
+/// `remedy` may be empty. A NaN or infinite estimate (an overflow of the user's numbers) is
+/// beyond any limit: the message says so and gives the remedy, no --max-memory value.
 void CheckMemory(double bytes, const std::string& what, const std::string& remedy = "");
 
 /// The same for elementary steps against MaxWork() (the flag named is --max-work).

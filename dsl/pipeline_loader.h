@@ -1,4 +1,4 @@
-// The file of `invoc pipeline` (docs/sources.md, "Pipeline files"): a tracking source and the
+// The file of `invoc pipeline` (docs/sources.md, "The pipeline file"): a tracking source and the
 // clustering options, exactly as in a cluster file, plus the identify problem every cluster's
 // representative is identified with and, optionally, the ground truth of a synthetic set:
 //

@@ -1,6 +1,6 @@
 // Problem files (YAML) → dsl::ProblemSpec → costs::ReachingSpec and solver options.
 //
-// The keys are the contract of DESIGN.md ("The problem file"); their table is
+// The keys are the contract of docs/dsl.md ("Keys"); their table is
 // dsl/problem_schema.h and every key is documented in docs/dsl.md. A file is validated as a whole
 // before anything is built: unknown keys (with "did you mean"), types, enumerations (with the
 // allowed values), cost-term names and options against the cost registry's tables. Every error a

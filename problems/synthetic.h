@@ -1,4 +1,4 @@
-// Synthetic kitchen-like demonstrations with known answers (STYLE.md, point 9): several motion
+// Synthetic kitchen-like demonstrations with known answers (docs/sources.md, "The synthetic-set file"): several motion
 // types (reaching up into a cupboard, forward to a table, down into a drawer, …), each the
 // optimal motion of the arm model under hidden cost weights of its own, for starts, goals and
 // durations that vary per subject, then time-warped, placed in the world as a tracked subject

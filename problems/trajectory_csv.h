@@ -1,7 +1,7 @@
 // Recorded trajectories from CSV files: the trajectory.csv layout that `invoc solve` writes (and
 // `tracking` and `invoc dtw` read), and any other CSV through a column map.
 //
-// trajectory.csv (DESIGN.md): a header row; position columns `hand_x,hand_y,hand_z` where
+// trajectory.csv (docs/cli.md, "Contracts"): a header row; position columns `hand_x,hand_y,hand_z` where
 // present, else `x,y,z` (m, model base frame); `t` (s) optional; `q_<joint>` columns optional
 // (start and goal postures); `elbow_x,elbow_y,elbow_z` optional. Columns in any order.
 #ifndef INVOC_PROBLEMS_TRAJECTORY_CSV_H_

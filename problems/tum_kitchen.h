@@ -1,4 +1,4 @@
-// The TUM Kitchen Data Set layout (Tenorth, Bandouch, Beetz 2009; MODELS.md): a folder with
+// The TUM Kitchen Data Set layout (Tenorth, Bandouch, Beetz 2009; docs/sources.md): a folder with
 //
 //   poses.csv   instance, time, then <JOINT>X, <JOINT>Y, <JOINT>Z per joint (mm, world frame,
 //               z up) — read by name from the header, in any column order;
@@ -6,7 +6,7 @@
 //               (optional: without it the reaches are found by hand speed).
 //
 // Each reaching motion becomes a costs::Recording of the hand (and elbow) in the model's base
-// frame B (MODELS.md: origin at the shoulder joint centre, x forward, y left, z up):
+// frame B (docs/models.md, "Conventions": origin at the shoulder joint centre, x forward, y left, z up):
 //
 //   p_B(t) = R_ψ (p_W(t) − s̄_W),   R_ψ = rotation about z by −ψ,
 //

@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev                       # dense linear algebra
   coinor-libipopt-dev                 # interior-point NLP solver (with MUMPS)
-  libopenblas0-serial                 # faster BLAS for MUMPS (DESIGN.md numerics)
+  libopenblas0-serial                 # faster BLAS for MUMPS (docs/benchmarks.md, B2)
   libsuitesparse-dev                  # UMFPACK / CHOLMOD / AMD / COLAMD / CAMD
   libnlopt-dev libnlopt-cxx-dev       # outer loops of the nested bilevel methods
   libyaml-cpp-dev                     # problem and model files

@@ -127,7 +127,7 @@ const std::vector<std::string>& IpoptOptionNames();
 ///   mumps_scaling 0, mumps_permuting_scaling 0, mumps_pivot_order 3 (SCOTCH),
 ///   mumps_mem_percent 100
 ///
-/// The MUMPS options are chosen, not inherited (DESIGN.md, numerics): with Debian's MUMPS the
+/// The MUMPS options are chosen, not inherited (docs/benchmarks.md, "The anchor's figures"): with Debian's MUMPS the
 /// automatic scaling miscounts negative pivots of invoc's KKT matrices and Ipopt then
 /// regularises the Hessian in every iteration.
 ///

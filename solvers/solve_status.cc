@@ -6,6 +6,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 
 namespace invoc::solvers {
@@ -140,16 +141,21 @@ std::string NloptStatusWord(int code, std::string* message) {
 
 namespace {
 
-volatile std::sig_atomic_t interrupt_signal = 0;
+/// Read by every solving thread (sweep threads, NLopt and Ipopt callbacks) and written by the
+/// handler: a volatile sig_atomic_t is only safe between a handler and its own thread; a
+/// lock-free atomic is both race-free across threads and async-signal-safe.
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free,
+              "the interrupt flag is set in a signal handler: it must be lock-free");
 
 extern "C" void OnInterrupt(int sig) {
-  if (interrupt_signal != 0) {
+  if (interrupt_signal.load() != 0) {
     // The second signal: the default action, now (signal() and raise() are async-signal-safe).
     ::signal(sig, SIG_DFL);
     ::raise(sig);
     return;
   }
-  interrupt_signal = sig;
+  interrupt_signal.store(sig);
 }
 
 }  // namespace
@@ -163,7 +169,7 @@ void InstallInterruptHandlers() {
   ::sigaction(SIGTERM, &sa, nullptr);
 }
 
-int InterruptSignal() { return interrupt_signal; }
+int InterruptSignal() { return interrupt_signal.load(); }
 
 std::string InterruptName(int signal) {
   if (signal == SIGINT) return "SIGINT (Ctrl-C)";

@@ -48,7 +48,7 @@ const char* SweepInitName(SweepInit init);
 std::vector<std::vector<double>> SweepStarts(SweepInit init, int num_weights, int count,
                                              std::uint64_t seed);
 
-/// One run's outcome. Solver outcomes are values (STYLE.md 8): a failed run is a status.
+/// One run's outcome. Solver outcomes are values: a failed run is a status.
 struct SweepRun {
   int index = -1;
   std::vector<double> initial_weights;

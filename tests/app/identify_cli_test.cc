@@ -1,4 +1,4 @@
-// `invoc identify` as a user runs it: solve examples/planar-reach.yaml (BENCHMARKS.md B1-forward,
+// `invoc identify` as a user runs it: solve examples/planar-reach.yaml (B1-forward of docs/benchmarks.md,
 // N = 50) into a temporary folder, point an identify file at its trajectory.csv, identify the
 // weights back (same grid, exact data) and check the files it writes. Also the exit status 2 of
 // bad input (file:line:col). Runs the built executable (INVOC_EXE).

@@ -1,4 +1,4 @@
-// The command line as a user runs it (DESIGN.md, "Contracts"): `invoc solve` on
+// The command line as a user runs it (docs/cli.md, "Contracts"): `invoc solve` on
 // examples/planar-reach.yaml (BENCHMARKS B1-forward at N = 50) into a temporary folder, and
 // `invoc validate` on a bad file. Runs the built executable (INVOC_EXE).
 #include <gtest/gtest.h>
@@ -59,7 +59,7 @@ TEST_F(SolveCli, PlanarReachWritesTheContractFiles) {
     EXPECT_TRUE(j["nlp"].contains(key)) << key;
   EXPECT_EQ(j["status"], "solved");
   // B1-forward at N = 50: 51 nodes of (q, q̇, q̈, q⃛) ∈ R⁸ = 408 variables, 50 · 6 defects + 2 · 6
-  // boundary rows = 312 constraints; non-zeros as in BENCHMARKS.md's anchor table.
+  // boundary rows = 312 constraints; non-zeros as in the anchor's table (docs/benchmarks.md).
   EXPECT_EQ(j["nlp"]["variables"], 408);
   EXPECT_EQ(j["nlp"]["constraints"], 312);
   EXPECT_EQ(j["nlp"]["jacobian_nnz"], 1212);

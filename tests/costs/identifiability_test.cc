@@ -1,6 +1,6 @@
 // The identifiability report: projection on the constraints' null space, the simplex-restricted
 // conditioning, and the pairwise warnings, on small matrices with known answers and on the
-// planar arm (BENCHMARKS.md B1), whose weak direction is hand jerk against torque change.
+// planar arm (B1 of docs/benchmarks.md), whose weak direction is hand jerk against torque change.
 #include "costs/identifiability.h"
 
 #include <gtest/gtest.h>

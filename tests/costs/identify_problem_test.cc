@@ -14,7 +14,7 @@ namespace invoc::costs {
 namespace {
 
 ReachingSpec PlanarSpec(int n, const std::vector<double>& w) {
-  // BENCHMARKS.md B1: planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
+  // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
   ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
   const auto& reg = CostRegistry::Builtin();
@@ -97,7 +97,7 @@ TEST(IdentifyProblemTest, PathDistanceReproducesTheRecordingOnAnotherGrid) {
   ASSERT_TRUE(r.solved()) << r.Summary();
   const Identified id = Identify(PlanarSpec(40, w), Record(fwd, r.x), Distance::kPath);
   ASSERT_EQ(id.status, "solved");
-  // Off the data's grid the joint-jerk weight is well identified (BENCHMARKS.md B1-inverse:
+  // Off the data's grid the joint-jerk weight is well identified (B1-inverse of docs/benchmarks.md:
   // 0.29997 at N = 50 from N = 50 data) while hand jerk and torque change trade off along
   // w₁ + w₃ ≈ 0.7 on this arm and motion.
   EXPECT_NEAR(id.w[1], w[1], 0.03);
@@ -204,7 +204,7 @@ TEST_P(UpperLevelTest, NestedMethodsAgreeWithKkt) {
 // Every NLopt algorithm the nested methods accept (solvers::NloptAlgorithmNames) on B1 at the
 // data's own grid, where the optimum is w itself with D = 0: all but COBYLA reach w to 1e-3.
 // COBYLA crawls along the flat valley in which hand jerk and torque change trade off
-// (BENCHMARKS.md B1) — why it is no longer the default: within 400 evaluations it gets the motion
+// (B1 of docs/benchmarks.md) — why it is no longer the default: within 400 evaluations it gets the motion
 // to D < 1e-3 mm² (RMSD 0.03 mm), the well-identified joint-jerk weight to 0.02 and hand jerk +
 // torque change to 0.02, not each of them. Every result is a convex combination (the search runs
 // over n − 1 free weights).

@@ -63,7 +63,7 @@ TEST(ReachingProblemTest, HandJerkReproducesFlashHoganBelowOneMillimetre) {
   // The goal constraint holds.
   for (int a = 0; a < 3; ++a)
     EXPECT_NEAR(m.points.at("hand").back()[a], p.spec().goal.position[a], 1e-8);
-  // Issue 4: below 1 mm at N = 50 (BENCHMARKS.md B2-minjerk reports 0.059 mm).
+  // Issue 4: below 1 mm at N = 50 (the anchor's B2-minjerk, docs/benchmarks.md: 0.059 mm).
   EXPECT_LT(MinJerkDeviation(p, r.x), 1e-3);
 }
 
@@ -111,7 +111,7 @@ TEST(ReachingProblemTest, MinJerkDeviationShrinksAtTheSchemeOrder) {
 }
 
 TEST(ReachingProblemTest, EveryTermHasExactDerivatives) {
-  // STYLE.md point 6: every registered term, on the muscle model, checked against central
+  // Every registered term, on the muscle model, checked against central
   // finite differences of the NLP's own functions at the (non-trivial) reference motion.
   const auto& registry = CostRegistry::Builtin();
   for (const std::string& name : registry.Names()) {
@@ -198,7 +198,7 @@ double RelativeCurvature(const std::vector<std::vector<double>>& p) {
 
 TEST(ReachingProblemTest, TorqueChangeCurvesThePlanarHandPathAndHandJerkDoesNot) {
   // Uno, Kawato & Suzuki (1989): minimum torque change predicts gently curved hand paths for
-  // planar reaches, minimum hand jerk straight ones. Reach across the workspace (BENCHMARKS.md
+  // planar reaches, minimum hand jerk straight ones. Reach across the workspace (docs/benchmarks.md,
   // B1 postures), each term alone.
   auto solve = [](const std::string& term) {
     ReachingSpec s;

@@ -7,7 +7,7 @@ invoc_test_executable(dsl_problem_tests
   SOURCES problem_loader_test.cc docs_test.cc
   LIBS invoc::dsl)
 
-# `invoc model BAD.yaml` reports FILE:LINE:COL on stderr and exits 2 (DESIGN.md contract).
+# `invoc model BAD.yaml` reports FILE:LINE:COL on stderr and exits 2 (docs/cli.md, "Contracts").
 if(TARGET invoc)
   foreach(bad missing-inertia zero-axis moment-arm-row unknown-key nonpositive-mass)
     add_test(NAME cli_model_bad_${bad}

@@ -1,4 +1,4 @@
-// The model loader: shipped files load with the numbers of MODELS.md, parameters override, and
+// The model loader: shipped files load with the numbers of docs/models.md, parameters override, and
 // bad files give FILE:LINE:COL errors pointing at the offending node (1-based line and column,
 // counted by hand in tests/data/models/*.yaml).
 #include <cmath>

@@ -1,5 +1,5 @@
 // Inverse dynamics cross-checks: Orocos KDL's ChainIdSolver_RNE on chains built here from
-// MODELS.md's numbers (an independent implementation and an independent transcription of the
+// docs/models.md's numbers (an independent implementation and an independent transcription of the
 // tables), the textbook closed form of the planar 2-link arm, and ID = M q̈ + b with M from the
 // body Jacobians.
 #include <cmath>
@@ -23,7 +23,7 @@ using testing::RandomVector;
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// iCub right arm v1 from MODELS.md (iKin DH table, iDyn inertias), all 10 joints as KDL RotZ
+/// iCub right arm v1 from docs/models.md (iKin DH table, iDyn inertias), all 10 joints as KDL RotZ
 /// joints after the fixed H0 segment.
 KDL::Chain IcubKdlChain() {
   struct Row { double a, d, alpha, offset; };
@@ -61,7 +61,7 @@ KDL::Chain IcubKdlChain() {
   return chain;
 }
 
-/// Human arm from MODELS.md (de Leva fractions, M = 75 kg), each joint a fixed segment to its
+/// Human arm from docs/models.md (de Leva fractions, M = 75 kg), each joint a fixed segment to its
 /// location followed by a rotation about its axis; the hand is a second body on the forearm
 /// frame, added with KDL's own RigidBodyInertia sum.
 KDL::Chain HumanKdlChain() {
@@ -190,7 +190,7 @@ TEST(DynamicsTest, InverseDynamicsEqualsMassTimesAccelerationPlusBias) {
   }
 }
 
-// τ = A F with the human arm's constant moment arms (MODELS.md table).
+// τ = A F with the human arm's constant moment arms (docs/models.md).
 TEST(DynamicsTest, HumanMuscleTorques) {
   const ArmModel model = LoadShipped("human-arm");
   ASSERT_EQ(model.muscles.size(), 7u);

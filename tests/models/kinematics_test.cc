@@ -1,4 +1,4 @@
-// Forward kinematics: the iCub arm against a plain numeric DH product written from MODELS.md's
+// Forward kinematics: the iCub arm against a plain numeric DH product written from docs/models.md's
 // table and against KDL's ChainFkSolverPos_recursive; the hand jerk against finite differences;
 // the human arm's zero pose and sign conventions.
 #include <cmath>
@@ -87,7 +87,7 @@ TEST(KinematicsTest, IcubMatchesDhProductAndKdl) {
   EXPECT_LT(worst_kdl, 1e-12);
 }
 
-// MODELS.md conventions: zero pose hangs along −z; flexion swings forward (+x), abduction out to
+// docs/models.md, "Conventions": zero pose hangs along −z; flexion swings forward (+x), abduction out to
 // the right (−y).
 TEST(KinematicsTest, HumanArmConventions) {
   const ArmModel model = LoadShipped("human-arm");

@@ -3,7 +3,7 @@ invoc_test_executable(problems_tests
           source_loader_test.cc tum_origin_test.cc robot_source_test.cc work_budget_test.cc
   LIBS invoc::problems invoc::dsl nlohmann_json::nlohmann_json)
 
-# invoc dtw end to end (DESIGN.md contract): the distance alone on stdout; exit 2 with
+# invoc dtw end to end (docs/cli.md, "Contracts"): the distance alone on stdout; exit 2 with
 # FILE:LINE for a malformed file. a.csv and b.csv are the points (0,0,0), (3,4,0), (6,8,0) and
 # (0,0,0), (6,8,0): γ(3, 2) = 5 by hand (the middle point costs 5 against either end of b).
 set(INVOC_DTW_DATA ${INVOC_ROOT}/tests/data/dtw)

@@ -1,4 +1,4 @@
-// Solver failures are values (STYLE.md 8, issue 9): every way a solve can end — an iteration,
+// Solver failures are values (issue 9): every way a solve can end — an iteration,
 // CPU-time or wall-clock limit, local infeasibility, NaN at the start or at a trial point, an
 // exception in an evaluation or in the progress callback — returns a SolveReport with a word of
 // the status vocabulary and the last point Ipopt had, and nothing escapes as a crash. The NLPs

@@ -21,7 +21,7 @@ namespace invoc::solvers {
 namespace {
 
 costs::ReachingSpec PlanarSpec(int n, core::Scheme scheme) {
-  // BENCHMARKS.md B1: planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
+  // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
   costs::ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
   const auto& reg = costs::CostRegistry::Builtin();
@@ -113,7 +113,7 @@ TEST_P(SparsityAgainstIpopt, ForwardAndKktCountsEqualIpopts) {
   const SparsityReport rf = AnalyzeSparsity(llp, "forward");
   ExpectConsistent(rf, llp);
   ExpectIpoptAgrees(rf, llp, "forward_" + tag);
-  // B1 at N = 50 is BENCHMARKS.md's 408 / 312 / 1212 / 1836 (trapezoidal); here N = 20.
+  // B1 at N = 50 is the anchor's 408 / 312 / 1212 / 1836 (trapezoidal); here N = 20.
   if (scheme == core::Scheme::kTrapezoidal) {
     EXPECT_EQ(rf.variables, 8 * 21);
     EXPECT_EQ(rf.constraints, 6 * 20 + 6 + 6);

@@ -1,6 +1,6 @@
 # Planar two-link arm: shoulder and elbow flexion in the horizontal plane, no gravity — the
 # classical test arm whose closed-form dynamics check the recursive Newton-Euler code.
-# Values: Table 1 of J Neurosci 2009 29(40):12606 (PMC2784227), see ../shared/MODELS.md.
+# Values: Table 1 of J Neurosci 2009 29(40):12606 (PMC2784227), see docs/models.md.
 # Frames: base at the shoulder, x forward, y left, z up; both joints turn about z; zero pose: the
 # arm stretched along x.
 name: planar-2link-slow
@@ -25,7 +25,7 @@ joints:
     origin: [l1, 0, 0]
     velocity: 0.1
 
-# COM at half length: assumption (MODELS.md). Only Izz enters planar motion; the other principal
+# COM at half length: assumption. Only Izz enters planar motion; the other principal
 # moments (0 about the link, Izz across it) are an assumption that keeps the tensor physical.
 bodies:
   - name: upper_arm

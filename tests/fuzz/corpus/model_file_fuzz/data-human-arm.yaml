@@ -1,11 +1,11 @@
 # Human right arm: 5 DOF (shoulder 3, elbow 1, forearm pronation 1), 7 lumped muscle pairs.
-# Facts and sources: ../shared/MODELS.md ("human-arm"). Structure from the seed paper (Albrecht,
+# Facts and sources: docs/models.md ("human-arm"). Structure from the seed paper (Albrecht,
 # Leibold, Ulbrich et al., Humanoids 2011); its parameter values (NACO 2012) were not available, so
 # the numbers below are invoc's, each marked with its source or the word assumption.
 #
-# Frames (MODELS.md conventions): SI units, base frame at the shoulder joint centre, x forward,
-# y left, z up. Zero pose: arm hanging along -z, elbow extended, forearm neutral. Each joint turns
-# about its axis expressed in the frame left by the joints before it.
+# Frames (docs/models.md, "Conventions"): SI units, base frame at the shoulder joint centre,
+# x forward, y left, z up. Zero pose: arm hanging along -z, elbow extended, forearm neutral. Each
+# joint turns about its axis expressed in the frame left by the joints before it.
 #
 # Every number may be an expression over `parameters` (override them from a problem file, e.g.
 # parameters: { body_mass: 80, upper_arm_length: 0.30 }).
@@ -13,14 +13,14 @@ name: human-arm
 description: human right arm, 5 DOF, 7 lumped muscle pairs (de Leva 1996 segment inertia)
 
 parameters:
-  body_mass: 75               # kg; assumption (MODELS.md), a parameter of the file
+  body_mass: 75               # kg; assumption, a parameter of the file
   upper_arm_length: 0.282     # L1 (m), de Leva (1996) male mean (not checked here)
   forearm_length: 0.269       # L2 (m), de Leva (1996) male mean (not checked here)
   hand_length: 0.086          # m beyond the wrist, de Leva (1996)
 
-gravity: [0, 0, -9.81]        # m/s^2 along -z (MODELS.md)
+gravity: [0, 0, -9.81]        # m/s^2 along -z
 
-# Joint ranges: assumption, rounded from common clinical range-of-motion tables (MODELS.md).
+# Joint ranges: assumption, rounded from common clinical range-of-motion tables.
 joints:
   - name: shoulder_flexion        # positive: arm swings forward
     axis: [0, -1, 0]
@@ -83,12 +83,13 @@ points:
     joint: forearm_pronation
     position: [0, 0, -forearm_length]
 
-# Muscles: assumption (MODELS.md). Seven antagonistic pairs, one signed net force F_j (N) each;
+# Muscles: assumption. Seven antagonistic pairs, one signed net force F_j (N) each;
 # tau = A F with constant moment arms (m), one entry per joint in joint order
 # [shoulder_flexion, shoulder_abduction, shoulder_rotation, elbow_flexion, forearm_pronation].
 # An entry may also be a list [c0, c1, c2, ...]: the polynomial c0 + c1 q + c2 q^2 in that joint's
-# angle. The forces are redundant (7 for 5 torques): the fixed regularisation eps ||F||^2 keeps the
-# lower level unique (DESIGN.md); its value is an assumption.
+# angle. The forces are redundant (7 for 5 torques): a fixed regularisation eps ||F||^2 keeps the
+# lower level unique. The solves take eps from the problem file's `regularization` (default 1e-4,
+# docs/dsl.md); the value below is an assumption, printed by `invoc model` but not used.
 muscles:
   regularization: 1.0e-6
   pairs:

@@ -1,5 +1,5 @@
 # iCub right arm (v1): the torso and arm chain of iKin, with iDyn inertias. Facts and sources:
-# ../shared/MODELS.md ("icub-arm").
+# docs/models.md ("icub-arm").
 #
 # Kinematics: standard DH as in iKin (robotology/icub-main, src/libraries/iKin/src/iKinFwd.cpp,
 # iCubArm, type "right", versions below 3): theta = q + offset,
@@ -15,7 +15,7 @@ description: iCub right arm v1 (iKin DH, iDyn inertias); shoulder and elbow acti
 
 parameters:
   # jntVelMax lives in each robot's own configuration and was not available: 50 deg/s per joint
-  # is an assumption (MODELS.md), a parameter of the file.
+  # is an assumption, a parameter of the file.
   joint_velocity_limit: 50    # deg/s
 
 gravity: [0, 0, -9.81]

@@ -1,5 +1,5 @@
 # tracking -> cluster -> identify per cluster on the synthetic kitchen set (docs/sources.md,
-# "Pipeline files"):
+# "The pipeline file"):
 #
 #   invoc pipeline examples/kitchen-pipeline.yaml --out results/kitchen-pipeline
 #

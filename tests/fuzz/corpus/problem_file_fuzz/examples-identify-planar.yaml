@@ -1,4 +1,4 @@
-# BENCHMARKS.md B1-inverse on the data's own grid: the planar 2-link reach of
+# B1-inverse (docs/benchmarks.md) on the data's own grid: the planar 2-link reach of
 # examples/planar-reach.yaml (weights 0.5, 0.3, 0.2 of hand jerk, joint jerk and torque change,
 # the benchmark's fixed term scales), recorded by
 #

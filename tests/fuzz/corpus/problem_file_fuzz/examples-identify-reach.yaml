@@ -1,4 +1,4 @@
-# The human arm (BENCHMARKS.md B2): the reach of examples/reach-mixed.yaml (hand jerk 0.25,
+# The human arm (B2 of docs/benchmarks.md): the reach of examples/reach-mixed.yaml (hand jerk 0.25,
 # joint jerk 0.45, torque change 0.30, N = 40), recorded by
 #
 #   invoc solve examples/reach-mixed.yaml --out results/reach-mixed

@@ -1,4 +1,4 @@
-# BENCHMARKS.md B1-forward: planar 2-link arm, minimise 0.5 J1 + 0.3 J2 + 0.2 J3 (hand jerk,
+# B1-forward (docs/benchmarks.md): planar 2-link arm, minimise 0.5 J1 + 0.3 J2 + 0.2 J3 (hand jerk,
 # joint jerk, torque change) between two postures in T = 1 s. Each term has the benchmark's fixed
 # scale S = (4.0e-2, 1.5e-3, 8.4e-2), written here as reference = 1/S, and no regularisation, so
 # the objective is the benchmark's: 0.991258 at N = 50 (1.013419, 0.985564, 0.984112 at

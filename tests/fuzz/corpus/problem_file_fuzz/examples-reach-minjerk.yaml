@@ -1,4 +1,4 @@
-# BENCHMARKS.md B2-minjerk: the human arm reaching with hand jerk alone. The optimum is the
+# B2-minjerk (docs/benchmarks.md): the human arm reaching with hand jerk alone. The optimum is the
 # Flash-Hogan minimum-jerk reach: a straight hand path with the closed-form time profile
 # 10s^3 - 15s^4 + 6s^5 (deviation ~0.06 mm at N = 50). The hand-only cost leaves the joint null
 # space and the muscle forces to the fixed regularisation (default epsilon 1e-4, docs/method.md).

@@ -1,4 +1,4 @@
-# BENCHMARKS.md B2-forward: the human arm with mixed weights of the paper's terms. Weights are
+# B2-forward (docs/benchmarks.md): the human arm with mixed weights of the paper's terms. Weights are
 # shares of the cost at the task's reference motion (reference: auto, docs/dsl.md).
 #
 #   invoc solve examples/reach-mixed.yaml

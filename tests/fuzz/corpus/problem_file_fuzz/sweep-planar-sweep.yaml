@@ -1,4 +1,4 @@
-# The sweep tests' identify file: BENCHMARKS.md B1-inverse on a coarser grid than the data's.
+# The sweep tests' identify file: B1-inverse (docs/benchmarks.md) on a coarser grid than the data's.
 # planar-recording.csv is the B1-forward optimum at N = 50 (weights 0.5, 0.3, 0.2), written by
 #
 #   invoc solve examples/planar-reach.yaml --out /tmp/b1 && cp /tmp/b1/trajectory.csv planar-recording.csv
