@@ -56,8 +56,21 @@ class ModelParser {
     const YAML::Node joints = RequireKey(file_, root, "the model file", "joints");
     if (!joints.IsSequence() || joints.size() == 0)
       throw ErrorAt(file_, joints, "joints: expected a non-empty list");
+    // Bounded before any symbolic work: each joint costs steeply more (models/arm_model.h).
+    if (joints.size() > static_cast<std::size_t>(models::kMaxModelJoints))
+      throw ErrorAt(file_, joints, "joints: " + std::to_string(joints.size()) +
+                                       " joints, more than " +
+                                       std::to_string(models::kMaxModelJoints) +
+                                       " (the symbolic kinematics and dynamics grow steeply "
+                                       "with the joints; an arm has 4-7)");
     for (std::size_t i = 0; i < joints.size(); ++i)
       m.joints.push_back(ParseJoint(joints[i], "joints[" + std::to_string(i) + "]", m));
+    if (m.dof() > models::kMaxActiveJoints)
+      throw ErrorAt(file_, joints, "joints: " + std::to_string(m.dof()) +
+                                       " active joints, more than " +
+                                       std::to_string(models::kMaxActiveJoints) +
+                                       " (the symbolic kinematics and dynamics grow steeply "
+                                       "with the active joints; hold some with active: false)");
     std::vector<std::string> joint_names;
     for (const auto& j : m.joints) joint_names.push_back(j.name);
     if (const YAML::Node bodies = root["bodies"]) {

@@ -13,6 +13,7 @@
 #include "costs/cost_registry.h"
 #include "costs/reaching_problem.h"
 #include "dsl/problem_loader.h"
+#include "models/arm_model.h"
 #include "problems/robot_source.h"
 
 namespace invoc::dsl {
@@ -30,9 +31,10 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
 /// longest duration, max_duration, with CheckTransferBudget.
 TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node);
 
-/// Joints assumed when a transfer's samples are estimated before the robot is loaded (the
-/// iCub arm has 7; the run checks again with the robot's own count).
-inline constexpr int kNominalTransferJoints = 7;
+/// Joints assumed when a transfer's samples are estimated before the robot is loaded: the most
+/// active joints any model may have (models/arm_model.h), so that a transfer `validate` accepts
+/// is not refused later by the run's own check with the robot's count (the iCub arm has 4-7).
+inline constexpr int kNominalTransferJoints = models::kMaxActiveJoints;
 
 /// Throws an InputError at `at` (the transfer block's rate, settle or max_duration key when it
 /// is a map, else the node itself) when the transfer's execution at `duration` s

@@ -37,6 +37,14 @@ struct RigidTransform {
   static RigidTransform FromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
 };
 
+/// The most joints, and active joints, a model may have — a model file's as a URDF's chain. Each
+/// costs symbolic work, steeply (kinematics and dynamics are expressions in all joints above a
+/// point): a transfer's set-up took 2 s and 160 MB for 8 active joints, 5 s and 300 MB for 12,
+/// 14 s and 1.1 GB for 16, more than 2 minutes and 4 GB for 32 (docs/robustness.md, "URDF
+/// robots"). Arms have 4-7 active joints, a humanoid's torso-to-hand chain about 10.
+inline constexpr int kMaxModelJoints = 32;
+inline constexpr int kMaxActiveJoints = 12;
+
 /// A revolute joint. An inactive joint is held at `fixed_value` (rad) and has no coordinate.
 struct Joint {
   std::string name;

@@ -43,8 +43,8 @@ struct UrdfImportOptions {
   /// point), steeply: a transfer's set-up took 2 s and 160 MB for 8 revolute joints, 5 s and
   /// 300 MB for 12 (or for 8 among 32), 14 s and 1.1 GB for 16, more than 2 minutes and 4 GB for
   /// 32. Robot arms have 4-7 active joints, a humanoid's torso-to-hand chain about 10.
-  int max_chain_joints = 32;
-  int max_active_joints = 12;
+  int max_chain_joints = kMaxModelJoints;
+  int max_active_joints = kMaxActiveJoints;
   /// Levels of the whole link tree below its root: urdfdom recurses once per level.
   int max_tree_depth = 1000;
   XmlLimits xml;  ///< bounds of the text itself

@@ -112,6 +112,16 @@ std::string ProblemWith(const std::string& discretization) {
   return s.replace(s.find(old), old.size(), discretization);
 }
 
+/// A model file with `n` joints in a chain, each a 0.1 m link, `active` of them active.
+std::string ModelWithJoints(int n, int active) {
+  std::string s = "name: long-chain\njoints:\n";
+  for (int i = 0; i < n; ++i)
+    s += "  - { name: j" + std::to_string(i) + ", axis: [0, 0, 1]" +
+         (i > 0 ? ", origin: [0.1, 0, 0]" : "") + (i < active ? "" : ", active: false") + " }\n";
+  s += "points:\n  - { name: hand, joint: j" + std::to_string(n - 1) + ", position: [0.1, 0, 0] }\n";
+  return s;
+}
+
 std::string ModelWithMass(const std::string& mass) {
   return "name: one-link\n"
          "joints:\n"
@@ -215,6 +225,11 @@ std::vector<Case> Catalogue() {
        kYamlAt + "bodies\\[0\\] \\(arm\\).mass: '1/0' is not a finite number"},
       {"nan_in_model", "nan-model.yaml", [] { return ModelWithMass("nan"); }, {kModel},
        kYamlAt + "bodies\\[0\\] \\(arm\\).mass: 'nan' is not a finite number"},
+      // Each joint costs steeply more symbolic work: 40 joints took more than 4 GB.
+      {"too_many_joints", "long-chain.yaml", [] { return ModelWithJoints(40, 3); }, {kModel},
+       kYamlAt + "joints: 40 joints, more than 32"},
+      {"too_many_active_joints", "active-chain.yaml", [] { return ModelWithJoints(20, 20); },
+       {kModel}, kYamlAt + "joints: 20 active joints, more than 12"},
       {"deep_expression", "deep-expression.yaml",
        [] { return ModelWithMass("\"" + std::string(5000, '(') + "1" + std::string(5000, ')') + "\""); },
        {kModel}, kYamlAt + "bodies\\[0\\] \\(arm\\).mass: .*nested deeper than 200 levels"},
