@@ -125,17 +125,11 @@ int RunCluster(const ClusterCommandOptions& opts) {
     return kExitBadInput;
   }
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    std::vector<fs::path> inputs = InputFilesOf(spec.tracking);
-    inputs.emplace_back(opts.file);
-    folder->ProtectInputs(inputs, {"clusters.csv", "distances.csv", "clusters.svg",
-                                   "result.json"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc cluster: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  std::vector<fs::path> inputs = InputFilesOf(spec.tracking);
+  inputs.emplace_back(opts.file);
+  const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
+      "cluster", out, inputs, {"clusters.csv", "distances.csv", "clusters.svg", "result.json"});
+  if (!folder) return kExitBadInput;
   if (opts.threads > 0) spec.cluster.threads = opts.threads;
   if (recs.size() < 2) {
     std::cerr << opts.file << ": the source has " << recs.size()
@@ -214,9 +208,7 @@ int RunCluster(const ClusterCommandOptions& opts) {
     for (int c = 0; c < r.k; ++c)
       files.emplace_back("cluster_" + std::to_string(c) + ".csv", RecordingCsv(reps[c]));
     files.emplace_back("clusters.svg", ClusterSvg(recs, r, reps, spec.title));
-    AddFileManifest(&result, files);
-    files.emplace_back("result.json", JsonText(result));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc cluster: " << e.what() << "\n";
     return kExitBadInput;

@@ -40,6 +40,10 @@ struct IdentifyOptions {
 };
 
 int RunIdentify(const IdentifyOptions& opts) {
+  // First thing: a Ctrl-C that comes while the input loads or the folder is locked must set the
+  // flag (the solve then stops at its first iteration and writes its files), not kill the
+  // process with the default action.
+  solvers::InstallInterruptHandlers();
   IdentifyRunOptions ro;
   ro.started = std::chrono::steady_clock::now();
   ro.file = opts.file;
@@ -53,10 +57,9 @@ int RunIdentify(const IdentifyOptions& opts) {
     ro.recording_name = input.spec.source->file;
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
-    folder = std::make_unique<OutputFolder>(ro.out);
-    folder->ProtectInputs(InputFilesOf(input.spec),
-                          {"result.json", "trajectory.csv", "paths.svg", "single_terms.svg"});
-    solvers::InstallInterruptHandlers();
+    folder = OpenOutputFolder("identify", ro.out, InputFilesOf(input.spec),
+                              {"result.json", "trajectory.csv", "paths.svg", "single_terms.svg"});
+    if (!folder) return kExitBadInput;
     const IdentifyRunSummary s = RunIdentification(input, ro);
     if (s.status == solvers::status::kInterrupted) {
       std::fprintf(stderr, "invoc identify: interrupted by %s; the last iterate is in %s\n",

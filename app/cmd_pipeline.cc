@@ -142,18 +142,14 @@ int RunPipeline(const PipelineOptions& opts) {
   }();
   if (!loaded) return kExitBadInput;
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;  // locked until the command ends, clusters' folders too
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    std::vector<fs::path> inputs = InputFilesOf(spec.problem);
-    for (const fs::path& f : InputFilesOf(spec.cluster.tracking)) inputs.push_back(f);
-    inputs.emplace_back(opts.file);
-    inputs.emplace_back(spec.ground_truth);
-    folder->ProtectInputs(inputs, {"clusters.csv", "summary.md", "result.json"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc pipeline: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  std::vector<fs::path> inputs = InputFilesOf(spec.problem);
+  for (const fs::path& f : InputFilesOf(spec.cluster.tracking)) inputs.push_back(f);
+  inputs.emplace_back(opts.file);
+  inputs.emplace_back(spec.ground_truth);
+  // Locked until the command ends, the clusters' folders too.
+  const std::unique_ptr<OutputFolder> folder =
+      OpenOutputFolder("pipeline", out, inputs, {"clusters.csv", "summary.md", "result.json"});
+  if (!folder) return kExitBadInput;
   problems::ClusterOptions& copts = spec.cluster.cluster;
   if (opts.threads > 0) copts.threads = opts.threads;
   if (recs.size() < 2) {
@@ -365,9 +361,7 @@ int RunPipeline(const PipelineOptions& opts) {
   try {
     std::vector<std::pair<std::string, std::string>> files = {
         {"clusters.csv", clusters_csv.str()}, {"summary.md", md.str()}};
-    AddFileManifest(&result, files);
-    files.emplace_back("result.json", JsonText(result));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc pipeline: " << e.what() << "\n";
     return kExitBadInput;

@@ -61,6 +61,10 @@ nlohmann::json Array(const std::vector<double>& v) { return nlohmann::json(v); }
 int RunSolve(const SolveOptions& opts) {
   namespace fs = std::filesystem;
   const Clock::time_point t_begin = Clock::now();
+  // First thing: Ctrl-C stops the solve at the next iteration and the last iterate is written
+  // (status interrupted) — also when it comes during loading or set-up, which must not take the
+  // default action.
+  solvers::InstallInterruptHandlers();
 
   dsl::ProblemSpec spec;
   costs::ReachingSpec reaching;
@@ -76,18 +80,9 @@ int RunSolve(const SolveOptions& opts) {
   }
   // The output folder, locked until the command ends, and never over one of its inputs.
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    folder->ProtectInputs(InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc solve: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  // Ctrl-C stops the solve at the next iteration; the last iterate is written (status
-  // interrupted).
-  solvers::InstallInterruptHandlers();
-
+  const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(
+      "solve", out, InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg"});
+  if (!folder) return kExitBadInput;
   // Set-up: the symbols, the transcription and the compiled node functions.
   const Clock::time_point t_setup = Clock::now();
   std::unique_ptr<costs::ReachingProblem> problem;
@@ -165,9 +160,7 @@ int RunSolve(const SolveOptions& opts) {
         {"hand.svg", HandFigureSvg({{"computed", motion}},
                                    fs::path(opts.file).filename().string() + " (" +
                                        report.status + ")")}};
-    AddFileManifest(&result, files);
-    files.emplace_back("result.json", JsonText(result));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;

@@ -241,14 +241,9 @@ int RunSparsity(const SparsityCommandOptions& opts) {
   const std::vector<std::string> orderings = {"natural", "amd",   "colamd",
                                               "symamd",  "metis", "nesdis"};
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    folder->ProtectInputs(InputFilesOf(input.spec), {"result.json", "sparsity.csv"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc sparsity: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
+      "sparsity", out, InputFilesOf(input.spec), {"result.json", "sparsity.csv"});
+  if (!folder) return kExitBadInput;
   const std::string label = fs::path(opts.file).filename().string();
 
   nlohmann::json jcases = nlohmann::json::array();
@@ -385,9 +380,7 @@ int RunSparsity(const SparsityCommandOptions& opts) {
     // Together, result.json last (app/result_files.h).
     std::vector<std::pair<std::string, std::string>> files = svgs;
     files.emplace(files.begin(), "sparsity.csv", csv);
-    AddFileManifest(&result, files);
-    files.emplace_back("result.json", JsonText(result));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc sparsity: " << e.what() << "\n";
     return kExitBadInput;

@@ -254,6 +254,10 @@ std::string WeightsSvg(const std::vector<solvers::SweepRun>& runs,
 int RunSweepCommand(const SweepCommandOptions& opts) {
   const Clock::time_point t_begin = Clock::now();
   const bool mpi = solvers::SweepMpiLaunched();
+  // Ctrl-C: the coordinator stops handing out runs and writes the summary (not under MPI,
+  // where mpirun forwards signals to every rank and aborts the job). First thing, so that a
+  // Ctrl-C while the input loads or the folder is locked is seen, not the default action.
+  if (!mpi) solvers::InstallInterruptHandlers();
   if (mpi && !solvers::SweepMpiBuilt()) {
     std::cerr << "invoc sweep: started by mpirun, but this invoc was built without MPI "
                  "(install libopenmpi-dev and rebuild with INVOC_WITH_MPI=ON)\n";
@@ -294,18 +298,10 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   // Only the writer locks: under mpirun every rank runs this, and rank 0 writes.
   std::unique_ptr<OutputFolder> folder;
   if (solvers::SweepMpiRank() == 0) {
-    try {
-      folder = std::make_unique<OutputFolder>(out);
-      folder->ProtectInputs(InputFilesOf(input.spec),
-                            {"results.jsonl", "result.json", "weights.svg"});
-    } catch (const OutputFolderError& e) {
-      std::cerr << "invoc sweep: " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    folder = OpenOutputFolder("sweep", out, InputFilesOf(input.spec),
+                              {"results.jsonl", "result.json", "weights.svg"});
+    if (!folder) return kExitBadInput;
   }
-  // Ctrl-C: the coordinator stops handing out runs and writes the summary (not under MPI,
-  // where mpirun forwards signals to every rank and aborts the job).
-  if (!mpi) solvers::InstallInterruptHandlers();
   const solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(input.spec);
   const std::vector<std::string> names = [&] {
     std::vector<std::string> v;
@@ -468,9 +464,7 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
                                    label + ": final against initial weights (" +
                                        std::to_string(succeeded) + "/" + std::to_string(done) +
                                        " solved; red: not solved)")}};
-    AddFileManifest(&result, files);
-    files.emplace_back("result.json", JsonText(result));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc sweep: " << e.what() << "\n";
     return kExitBadInput;

@@ -43,14 +43,9 @@ int RunSynth(const SynthOptions& opts) {
     return kExitBadInput;
   }
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    folder->ProtectInputs({opts.file}, {"poses.csv", "labels.csv", "ground_truth.json"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc synth: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
+      "synth", out, {opts.file}, {"poses.csv", "labels.csv", "ground_truth.json"});
+  if (!folder) return kExitBadInput;
   solvers::IpoptSolverOptions so;
   so.ipopt = file.ipopt;
   if (!so.ipopt.count("tol")) so.ipopt["tol"] = "1e-8";
@@ -122,10 +117,8 @@ int RunSynth(const SynthOptions& opts) {
   truth["timing"] = {{"total_s", std::chrono::duration<double>(
                                      std::chrono::steady_clock::now() - t0).count()}};
   try {
-    // Together, ground_truth.json last (app/result_files.h).
-    std::vector<std::pair<std::string, std::string>> files = problems::TumKitchenFiles(set);
-    files.emplace_back("ground_truth.json", JsonText(truth));
-    WriteFilesTogether(out, files);
+    // Together, ground_truth.json last with the others' manifest (app/result_files.h).
+    WriteResultSet(out, problems::TumKitchenFiles(set), truth, "ground_truth.json");
   } catch (const std::exception& e) {
     std::cerr << "invoc synth: " << e.what() << "\n";
     return kExitBadInput;

@@ -154,18 +154,12 @@ int RunTransfer(const TransferOptions& opts) {
     return kExitBadInput;
   }
   const fs::path out = OutputPath(opts.out, opts.file);
-  std::unique_ptr<OutputFolder> folder;  // locked until the command ends
-  try {
-    folder = std::make_unique<OutputFolder>(out);
-    std::vector<fs::path> inputs = InputFilesOf(spec);
-    const auto& human = spec.source->robot->options.human;
-    if (human) inputs.emplace_back(human->file);
-    folder->ProtectInputs(inputs, {"result.json", "trajectory.csv", "execution.csv",
-                                   "transfer.svg"});
-  } catch (const OutputFolderError& e) {
-    std::cerr << "invoc transfer: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  std::vector<fs::path> inputs = InputFilesOf(spec);
+  const auto& human = spec.source->robot->options.human;
+  if (human) inputs.emplace_back(human->file);
+  const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
+      "transfer", out, inputs, {"result.json", "trajectory.csv", "execution.csv", "transfer.svg"});
+  if (!folder) return kExitBadInput;
   const std::vector<std::string> joints = robot.ActiveJointNames();
   const int n = robot.dof();
   std::vector<double> vlim(n);
@@ -367,9 +361,7 @@ int RunTransfer(const TransferOptions& opts) {
          TransferFigureSvg(task, ref_hand, exe_hand, reference, vlim, joints,
                            fs::path(opts.file).filename().string() + " (" + status + ", T = " +
                                std::to_string(result.duration).substr(0, 5) + " s)")}};
-    AddFileManifest(&j, files);
-    files.emplace_back("result.json", JsonText(j));
-    WriteFilesTogether(out, files);
+    WriteResultSet(out, std::move(files), j);
   } catch (const std::exception& e) {
     std::cerr << "invoc transfer: " << e.what() << "\n";
     return kExitBadInput;

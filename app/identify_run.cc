@@ -351,9 +351,7 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
       {"trajectory.csv", TrajectoryCsv(motion, model.ActiveJointNames())},
       {"paths.svg", PathsFigureSvg(recording, motion, title)},
       {"single_terms.svg", SingleTermsSvg(names, single_rmsd, rmsd_mm, label)}};
-  AddFileManifest(&result, files);
-  files.emplace_back("result.json", JsonText(result));
-  WriteFilesTogether(out, files);
+  WriteResultSet(out, std::move(files), result);
 
   if (!ro.quiet) {
     std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",

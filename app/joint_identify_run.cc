@@ -172,9 +172,7 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
       {"trajectory.csv", TrajectoryCsv(motion, rep.model.ActiveJointNames())},
       {"paths.svg", PathsFigureSvg(rep.recording, motion, title)},
       {"single_terms.svg", SingleTermsSvg(terms, single, rmsd_mm, ro.file)}};
-  AddFileManifest(&j, files);
-  files.emplace_back("result.json", JsonText(j));
-  WriteFilesTogether(ro.out, files);
+  WriteResultSet(ro.out, std::move(files), j);
 
   IdentifyRunSummary summary;
   summary.status = report.status;

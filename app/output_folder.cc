@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <system_error>
 
@@ -69,8 +70,8 @@ OutputFolder::~OutputFolder() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
 }
 
-void OutputFolder::ProtectInputs(const std::vector<fs::path>& given,
-                                 const std::vector<std::string>& outputs) const {
+void ProtectInputs(const fs::path& dir, const std::vector<fs::path>& given,
+                   const std::vector<std::string>& outputs) {
   std::error_code ec;
   std::vector<fs::path> inputs;
   for (const fs::path& input : given) {
@@ -90,13 +91,25 @@ void OutputFolder::ProtectInputs(const std::vector<fs::path>& given,
     if (input.empty() || !fs::exists(input, ec)) continue;
     ProtectInputFile(input);
     for (const std::string& name : outputs) {
-      const fs::path target = path_ / name;
+      const fs::path target = dir / name;
       if (fs::exists(target, ec) && fs::equivalent(target, input, ec))
         throw OutputFolderError("refusing to write " + target.string() + ": it is " +
                                 input.string() +
                                 ", an input of this command, which the output would overwrite; "
                                 "choose another --out");
     }
+  }
+}
+
+std::unique_ptr<OutputFolder> OpenOutputFolder(const std::string& command, const fs::path& dir,
+                                               const std::vector<fs::path>& inputs,
+                                               const std::vector<std::string>& outputs) {
+  try {
+    ProtectInputs(dir, inputs, outputs);
+    return std::make_unique<OutputFolder>(dir);
+  } catch (const OutputFolderError& e) {
+    std::cerr << "invoc " << command << ": " << e.what() << "\n";
+    return nullptr;
   }
 }
 

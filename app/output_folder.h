@@ -15,6 +15,7 @@
 #define INVOC_APP_OUTPUT_FOLDER_H_
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,19 +48,29 @@ class OutputFolder {
 
   const std::filesystem::path& path() const { return path_; }
 
-  /// Refuses (OutputFolderError) when one of `outputs` — names of files this command writes in
-  /// the folder, or paths relative to it — is one of `inputs` (a folder among them stands for
-  /// the files directly in it; std::filesystem::equivalent: the
-  /// same file by any name, hard links and symlinks included). Also registers `inputs` with
-  /// WriteFileAtomically (app/result_files.h), which refuses to replace any of them whatever the
-  /// name it is given — the net under outputs whose names are known only when written.
-  void ProtectInputs(const std::vector<std::filesystem::path>& inputs,
-                     const std::vector<std::string>& outputs) const;
-
  private:
   std::filesystem::path path_;
   int fd_ = -1;
 };
+
+/// Refuses (OutputFolderError) when one of `outputs` — names of files a command writes in
+/// `dir`, or paths relative to it — is one of `inputs` (a folder among them stands for the files
+/// directly in it; std::filesystem::equivalent: the same file by any name, hard links and
+/// symlinks included). Creates and changes nothing. Also registers `inputs` with
+/// WriteFileAtomically (app/result_files.h), which refuses to replace any of them whatever the
+/// name it is given — the net under outputs whose names are known only when written.
+void ProtectInputs(const std::filesystem::path& dir,
+                   const std::vector<std::filesystem::path>& inputs,
+                   const std::vector<std::string>& outputs);
+
+/// The output folder of every writing command: ProtectInputs first — so that a refused command
+/// leaves nothing behind, not even a folder or a lock file in the user's input folder — then
+/// the folder created and locked (OutputFolder). On failure prints "invoc <command>: <reason>"
+/// on stderr and returns null; the command then exits with status 2.
+std::unique_ptr<OutputFolder> OpenOutputFolder(const std::string& command,
+                                               const std::filesystem::path& dir,
+                                               const std::vector<std::filesystem::path>& inputs,
+                                               const std::vector<std::string>& outputs);
 
 /// The files a problem file makes a command read: the file itself, its model file, its
 /// recording (`source: tracking:`) and a transfer's weights file, where present.

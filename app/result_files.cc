@@ -11,7 +11,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <cstdint>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -36,23 +38,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Removes `<name>.tmp.<pid>[.<suffix>]` siblings of `path` left by writers that were killed
-/// (their pid is no longer a process). A live pid's temporary is another writer's and is left
-/// alone. fs::remove on a planted symlink removes the link, never its target.
-void RemoveStaleTemporaries(const fs::path& path) {
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  const std::string prefix = path.filename().string() + ".tmp.";
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    std::string digits = name.substr(prefix.size());
+/// Whether `name` is `<one of names>.tmp.<pid>[.<suffix>]` with `pid` no longer a process.
+bool IsStaleTemporaryOf(const std::string& name, const std::set<std::string>& names) {
+  static const std::string kTmp = ".tmp.";
+  for (std::size_t at = name.find(kTmp); at != std::string::npos; at = name.find(kTmp, at + 1)) {
+    if (names.count(name.substr(0, at)) == 0) continue;
+    std::string digits = name.substr(at + kTmp.size());
     digits = digits.substr(0, digits.find('.'));
     if (digits.empty() || digits.size() > 10 ||
         digits.find_first_not_of("0123456789") != std::string::npos)
       continue;
     const long pid = std::strtol(digits.c_str(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return true;
+  }
+  return false;
+}
+
+/// Removes the `<name>.tmp.<pid>[.<suffix>]` siblings of `targets` left by writers that were
+/// killed (their pid is no longer a process), in one scan of each folder however many targets
+/// (a clustering writes a file per cluster). A live pid's temporary is another writer's and is
+/// left alone. fs::remove on a planted symlink removes the link, never its target.
+void RemoveStaleTemporaries(const std::vector<fs::path>& targets) {
+  std::map<fs::path, std::set<std::string>> folders;
+  for (const fs::path& t : targets)
+    folders[t.has_parent_path() ? t.parent_path() : fs::path(".")].insert(t.filename().string());
+  for (const auto& [dir, names] : folders) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (!IsStaleTemporaryOf(it->path().filename().string(), names)) continue;
       std::error_code ignored;
       fs::remove(it->path(), ignored);
     }
@@ -166,10 +179,8 @@ void WriteFilesTogether(const fs::path& dir,
   for (const auto& [name, contents] : files) targets.push_back(dir / name);
   if (targets.empty()) return;
   PrepareFolder(targets.front());
-  for (const fs::path& target : targets) {
-    CheckNotAnInput(target);
-    RemoveStaleTemporaries(target);
-  }
+  for (const fs::path& target : targets) CheckNotAnInput(target);
+  RemoveStaleTemporaries(targets);
   std::vector<Temporary> written;
   try {
     for (std::size_t i = 0; i < files.size(); ++i)
@@ -181,18 +192,30 @@ void WriteFilesTogether(const fs::path& dir,
     }
     throw;
   }
-  // Everything is on disk: the renames, the last file last (the commit point).
+  // Everything is on disk: the renames, the last file last (the commit point). A rename can
+  // still fail (a new directory entry may need a block: ENOSPC). Then the files of this set
+  // already renamed are removed again, and the last file (result.json) is still the previous
+  // one: its manifest, which names the companions' sizes and hashes, shows that they are gone
+  // rather than pairing it with this run's companions.
   for (std::size_t i = 0; i < written.size(); ++i) {
     try {
       Commit(written[i]);
     } catch (...) {
-      for (std::size_t k = i + 1; k < written.size(); ++k) {
-        std::error_code ignored;
-        fs::remove(written[k].path, ignored);
-      }
+      std::error_code ignored;
+      for (std::size_t k = 0; k < i; ++k) fs::remove(written[k].target, ignored);
+      for (std::size_t k = i + 1; k < written.size(); ++k) fs::remove(written[k].path, ignored);
       throw;
     }
   }
+}
+
+void WriteResultSet(const fs::path& dir,
+                    std::vector<std::pair<std::string, std::string>> companions,
+                    const nlohmann::json& result, const std::string& name) {
+  nlohmann::json with_manifest = result;
+  AddFileManifest(&with_manifest, companions);
+  companions.emplace_back(name, JsonText(with_manifest));
+  WriteFilesTogether(dir, companions);
 }
 
 std::string Fnv1a64Hex(const std::string& data) {

@@ -35,13 +35,22 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& c
 ///
 /// Why temporaries and renames rather than a fresh folder renamed into place: --out itself is
 /// the folder users name and hold (it carries the lock and, for sweeps, the journal), so it
-/// cannot be swapped; and a rename needs no new disk blocks, so once the temporaries are
-/// written nothing but a kill can stop the commit. For that kill (a window of microseconds
-/// between renames) the last file is the commit point: pass result.json last, after
-/// AddFileManifest put the others' sizes and hashes into it, and a reader can tell a complete
-/// set from newer companions beside an older result.json. Throws std::runtime_error.
+/// cannot be swapped. Once the temporaries are written, the renames rarely fail, but can: a
+/// rename over a new name adds a directory entry, which may need a block (ENOSPC). A failed
+/// rename removes the files of the set already renamed (and the remaining temporaries), so the
+/// folder holds the previous last file and no newer companions beside it. For a kill between
+/// renames (a window of microseconds) the last file is the commit point: pass result.json last,
+/// after AddFileManifest put the others' sizes and hashes into it (WriteResultSet does both),
+/// and a reader can tell a complete set from newer companions beside an older result.json.
+/// Throws std::runtime_error.
 void WriteFilesTogether(const std::filesystem::path& dir,
                         const std::vector<std::pair<std::string, std::string>>& files);
+
+/// The files of one run of a command: `companions`, then `result` with their manifest
+/// (AddFileManifest) as `name`, the commit point, all written together (WriteFilesTogether).
+void WriteResultSet(const std::filesystem::path& dir,
+                    std::vector<std::pair<std::string, std::string>> companions,
+                    const nlohmann::json& result, const std::string& name = "result.json");
 
 /// result.json's "files": name → {bytes, fnv1a64} of each companion file written with it, so
 /// that the set can be checked (WriteFilesTogether).

@@ -56,8 +56,9 @@ std::string NloptStatusWord(int nlopt_result, std::string* message = nullptr);
 
 /// Ctrl-C and SIGTERM. InstallInterruptHandlers makes the first SIGINT or SIGTERM only set a
 /// flag (async-signal-safe: one store to a lock-free std::atomic<int>, which every thread may
-/// read), which every solve checks — Ipopt's intermediate callback once per iteration, the nested methods' NLopt objective once per
-/// evaluation, a sweep's coordinator between runs — and then stops with status "interrupted",
+/// read), which every solve checks — Ipopt's intermediate callback once per iteration, the
+/// nested methods' NLopt objective once per evaluation, a sweep's coordinator between runs —
+/// and then stops with status "interrupted",
 /// so that the command writes its last iterate or its finished runs. A second signal of either
 /// kind ends the process at once (the default action: a stuck command can still be stopped).
 /// Commands exit with 128 + the signal (130 for SIGINT, 143 for SIGTERM; docs/cli.md).

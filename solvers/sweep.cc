@@ -788,7 +788,14 @@ void RunInProcesses(const std::vector<std::vector<double>>& starts, SweepWorker&
         int wstatus = 0;
         ::waitpid(c.pid, &wstatus, 0);
         c.pid = -1;
-        if (c.running >= 0 && stopping) {  // killed by stop(): not a result
+        // SIGTERM to the process group reaches the workers too (they keep its default action)
+        // and may kill them before this loop's next Interrupted() check: a worker that died
+        // once an interrupt came is the interrupt's, not a crash of its run.
+        if (Interrupted() && !stopping) {
+          *interrupted = InterruptSignal();
+          stop();
+        }
+        if (c.running >= 0 && stopping) {  // killed by stop() or the interrupt: not a result
           ledger.Abandoned();
           c.running = -1;
         } else if (c.running >= 0) {  // it died inside a run: record that run as failed

@@ -62,20 +62,24 @@ std::string SweepArgs(const fs::path& file, const fs::path& out, int inits, int 
          std::to_string(jobs) + " --quiet --out " + Quote(out);
 }
 
-/// The run lines of a journal (its header skipped): index → line. Fails on anything else.
-std::map<int, Json> Runs(const fs::path& journal) {
+/// The run lines of a journal (its header skipped): index → line. Fails on anything else,
+/// unless `polling`: a journal read while its sweep appends may end in half a line, which is
+/// then skipped, not a failure.
+std::map<int, Json> Runs(const fs::path& journal, bool polling = false) {
   std::map<int, Json> runs;
   std::ifstream in(journal);
   int number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
     const Json j = Json::parse(line, nullptr, false);
+    if (polling && !j.is_object()) continue;
     EXPECT_TRUE(j.is_object()) << journal << ":" << number << ": " << line;
     if (!j.is_object()) continue;
     if (number == 1) {
-      EXPECT_TRUE(j.contains("journal")) << "no header: " << line;
+      EXPECT_TRUE(polling || j.contains("journal")) << "no header: " << line;
       continue;
     }
+    if (polling && !(j.contains("run") && j["run"].is_number_integer())) continue;
     runs[j["run"].get<int>()] = j;  // a later attempt replaces a crashed one
   }
   return runs;
@@ -153,12 +157,14 @@ CliRun InvocWithFileLimit(const std::vector<std::string>& args, const fs::path& 
 }
 
 // Two sweeps on one output folder: the second is refused at once (exit 2, the folder and the
-// first's pid named), the first completes with every run in its journal.
+// first's pid named), and so is a solve; the first, stopped afterwards, has every finished run
+// in its journal. The first is long (400 runs of ~0.1 s, many times what the refusals take even
+// under ASan) and interrupted once the refusals are checked, so it cannot end before them.
 TEST(Faults, ASecondWriterOfAnOutputFolderIsRefused) {
   TestFolder dir;
   const fs::path file = SweepProblem(dir.path()), out = dir / "out";
   fs::create_directories(dir / "log");
-  const pid_t first = SpawnInvoc(SweepArgs(file, out, 8, 1), dir / "log");
+  const pid_t first = SpawnInvoc(SweepArgs(file, out, 400, 1), dir / "log");
   ASSERT_GT(first, 0);
   // The lock is taken once the problem is loaded, before the first run: wait for the journal.
   ASSERT_TRUE(WaitFor([&] { return fs::exists(out / "results.jsonl"); }, 30));
@@ -172,12 +178,17 @@ TEST(Faults, ASecondWriterOfAnOutputFolderIsRefused) {
   const CliRun solve = Invoc("solve " + Quote(kPlanarReach) + " --quiet --out " + Quote(out),
                              dir.path());
   EXPECT_EQ(solve.status, 2) << solve.err;
+  EXPECT_NE(solve.err.find("in use by another invoc (pid " + std::to_string(first) + ")"),
+            std::string::npos)
+      << solve.err;
+  ASSERT_EQ(::kill(first, SIGINT), 0);
   const CliRun r = WaitInvoc(first, dir / "log");
-  ASSERT_LE(r.status, 1) << r.err;
-  EXPECT_EQ(Runs(out / "results.jsonl").size(), 8u);
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.status, 130) << r.err;
+  const auto runs = Runs(out / "results.jsonl");
   const Json summary = Json::parse(Slurp(out / "result.json"));
-  EXPECT_EQ(summary["runs_done"], 8);
-  EXPECT_FALSE(fs::exists(out / "result.json.tmp"));
+  EXPECT_EQ(summary["runs_done"].get<std::size_t>(), runs.size());
+  ExpectNoTemporaries(out);
   // Once the first has ended, the folder is free (the kernel dropped the lock with the process).
   EXPECT_EQ(Invoc("solve " + Quote(kPlanarReach) + " --quiet --out " + Quote(dir / "out2"),
                   dir.path()).status, 0);
@@ -369,7 +380,8 @@ TEST(Faults, CtrlCDuringASweepSummarisesAndResumes) {
     fs::create_directories(log);
     const pid_t pid = SpawnInvoc(SweepArgs(file, out, 16, jobs), log);
     ASSERT_TRUE(WaitFor([&] {
-      return fs::exists(out / "results.jsonl") && Runs(out / "results.jsonl").size() >= 3;
+      return fs::exists(out / "results.jsonl") &&
+             Runs(out / "results.jsonl", /*polling=*/true).size() >= 3;
     }, 60));
     ASSERT_EQ(::kill(-pid, SIGINT), 0);
     const CliRun r = WaitInvoc(pid, log);
@@ -427,9 +439,17 @@ TEST(Faults, CtrlCDuringASolveOrIdentifyWritesTheLastIterate) {
   fs::create_directories(dir / "log-identify");
   const pid_t id = SpawnInvoc("identify " +
                                   Quote(fs::path(kSourceDir) / "examples/identify-reach.yaml") +
-                                  " --method nested --quiet --out " + Quote(id_out),
+                                  " --method nested --out " + Quote(id_out),
                               dir / "log-identify");
-  std::this_thread::sleep_for(std::chrono::seconds(1));
+  // Wait for the first evaluation's line (the nested loop prints one per evaluation, flushed),
+  // so that the signal comes in the middle of the loop however slow the build (ASan).
+  ASSERT_TRUE(WaitFor([&] {
+    const std::string s = Slurp(dir / "log-identify/stdout.txt");
+    const auto header = s.find("  eval ");
+    if (header == std::string::npos) return false;
+    const auto end = s.find('\n', header);
+    return end != std::string::npos && s.find('\n', end + 1) != std::string::npos;
+  }, 60)) << Slurp(dir / "log-identify/stdout.txt") << Slurp(dir / "log-identify/stderr.txt");
   ASSERT_EQ(::kill(id, SIGINT), 0);
   const CliRun ri = WaitInvoc(id, dir / "log-identify");
   EXPECT_EQ(ri.status, 130) << ri.err;
@@ -506,6 +526,8 @@ TEST(Faults, AnOutputOverAnInputIsRefused) {
     EXPECT_NE(r.err.find("an input of this command"), std::string::npos) << r.err;
     EXPECT_EQ(Slurp(dir / "rec/trajectory.csv"), recording);
     EXPECT_FALSE(fs::exists(dir / "rec/result.json"));
+    // Refused before the folder is touched: not even the lock file is left among the inputs.
+    EXPECT_FALSE(fs::exists(dir / "rec" / ".invoc.lock"));
   }
   // solve --out at the folder of its problem file, which it would not overwrite: allowed.
   fs::copy_file(kPlanarReach, dir / "rec/planar-reach.yaml");
