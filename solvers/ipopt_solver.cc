@@ -449,6 +449,7 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
     if (!SetTypedOption(GetRawPtr(app), name, value, &error))
       return fail(status::kInvalidOption, error);
   if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
+  if (!options_.log_file.empty()) app->Options()->SetStringValue("output_file", options_.log_file);
 
   // No options file: Initialize() would read ./ipopt.opt, so a file planted in the current
   // folder could change the result or name an output_file. An empty option_file_name and an

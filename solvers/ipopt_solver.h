@@ -92,6 +92,10 @@ struct IpoptSolverOptions {
   /// once per iteration (in intermediate_callback) and stops with status "maximum_time".
   double max_wall_time = -1.0;
   int print_level = 0;         ///< Ipopt's print_level (0: silent, 5: Ipopt's usual log)
+  /// A file for Ipopt's log (its `output_file`, at `file_print_level` from `ipopt`), set by the
+  /// calling program — never from an input file: `ipopt` refuses every file option
+  /// (IsFileIpoptOption), so that a problem file cannot make Ipopt write anywhere. Empty: none.
+  std::string log_file;
   ProgressCallback progress;   ///< optional
 };
 

@@ -58,7 +58,7 @@ IpoptCounts CountsFromIpopt(core::Nlp& nlp, const std::string& name) {
           .string();
   std::remove(path.c_str());
   IpoptSolverOptions o;
-  o.ipopt["output_file"] = path;
+  o.log_file = path;
   o.ipopt["file_print_level"] = "5";
   o.max_iter = 0;
   IpoptSolver(o).Solve(nlp);
