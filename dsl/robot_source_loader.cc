@@ -1,6 +1,7 @@
 #include "dsl/robot_source_loader.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -189,7 +190,15 @@ RobotSourceSpec ParseRobotSource(const std::string& file, const std::string& dir
     if (h["goal"]) reach.goal = r.Vector3(h["goal"], w + ".human.goal");
     if (reach.file.empty() && (!reach.start || !reach.goal))
       throw r.Error(h, w + ".human: give a recording (file) or both start and goal");
-    if (h["duration"]) o.human_duration = r.Positive(h["duration"], w + ".human.duration");
+    if (const YAML::Node d = h["duration"]) {
+      // As discretization.duration: the transfer's duration search starts here, so it sets the
+      // controller samples (checked against the budget by ResolveTransferTask).
+      o.human_duration = r.Positive(d, w + ".human.duration");
+      if (*o.human_duration > kMaxHumanDuration)
+        throw r.Error(d, w + ".human.duration: at most " + Short(kMaxHumanDuration) + " s, got " +
+                             d.Scalar());
+      out.where["human.duration"] = Where(d);
+    }
     if (h["reach"]) reach.reach = r.Positive(h["reach"], w + ".human.reach");
     if (h["model"]) {
       // As `model`: a path relative to this file's folder, else a shipped name; stored resolved.
@@ -282,16 +291,27 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
   return t;
 }
 
-void CheckTransferBudget(const std::string& file, const YAML::Node& at, const TransferSpec& t,
-                         double duration) {
+namespace {
+
+/// The budget message for the transfer's execution at `duration` s, or "" within the budget.
+std::string TransferBudgetExcess(const TransferSpec& t, double duration,
+                                 const std::string& remedy) {
   const problems::ExecutionEstimate e =
       problems::EstimateExecution(duration, t.settle, t.rate, kNominalTransferJoints);
   const std::string what = "the transfer's execution (" + Short(e.executed_samples) +
                            " controller samples: " + Short(duration) + " s + settle " +
                            Short(t.settle) + " s at " + Short(t.rate) + " Hz)";
-  const std::string remedy = "lower transfer.rate, transfer.settle or transfer.max_duration";
-  std::string excess = core::MemoryExcess(e.bytes, what, remedy);
-  if (excess.empty()) excess = core::WorkExcess(e.steps, what, remedy);
+  const std::string excess = core::MemoryExcess(e.bytes, what, remedy);
+  return excess.empty() ? core::WorkExcess(e.steps, what, remedy) : excess;
+}
+
+}  // namespace
+
+void CheckTransferBudget(const std::string& file, const YAML::Node& at, const TransferSpec& t,
+                         double duration, const std::string& remedy) {
+  const std::string excess = TransferBudgetExcess(
+      t, duration,
+      remedy.empty() ? "lower transfer.rate, transfer.settle or transfer.max_duration" : remedy);
   if (excess.empty()) return;
   // At the key that contributes most: the rate if given, else the settling time, else the
   // longest duration, else the block.
@@ -387,6 +407,38 @@ TransferTask ResolveTransferTask(const ProblemSpec& spec) {
     throw spec.ErrorAt(spec.discretization_where.line ? spec.discretization_where
                                                       : spec.root_where,
                        "discretization: missing 'duration' (s): the human reach gives none");
+  }
+  // The duration search runs from the initial duration up to max(max_duration, it), so the
+  // samples at the larger of the two bound every round; checked here, for invoc transfer and
+  // validate alike, before anything is solved. The loader checked a transfer block's
+  // max_duration and a longer discretization.duration at their keys; what it cannot know is the
+  // human reach's duration (human.duration, or the recording's time span) and, without a
+  // transfer block, the defaults under a lowered --max-memory / --max-work.
+  const double longest = std::max(out.initial_duration, out.transfer.max_duration);
+  const std::string human = "source." + spec.source->kind + ".human";
+  const bool from_human = !spec.duration && out.initial_duration > out.transfer.max_duration;
+  const std::string excess = TransferBudgetExcess(
+      out.transfer, longest,
+      from_human ? "set discretization.duration, a shorter " + human +
+                       ".duration, or lower transfer.rate or transfer.settle"
+                 : "lower transfer.rate, transfer.settle or transfer.max_duration, or "
+                   "discretization.duration");
+  if (!excess.empty()) {
+    if (!from_human) {
+      const Location& at = out.initial_duration > out.transfer.max_duration
+                               ? spec.discretization_where
+                           : spec.transfer ? spec.transfer->where
+                                           : spec.root_where;
+      throw spec.ErrorAt(at.line ? at : spec.root_where, excess);
+    }
+    const auto& where = src.where;
+    const std::string key = where.count("human.duration") ? "human.duration"
+                            : where.count("human.file")   ? "human.file"
+                                                          : "human";
+    throw spec.ErrorAt(where.count(key) ? where.at(key) : spec.root_where,
+                       "source." + spec.source->kind + "." + key +
+                           (key == "human.file" ? " (the recording's time span)" : "") + ": " +
+                           excess);
   }
   return out;
 }

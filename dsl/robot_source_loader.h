@@ -36,12 +36,16 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
 /// is not refused later by the run's own check with the robot's count (the iCub arm has 4-7).
 inline constexpr int kNominalTransferJoints = models::kMaxActiveJoints;
 
+/// Upper bound of source.robot.human.duration (s), as of discretization.duration.
+inline constexpr double kMaxHumanDuration = 3600.0;
+
 /// Throws an InputError at `at` (the transfer block's rate, settle or max_duration key when it
 /// is a map, else the node itself) when the transfer's execution at `duration` s
 /// (problems::EstimateExecution) exceeds the memory or work budget (core/work_budget.h); the
-/// message names the keys that shrink it and --max-memory / --max-work.
+/// message names the keys that shrink it (`remedy`, by default the transfer block's) and
+/// --max-memory / --max-work.
 void CheckTransferBudget(const std::string& file, const YAML::Node& at, const TransferSpec& t,
-                         double duration);
+                         double duration, const std::string& remedy = "");
 
 /// True for a path ending in ".urdf".
 bool IsUrdfPath(const std::string& path);
@@ -68,7 +72,9 @@ struct TransferTask {
 
 /// Loads the robot (checking the file against it), resolves start, goal and map
 /// (problems::ResolveRobotTask: the start within the ranges, the goal inside the workspace and
-/// reachable) and the initial duration. InputError at the option concerned; a file without a
+/// reachable) and the initial duration; the transfer's samples at the human reach's duration
+/// checked against the budget (CheckTransferBudget's estimate) at human.duration or human.file.
+/// InputError at the option concerned; a file without a
 /// robot source is an error at its root.
 TransferTask ResolveTransferTask(const ProblemSpec& spec);
 

@@ -269,19 +269,34 @@ Path3 DbaBarycentre(const std::vector<const Path3*>& members_in, Path3 centre, i
   return centre;
 }
 
-ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& o) {
+ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& o,
+                                bool with_matrix) {
   ClusterEstimate e;
-  const PairwiseEstimate matrix = EstimatePairwiseDtw(paths, o.dtw);
+  const PairwiseEstimate matrix =
+      with_matrix ? EstimatePairwiseDtw(paths, o.dtw) : PairwiseEstimate{};
   const double n = paths.size();
   std::size_t longest = 0;
   for (const Path3& p : paths) longest = std::max(longest, p.size());
+  // One DTW (or warping path) between a path and a centre, at most. A centre is as long as the
+  // path it started from, so a pair is two path lengths a ≥ b, in either order. The band is
+  // widened to |a − b| (EffectiveWindow), so a short path against a long one costs far more than
+  // two long ones under a window (5000 against 10000 samples at window 10: 5e7 cells, against
+  // 2.1e5 for two of 10000). The longer first is the larger order, DtwCells(a, b) ≥
+  // DtwCells(b, a), and a·min(b, 2·max(W, a − b) + 1) grows with a, so a pair is at most
+  // DtwCells(longest, b) over the path lengths b. The warping path's memory likewise, with its two cost rows (m + 1 each)
+  // at the longest length whichever path is second.
+  double pair = 0.0, alignment_bytes = 0.0;
+  for (const Path3& p : paths) {
+    pair = std::max(pair, DtwCells(longest, p.size(), o.dtw.window));
+    alignment_bytes =
+        std::max(alignment_bytes, DtwAlignmentBytes(longest, p.size(), o.dtw.window) +
+                                      16.0 * double(longest - p.size()));
+  }
   // k values tried and the largest.
   const int n_int = static_cast<int>(std::min<std::size_t>(paths.size(), 1 << 30));
   const int lo = o.k > 0 ? o.k : std::max(2, o.k_min);
   const int hi = o.k > 0 ? o.k : std::max(lo, std::min(n_int - 1, o.k_max));
   const double ks = hi - lo + 1.0, k_sum = ks * (lo + hi) / 2.0;
-  // One DTW between two paths, at most (a centre is as long as the path it started from).
-  const double pair = DtwCells(longest, longest, o.dtw.window);
   double rounds = 0.0;
   if (o.method == ClusterMethod::kKMeans) {
     // Per round: n assignments to each of k centres, and per DBA iteration one alignment of
@@ -295,7 +310,7 @@ ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOp
   }
   e.cells = matrix.cells + rounds + ks * n * n * hi;  // + silhouettes
   e.bytes = matrix.bytes + core::VectorBytes(n * n) +
-            DtwAlignmentBytes(longest, longest, o.dtw.window) +
+            alignment_bytes +
             // the restarts' labels and centres (k paths of the longest length, twice)
             2.0 * hi * core::VectorBytes(double(longest), 24.0);
   e.what = "clustering " + std::to_string(paths.size()) + " motions of up to " +
@@ -313,7 +328,8 @@ ClusterResult ClusterWithMatrix(const std::vector<Path3>& paths, const DistanceM
                                 const ClusterOptions& o) {
   const int n = paths.size();
   {
-    const ClusterEstimate e = EstimateCluster(paths, o);
+    // The matrix is computed (and was checked by whoever computed it): only the clustering.
+    const ClusterEstimate e = EstimateCluster(paths, o, /*with_matrix=*/false);
     core::CheckMemory(e.bytes, e.what, e.remedy);
     core::CheckWork(e.cells, e.what, e.remedy);
   }

@@ -64,7 +64,10 @@ struct ClusterEstimate {
   std::string what;    ///< "clustering 40 motions of up to 300 samples (k 2..8, ...)"
   std::string remedy;  ///< the keys that shrink it
 };
-ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& options);
+/// `with_matrix` false leaves the matrix's DTW cells and scratch out (for a matrix already
+/// computed, as ClusterWithMatrix has).
+ClusterEstimate EstimateCluster(const std::vector<Path3>& paths, const ClusterOptions& options,
+                                bool with_matrix = true);
 
 /// Clusters `paths` (needs n ≥ 2; k ≤ n). std::invalid_argument for bad sizes;
 /// core::WorkBudgetError (before the work starts) when EstimateCluster exceeds the budget.

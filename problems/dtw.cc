@@ -138,8 +138,12 @@ Path3 StartNormalized(const Path3& path) {
 }
 
 double Dtw(const Path3& a, const Path3& b, const DtwOptions& options) {
-  core::CheckWork(DtwCells(a.size(), b.size(), options.window), DtwSizeText(a.size(), b.size(), options.window),
-                  "set a DTW window or downsample the recordings");
+  // Compared first, the message built only on failure: Dtw is the inner call of the k-means and
+  // DBA loops, where two strings per call would cost as much as a short DTW.
+  const double cells = DtwCells(a.size(), b.size(), options.window);
+  if (!(cells <= core::MaxWork()))
+    core::CheckWork(cells, DtwSizeText(a.size(), b.size(), options.window),
+                    "set a DTW window or downsample the recordings");
   return DtwKernel(a, b, options, kInf, &ThreadScratch());
 }
 
@@ -235,12 +239,14 @@ DistanceMatrix PairwiseDtw(const std::vector<Path3>& paths, const DtwOptions& op
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<std::size_t>(threads, std::max<std::size_t>(out.n, 1)));
   // Rows are handed out one at a time (row i holds the pairs (i, j > i), so early rows are the
-  // long ones and later rows fill the gaps); each cell is written by exactly one thread.
+  // long ones and later rows fill the gaps); each cell is written by exactly one thread. The
+  // total was checked above, so the pairs call the kernel directly (each pair is within it).
   std::atomic<std::size_t> next_row{0};
   auto work = [&] {
+    Scratch& scratch = ThreadScratch();
     for (std::size_t i = next_row++; i < out.n; i = next_row++)
       for (std::size_t j = i + 1; j < out.n; ++j) {
-        const double d = Dtw(paths[i], paths[j], options);
+        const double d = DtwKernel(paths[i], paths[j], options, kInf, &scratch);
         out.values[i * out.n + j] = d;
         out.values[j * out.n + i] = d;
       }
@@ -319,12 +325,15 @@ std::vector<std::pair<int, int>> DtwAlignment(const Path3& a_in, const Path3& b_
     if (distance) *distance = (n == 0 && m == 0) ? 0.0 : kInf;
     return {};
   }
-  core::CheckMemory(DtwAlignmentBytes(n, m, options.window),
-                    "the warping path of a " + DtwSizeText(n, m, options.window),
-                    "set a smaller DTW window (window:) or downsample the recordings");
-  core::CheckWork(DtwCells(n, m, options.window),
-                  "the warping path of a " + DtwSizeText(n, m, options.window),
-                  "set a smaller DTW window (window:) or downsample the recordings");
+  // As in Dtw: the message only on failure (DBA aligns every member in every iteration).
+  const double bytes = DtwAlignmentBytes(n, m, options.window);
+  const double cells = DtwCells(n, m, options.window);
+  if (!(bytes <= core::MaxMemory()) || !(cells <= core::MaxWork())) {
+    const std::string what = "the warping path of a " + DtwSizeText(n, m, options.window);
+    const std::string remedy = "set a smaller DTW window (window:) or downsample the recordings";
+    core::CheckMemory(bytes, what, remedy);
+    core::CheckWork(cells, what, remedy);
+  }
   const Path3 a = options.normalize_start ? StartNormalized(a_in) : a_in;
   const Path3 b = options.normalize_start ? StartNormalized(b_in) : b_in;
   const long w = EffectiveWindow(options.window, a.size(), b.size());

@@ -8,7 +8,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -22,12 +21,7 @@ namespace fs = std::filesystem;
 using invoc::testing::BoundedRun;
 using invoc::testing::kSourceDir;
 using invoc::testing::TestFolder;
-
-fs::path Write(const TestFolder& dir, const std::string& name, const std::string& text) {
-  const fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+using invoc::testing::WriteFile;
 
 /// The text of a shipped file with `from` replaced by `to` (once; the test fails without it).
 std::string Edited(const std::string& shipped, const std::string& from, const std::string& to) {
@@ -65,7 +59,7 @@ void ExpectRefused(const BoundedRun& r, const fs::path& file, const std::string&
 TEST(SizeHostile, TransferSettleOutOfRange) {
   TestFolder dir;
   // The issue's example: settle 3e7 s overflowed an int sample count and crashed.
-  const fs::path f = Write(dir, "t.yaml",
+  const fs::path f = WriteFile(dir / "t.yaml",
                            Edited("examples/transfer-icub.yaml", "  duration_factor: 1.25\n",
                                   "  duration_factor: 1.25\n  settle: 3e7\n"));
   for (const char* cmd : {"validate", "transfer"})
@@ -77,7 +71,7 @@ TEST(SizeHostile, TransferSamplesBeyondTheMemoryBudget) {
   TestFolder dir;
   // In range, but (30 + 3000) s × 10 kHz = 3·10^7 controller samples: ~13 GiB.
   const fs::path f =
-      Write(dir, "t.yaml",
+      WriteFile(dir / "t.yaml",
             Edited("examples/transfer-icub.yaml", "  rate: 100 ",
                    "  settle: 3000\n  rate: 10000 "));
   for (const char* cmd : {"validate", "transfer"})
@@ -91,17 +85,69 @@ TEST(SizeHostile, TransferSamplesBeyondTheMemoryBudget) {
 
 TEST(SizeHostile, TransferRateOutOfRange) {
   TestFolder dir;
-  const fs::path f = Write(dir, "t.yaml",
+  const fs::path f = WriteFile(dir / "t.yaml",
                            Edited("examples/transfer-icub.yaml", "  rate: 100 ", "  rate: 1e9 "));
   ExpectRefused(invoc::testing::InvocBounded({"validate", f.string()}, dir.path()), f,
                 "FILE:24:9: transfer.rate: at most 10000 Hz");
+}
+
+TEST(SizeHostile, HumanDurationOutOfRange) {
+  TestFolder dir;
+  // The human duration starts the duration search (no discretization.duration here): once
+  // unbounded, 1e308 s reached the run's own sample check only after a solve, without a place.
+  const fs::path f = WriteFile(dir / "t.yaml",
+                               Edited("examples/kitchen-transfer/table.yaml", "duration: 0.9",
+                                      "duration: 1e308"));
+  for (const char* cmd : {"validate", "transfer"})
+    ExpectRefused(invoc::testing::InvocBounded({cmd, f.string()}, dir.path()), f,
+                  "FILE:19:17: source.icub.human.duration: at most 3600 s, got 1e308");
+}
+
+TEST(SizeHostile, HumanDurationBeyondTheWorkBudget) {
+  TestFolder dir;
+  // In range, but 3000 s at 100 Hz is ~9e10 steps of the transfer's execution (the reference
+  // is interpolated for every executed sample): beyond --max-work 1e9, at the key.
+  const fs::path f = WriteFile(dir / "t.yaml",
+                               Edited("examples/kitchen-transfer/table.yaml", "duration: 0.9",
+                                      "duration: 3000"));
+  for (const char* cmd : {"validate", "transfer"})
+    ExpectRefused(
+        invoc::testing::InvocBounded({cmd, f.string(), "--max-work", "1e9"}, dir.path()), f,
+        "FILE:19:17: source.icub.human.duration: the transfer's execution .*needs about .* "
+        "steps.*set discretization.duration.*--max-work [0-9.e+]+");
+}
+
+TEST(SizeHostile, HumanRecordingSpanningAMillionSeconds) {
+  TestFolder dir;
+  // 10^6 s of samples 2 s apart (the most a tracking file allows): the recording's time span
+  // is the initial duration, 10^8 controller samples at 100 Hz. Refused at the file's key
+  // before anything is solved.
+  std::string csv = "t,hand_x,hand_y,hand_z\n";
+  char row[96];
+  for (int i = 0; i <= 500000; ++i) {
+    const double u = i / 500000.0;  // from the table reach's start to its goal
+    std::snprintf(row, sizeof row, "%d,%.6f,%.6f,%.6f\n", 2 * i, 0.3482 + u * (0.45 - 0.3482),
+                  -0.0651 + u * (-0.10 + 0.0651), -0.2285 + u * (-0.10 + 0.2285));
+    csv += row;
+  }
+  WriteFile(dir / "human.csv", csv);
+  const fs::path f = WriteFile(
+      dir / "t.yaml",
+      Edited("examples/kitchen-transfer/table.yaml",
+             "    human:\n      start: [0.3482, -0.0651, -0.2285]   # m, hand at start_q (0.3, 0.2, "
+             "0, 1.4, 0)\n      goal: [0.45, -0.10, -0.10]\n      duration: 0.9\n",
+             "    human:\n      file: human.csv\n"));
+  for (const char* cmd : {"validate", "transfer"})
+    ExpectRefused(invoc::testing::InvocBounded({cmd, f.string()}, dir.path()), f,
+                  "FILE:17:13: source.icub.human.file \\(the recording's time span\\): the "
+                  "transfer's execution \\(1e\\+08 controller samples: 1e\\+06 s.*needs about");
 }
 
 // --- problem files ---------------------------------------------------------------------------
 
 TEST(SizeHostile, IntervalsTimesModelStateBeyondTheBudget) {
   TestFolder dir;
-  const fs::path f = Write(dir, "p.yaml",
+  const fs::path f = WriteFile(dir / "p.yaml",
                            Edited("examples/reach-mixed.yaml", "intervals: 40", "intervals: 9000"));
   // 9000 intervals of the human arm (34 variables a node): ~1.7 GiB estimated; within the
   // default, refused under 500M at the key, with the flag that raises it.
@@ -115,13 +161,13 @@ TEST(SizeHostile, IntervalsTimesModelStateBeyondTheBudget) {
 
 TEST(SizeHostile, SolverAndIdentifyCountsOutOfRange) {
   TestFolder dir;
-  const fs::path a = Write(dir, "a.yaml",
+  const fs::path a = WriteFile(dir / "a.yaml",
                            Edited("examples/reach-mixed.yaml", "  ipopt: { tol: 1.0e-8 }",
                                   "  max_iter: 2000000000"));
   ExpectRefused(invoc::testing::InvocBounded({"validate", a.string()}, dir.path()), a,
                 "FILE:19:13: solver.max_iter: .*");
   const fs::path b =
-      Write(dir, "b.yaml",
+      WriteFile(dir / "b.yaml",
             Edited("examples/reach-mixed.yaml", "  duration: 1.1", "  duration: 1e6"));
   ExpectRefused(invoc::testing::InvocBounded({"validate", b.string()}, dir.path()), b,
                 "FILE:10:13: discretization.duration: at most 3600 s");
@@ -131,11 +177,11 @@ TEST(SizeHostile, SolverAndIdentifyCountsOutOfRange) {
 
 TEST(SizeHostile, ClusterWithoutAWindowBeyondTheBudget) {
   TestFolder dir;
-  Write(dir, "a.csv", SlowCsv(20000, 0.1));
-  Write(dir, "b.csv", SlowCsv(20000, 0.11));
+  WriteFile(dir / "a.csv", SlowCsv(20000, 0.1));
+  WriteFile(dir / "b.csv", SlowCsv(20000, 0.11));
   const std::string head = "source:\n  tracking:\n    files: [a.csv, b.csv]\ncluster:\n  k: 2\n";
   // DBA's warping path of 20000 × 20000 samples: 400 MB of direction bytes without a window.
-  const fs::path f = Write(dir, "c.yaml", head);
+  const fs::path f = WriteFile(dir / "c.yaml", head);
   ExpectRefused(
       invoc::testing::InvocBounded({"cluster", f.string(), "--out", (dir / "o").string(),
                                     "--max-memory", "100M"},
@@ -143,7 +189,7 @@ TEST(SizeHostile, ClusterWithoutAWindowBeyondTheBudget) {
       f, "FILE:5:3: clustering 2 motions of up to 20000 samples .*window none.*set a DTW window"
          ".*--max-memory [0-9]+M");
   // The window is the way out: n·(2W + 1) bytes.
-  const fs::path g = Write(dir, "w.yaml", head + "  window: 10\n");
+  const fs::path g = WriteFile(dir / "w.yaml", head + "  window: 10\n");
   const BoundedRun ok = invoc::testing::InvocBounded(
       {"cluster", g.string(), "--out", (dir / "o").string(), "--max-memory", "100M"},
       dir.path());
@@ -152,10 +198,9 @@ TEST(SizeHostile, ClusterWithoutAWindowBeyondTheBudget) {
 
 TEST(SizeHostile, ClusterWorkBeyondMaxWorkAtTheWindowKey) {
   TestFolder dir;
-  Write(dir, "a.csv", SlowCsv(3000, 0.1));
-  Write(dir, "b.csv", SlowCsv(3000, 0.11));
-  const fs::path f = Write(
-      dir, "c.yaml",
+  WriteFile(dir / "a.csv", SlowCsv(3000, 0.1));
+  WriteFile(dir / "b.csv", SlowCsv(3000, 0.11));
+  const fs::path f = WriteFile(dir / "c.yaml",
       "source:\n  tracking:\n    files: [a.csv, b.csv]\ncluster:\n  k: 2\n  window: 1000\n");
   ExpectRefused(invoc::testing::InvocBounded({"cluster", f.string(), "--max-work", "1e8"},
                                              dir.path()),
@@ -164,7 +209,7 @@ TEST(SizeHostile, ClusterWorkBeyondMaxWorkAtTheWindowKey) {
 
 TEST(SizeHostile, ClusterKeysOutOfRange) {
   TestFolder dir;
-  Write(dir, "a.csv", SlowCsv(10, 0.1));
+  WriteFile(dir / "a.csv", SlowCsv(10, 0.1));
   const std::string head = "source:\n  tracking:\n    files: [a.csv, a.csv]\ncluster:\n";
   const struct {
     std::string line, message;
@@ -175,7 +220,7 @@ TEST(SizeHostile, ClusterKeysOutOfRange) {
       {"  window: 1e8\n", "FILE:5:11: cluster.window: must be in -1..1000000"},
   };
   for (const auto& c : cases) {
-    const fs::path f = Write(dir, "c.yaml", head + c.line);
+    const fs::path f = WriteFile(dir / "c.yaml", head + c.line);
     ExpectRefused(invoc::testing::InvocBounded({"cluster", f.string()}, dir.path()), f,
                   c.message);
   }
@@ -183,8 +228,8 @@ TEST(SizeHostile, ClusterKeysOutOfRange) {
 
 TEST(SizeHostile, DtwCellsBeyondMaxWorkNameTheWindow) {
   TestFolder dir;
-  const fs::path a = Write(dir, "a.csv", SlowCsv(2000, 0.1));
-  const fs::path b = Write(dir, "b.csv", SlowCsv(2000, 0.11));
+  const fs::path a = WriteFile(dir / "a.csv", SlowCsv(2000, 0.1));
+  const fs::path b = WriteFile(dir / "b.csv", SlowCsv(2000, 0.11));
   const BoundedRun r = invoc::testing::InvocBounded(
       {"dtw", a.string(), b.string(), "--max-work", "1e6"}, dir.path());
   EXPECT_EQ(r.status, 2) << r.err;
@@ -205,11 +250,11 @@ TEST(SizeHostile, SyntheticCountsAndFrames) {
   TestFolder dir;
   const std::string synth = "data/synthetic-kitchen/synth.yaml";
   const fs::path a =
-      Write(dir, "a.yaml", Edited(synth, "  count: 4\n", "  count: 20000\n"));
+      WriteFile(dir / "a.yaml", Edited(synth, "  count: 4\n", "  count: 20000\n"));
   ExpectRefused(invoc::testing::InvocBounded({"validate", a.string()}, dir.path()), a,
                 "FILE:[0-9]+:10: subjects.count: must be in 1..10000");
   // 5000 subjects × 3 motion types: 15000 forward solves, refused before the first.
-  const fs::path b = Write(dir, "b.yaml", Edited(synth, "  count: 4\n", "  count: 5000\n"));
+  const fs::path b = WriteFile(dir / "b.yaml", Edited(synth, "  count: 4\n", "  count: 5000\n"));
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"validate", b.string()},
         std::vector<std::string>{"synth", b.string(), "--out", (dir / "o").string()}})
@@ -219,7 +264,7 @@ TEST(SizeHostile, SyntheticCountsAndFrames) {
   std::string c = Edited(synth, "  count: 4\n", "  count: 1000\n");
   c = std::regex_replace(c, std::regex("rate: 25 "), "rate: 1000 ");
   c = std::regex_replace(c, std::regex("rest: 0.4 "), "rest: 60 ");
-  const fs::path cf = Write(dir, "c.yaml", c);
+  const fs::path cf = WriteFile(dir / "c.yaml", c);
   ExpectRefused(invoc::testing::InvocBounded({"validate", cf.string()}, dir.path()), cf,
                 "FILE:[0-9]+:10: subjects: the set's [0-9]+ frames needs about .*lower "
                 "tracker.rate or subjects.count.*--max-memory");

@@ -24,6 +24,7 @@
 
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
+#include "problems/clustering.h"
 #include "problems/dtw.h"
 #include "problems/robot_execution.h"
 #include "solvers/sweep.h"
@@ -71,6 +72,23 @@ TEST(WorkBudget, MessagesNameTheFlagAndASufficientLimit) {
   core::SetMaxWork(1e6);
   EXPECT_NE(core::WorkExcess(2e6, "w").find("--max-work"), std::string::npos);
   EXPECT_THROW(core::CheckWork(2e6, "w"), core::WorkBudgetError);
+}
+
+TEST(WorkBudget, NonFiniteEstimatesAreOverflowsNotLimits) {
+  // A NaN or infinite estimate comes from user numbers whose product overflowed: no
+  // --max-memory / --max-work value would do, so none is suggested ("needs about nan B" was).
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    for (const std::string& m : {core::MemoryExcess(bad, "the thing", "make it smaller"),
+                                 core::WorkExcess(bad, "the thing", "make it smaller")}) {
+      EXPECT_NE(m.find("the thing needs an amount of"), std::string::npos) << m;
+      EXPECT_NE(m.find("overflows the numbers given"), std::string::npos) << m;
+      EXPECT_NE(m.find("; make it smaller"), std::string::npos) << m;
+      EXPECT_EQ(m.find("nan"), std::string::npos) << m;
+      EXPECT_EQ(m.find("raise the limit"), std::string::npos) << m;
+    }
+    EXPECT_THROW(core::CheckMemory(bad, "x"), core::WorkBudgetError);
+    EXPECT_THROW(core::CheckWork(bad, "x"), core::WorkBudgetError);
+  }
 }
 
 TEST(WorkBudget, CheckedArithmeticRefusesToWrap) {
@@ -223,7 +241,69 @@ TEST(SizeKeyRanges, ClusterWorkIsCheckedAtTheWindowKey) {
   }
 }
 
+/// Cells (i, j) of an n × m DTW with |i − j| ≤ W' (the band widened to |n − m|; no band for
+/// W < 0), counted row by row — independently of problems::DtwCells.
+double BandCells(long n, long m, int window) {
+  const long w = window < 0 ? std::max(n, m) : std::max<long>(window, std::labs(n - m));
+  double cells = 0;
+  for (long i = 1; i <= n; ++i)
+    cells += std::max(0L, std::min(m, i + w) - std::max(1L, i - w) + 1);
+  return cells;
+}
+
+TEST(ClusterEstimate, BoundsAPairOfUnequalLengthsInAWindow) {
+  // 10000 and 5000 samples at window 10: the band widens to 5000, so a DTW of the two costs
+  // ~3.75e7 cells — far more than two paths of the longest length in the window (2.1e5), which
+  // the estimate once took as the largest pair.
+  std::mt19937_64 rng(6);
+  const std::vector<Path3> paths = {RandomPath(rng, 10000, false), RandomPath(rng, 5000, false)};
+  problems::ClusterOptions o;
+  o.k = 2;
+  o.restarts = 1;
+  o.max_iterations = 1;
+  o.dba_iterations = 0;
+  o.dtw.window = 10;
+  // One assignment round (each path against both centres, which start as the two paths) and
+  // one warping path of a member against a centre of the other length, at least.
+  double round = 0, largest_alignment = 0;
+  for (const Path3& p : paths)
+    for (const Path3& c : paths) {
+      round += BandCells(p.size(), c.size(), 10);
+      largest_alignment = std::max(largest_alignment, BandCells(c.size(), p.size(), 10));
+    }
+  EXPECT_GT(round, 7e7);
+  const problems::ClusterEstimate e = problems::EstimateCluster(paths, o, false);
+  EXPECT_GE(e.cells, round);
+  // A byte a band cell for the warping path's directions.
+  EXPECT_GE(e.bytes, largest_alignment);
+  // The former estimate (the pair at the longest length) was below both.
+  const double old_pair = problems::DtwCells(10000, 10000, 10);
+  EXPECT_LT(2 * old_pair * 4, round);
+  EXPECT_LT(problems::DtwAlignmentBytes(10000, 10000, 10), largest_alignment);
+  // With the matrix: its cells on top (all pairs once).
+  EXPECT_GE(problems::EstimateCluster(paths, o).cells, e.cells + BandCells(10000, 5000, 10));
+}
+
 // --- estimates bound the measured peak ----------------------------------------------------------
+
+// AddressSanitizer's shadow memory and quarantine (freed blocks kept back) add to the peak
+// resident memory what no estimate counts: the peak bound is not checked under it.
+#if defined(__SANITIZE_ADDRESS__)
+#define INVOC_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define INVOC_TEST_ASAN 1
+#endif
+#endif
+#ifdef INVOC_TEST_ASAN
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+
+/// PeakGrowth's result when /proc/self/clear_refs could not be written: VmHWM would then be the
+/// peak of the whole process (the set-up's included), not the work's.
+constexpr double kNoPeakReset = -2;
 
 /// kB of a line "Name:   1234 kB" of /proc/self/status, −1 when absent.
 long StatusKb(const char* name) {
@@ -238,7 +318,7 @@ long StatusKb(const char* name) {
 /// Runs `prepare` then the work it returns in a forked child with the budget lifted, and returns
 /// the growth of the child's peak resident memory during the work in bytes (VmHWM after −
 /// VmRSS before, the peak reset first through /proc/self/clear_refs), or −1 when it failed.
-/// The inputs `prepare` makes are not the work's.
+/// The inputs `prepare` makes are not the work's. kNoPeakReset when the peak cannot be reset.
 double PeakGrowth(const std::function<std::function<void()>()>& prepare) {
   int fd[2];
   if (pipe(fd) != 0) return -1;
@@ -248,15 +328,19 @@ double PeakGrowth(const std::function<std::function<void()>()>& prepare) {
     core::SetMaxMemory(1e15);
     core::SetMaxWork(1e18);
     const std::function<void()> work = prepare();
-    std::ofstream("/proc/self/clear_refs") << "5";  // resets VmHWM to the current RSS
-    const long before = StatusKb("VmRSS");
-    long growth = -1;
-    try {
-      work();
-      growth = StatusKb("VmHWM") - before;
-    } catch (...) {
+    std::ofstream reset("/proc/self/clear_refs");
+    reset << "5" << std::flush;  // resets VmHWM to the current RSS
+    long bytes = static_cast<long>(kNoPeakReset);
+    if (reset) {
+      const long before = StatusKb("VmRSS");
+      long growth = -1;
+      try {
+        work();
+        growth = StatusKb("VmHWM") - before;
+      } catch (...) {
+      }
+      bytes = growth < 0 ? -1 : growth * 1024;
     }
-    const long bytes = growth < 0 ? -1 : growth * 1024;
     if (write(fd[1], &bytes, sizeof bytes) != sizeof bytes) _exit(1);
     _exit(0);
   }
@@ -272,17 +356,24 @@ double PeakGrowth(const std::function<std::function<void()>()>& prepare) {
 /// Slack for what no estimate counts: the allocator's arenas, page rounding, stack (8 MiB).
 constexpr double kBase = 8.0 * (1 << 20);
 
-/// For sizes s₁ < … < s_k: the measured peak growth ≤ estimate + kBase at each, and the
-/// estimate's growth from s₁ to s_k within 20× of the measured growth.
+/// For sizes s₁ < … < s_k: the measured peak growth ≤ estimate + kBase at each (not under
+/// AddressSanitizer: the test is then marked skipped), and the estimate's growth from s₁ to s_k
+/// within 20× of the measured growth (ASan only adds to the measured side).
 void ExpectEstimateBoundsPeak(const std::string& name, const std::vector<double>& sizes,
                               const std::function<double(double)>& estimate,
                               const std::function<std::function<void()>(double)>& prepare) {
   std::vector<double> measured;
   for (double s : sizes) {
     const double peak = PeakGrowth([&] { return prepare(s); });
+    if (peak == kNoPeakReset) {
+      GTEST_SKIP() << name << ": /proc/self/clear_refs cannot be written here, so the peak of "
+                   << "the work cannot be told from the set-up's";
+    }
     ASSERT_GE(peak, 0) << name << " at " << s << ": the child failed";
-    EXPECT_LE(peak, estimate(s) + kBase)
-        << name << " at " << s << ": measured " << peak << " B, estimate " << estimate(s);
+    if (!kAsan) {
+      EXPECT_LE(peak, estimate(s) + kBase)
+          << name << " at " << s << ": measured " << peak << " B, estimate " << estimate(s);
+    }
     measured.push_back(peak);
   }
   const double est_growth = estimate(sizes.back()) - estimate(sizes.front());
@@ -292,6 +383,10 @@ void ExpectEstimateBoundsPeak(const std::string& name, const std::vector<double>
       << name << ": estimate grows by " << est_growth << " B, measured by " << meas_growth;
   std::printf("%s: sizes %g..%g, measured growth %.1f MiB, estimated %.1f MiB\n", name.c_str(),
               sizes.front(), sizes.back(), meas_growth / (1 << 20), est_growth / (1 << 20));
+  if (kAsan) {
+    GTEST_SKIP() << name << ": peak <= estimate not checked under AddressSanitizer (its shadow "
+                 << "memory and quarantine add to the peak); the estimate's growth was checked";
+  }
 }
 
 TEST(EstimatesBoundPeakMemory, DtwAlignmentWithoutAWindow) {
