@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "core/atomic_file.h"
 #include "core/work_budget.h"
 #include "app/identify_input.h"
 #include "app/output_folder.h"
@@ -191,19 +192,7 @@ nlohmann::json Stats(std::vector<double> v) {
 
 /// A file's content fingerprint for the journal's identity, read in chunks ("" when it cannot be
 /// read: then it is not compared by content — the loaders have read it, so this is rare).
-std::string ContentHash(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rbe");
-  if (!f) return "";
-  // FNV-1a 64 (as Fnv1a64Hex), streamed: a recording may be large.
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  unsigned char chunk[1 << 16];
-  for (std::size_t k; (k = std::fread(chunk, 1, sizeof chunk, f)) > 0;)
-    for (std::size_t i = 0; i < k; ++i) h = (h ^ chunk[i]) * 0x100000001b3ull;
-  std::fclose(f);
-  char hex[20];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
+std::string ContentHash(const std::string& path) { return core::Fnv1a64HexOfFile(path); }
 
 /// What determines the runs besides their starts (solvers::SweepOptions::identity): the content
 /// of every file the problem reads, and the options that change a run's result. Not --jobs,

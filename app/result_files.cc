@@ -1,24 +1,21 @@
 #include "app/result_files.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <cstdint>
 #include <map>
-#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "app/svg_plot.h"
+#include "core/atomic_file.h"
 
 namespace invoc::app {
 namespace {
@@ -78,59 +75,11 @@ std::vector<fs::path>& ProtectedInputs() {
   return inputs;
 }
 
-/// A temporary written in full (write(2), fsync(2), close(2) all checked).
+/// A temporary written in full (core::WriteTemporary) and the file it becomes.
 struct Temporary {
   fs::path path;
   fs::path target;
 };
-
-/// Creates `target`'s temporary exclusively and writes `contents` to it. write(2) and fsync(2)
-/// rather than a stream: a reader after a crash of the machine, not only of the process, must
-/// find the old file or the whole new one (the rename is atomic, and the data is on disk
-/// before it). Throws std::runtime_error (nothing left behind).
-Temporary WriteTemporary(const fs::path& target, const std::string& contents) {
-  static std::random_device device;
-  static std::mt19937_64 rng(device() ^ (static_cast<std::uint64_t>(::getpid()) << 32));
-  Temporary t;
-  t.target = target;
-  int fd = -1;
-  // O_EXCL: never open what exists at the name (a planted file, a planted symlink — O_EXCL
-  // fails on a symlink even to a missing target — or another writer's temporary); O_NOFOLLOW
-  // says the same for the last component explicitly. A random suffix makes names unguessable;
-  // a few collisions are tried past, then it is an error.
-  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
-    char suffix[24];
-    std::snprintf(suffix, sizeof suffix, ".%08llx",
-                  static_cast<unsigned long long>(rng() & 0xffffffffull));
-    t.path = target;
-    t.path += ".tmp." + std::to_string(::getpid()) + suffix;
-    fd = ::open(t.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd < 0 && errno != EEXIST)
-      throw std::runtime_error("cannot write " + t.path.string() + ": " + std::strerror(errno));
-  }
-  if (fd < 0)
-    throw std::runtime_error("cannot write " + target.string() +
-                             ": every temporary name tried exists (files planted in the folder?)");
-  std::size_t done = 0;
-  int error = 0;
-  while (done < contents.size()) {
-    const ssize_t k = ::write(fd, contents.data() + done, contents.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      error = k < 0 ? errno : EIO;
-      break;
-    }
-    done += static_cast<std::size_t>(k);
-  }
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) {
-    std::error_code ignored;
-    fs::remove(t.path, ignored);
-    throw std::runtime_error("cannot write " + target.string() + ": " + std::strerror(error));
-  }
-  return t;
-}
 
 void PrepareFolder(const fs::path& path) {
   std::error_code ec;
@@ -138,17 +87,6 @@ void PrepareFolder(const fs::path& path) {
   if (ec)
     throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
                              ec.message());
-}
-
-void Commit(const Temporary& t) {
-  std::error_code ec;
-  fs::rename(t.path, t.target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(t.path, ignored);
-    throw std::runtime_error("cannot rename " + t.path.string() + " to " + t.target.string() +
-                             ": " + ec.message());
-  }
 }
 
 }  // namespace
@@ -184,7 +122,7 @@ void WriteFilesTogether(const fs::path& dir,
   std::vector<Temporary> written;
   try {
     for (std::size_t i = 0; i < files.size(); ++i)
-      written.push_back(WriteTemporary(targets[i], files[i].second));
+      written.push_back({core::WriteTemporary(targets[i], files[i].second), targets[i]});
   } catch (...) {
     for (const Temporary& t : written) {
       std::error_code ignored;
@@ -199,7 +137,7 @@ void WriteFilesTogether(const fs::path& dir,
   // rather than pairing it with this run's companions.
   for (std::size_t i = 0; i < written.size(); ++i) {
     try {
-      Commit(written[i]);
+      core::CommitTemporary(written[i].path, written[i].target);
     } catch (...) {
       std::error_code ignored;
       for (std::size_t k = 0; k < i; ++k) fs::remove(written[k].target, ignored);
@@ -218,22 +156,11 @@ void WriteResultSet(const fs::path& dir,
   WriteFilesTogether(dir, companions);
 }
 
-std::string Fnv1a64Hex(const std::string& data) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : data) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 void AddFileManifest(nlohmann::json* result,
                      const std::vector<std::pair<std::string, std::string>>& companions) {
   nlohmann::json files = nlohmann::json::object();
   for (const auto& [name, contents] : companions)
-    files[name] = {{"bytes", contents.size()}, {"fnv1a64", Fnv1a64Hex(contents)}};
+    files[name] = {{"bytes", contents.size()}, {"fnv1a64", core::Fnv1a64Hex(contents)}};
   (*result)["files"] = files;
 }
 

@@ -52,13 +52,10 @@ void WriteResultSet(const std::filesystem::path& dir,
                     std::vector<std::pair<std::string, std::string>> companions,
                     const nlohmann::json& result, const std::string& name = "result.json");
 
-/// result.json's "files": name → {bytes, fnv1a64} of each companion file written with it, so
+/// result.json's "files": name → {bytes, fnv1a64 (core/atomic_file.h)} of each companion file written with it, so
 /// that the set can be checked (WriteFilesTogether).
 void AddFileManifest(nlohmann::json* result,
                      const std::vector<std::pair<std::string, std::string>>& companions);
-
-/// FNV-1a, 64 bits, as 16 hex digits: a content fingerprint (not a cryptographic hash).
-std::string Fnv1a64Hex(const std::string& data);
 
 /// Registers a file this command read: WriteFileAtomically and WriteFilesTogether refuse to
 /// replace it (std::filesystem::equivalent, any name). app/output_folder.h registers a

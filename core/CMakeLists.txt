@@ -12,6 +12,7 @@ add_library(invoc_core
   transcription.cc
   kkt.cc
   work_budget.cc
+  atomic_file.cc
 )
 add_library(invoc::core ALIAS invoc_core)
 target_include_directories(invoc_core PUBLIC ${INVOC_ROOT})

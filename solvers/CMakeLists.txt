@@ -43,7 +43,9 @@ if(INVOC_WITH_MPI)
     # solve_status.cc for the status words (journal validation); it needs only the headers of
     # Ipopt and NLopt (their enums), not the libraries, which must stay out of the plugin. Its
     # interrupt flag is the plugin's own: under mpirun Ctrl-C is mpirun's (docs/cli.md).
-    add_library(invoc_sweep_mpi MODULE sweep_mpi.cc sweep.cc solve_status.cc)
+    # core/atomic_file.cc: the journal's writes (the plugin links no invoc library).
+    add_library(invoc_sweep_mpi MODULE sweep_mpi.cc sweep.cc solve_status.cc
+                ${INVOC_ROOT}/core/atomic_file.cc)
     target_include_directories(invoc_sweep_mpi PRIVATE ${INVOC_ROOT}
         $<TARGET_PROPERTY:PkgConfig::IPOPT,INTERFACE_INCLUDE_DIRECTORIES>
         $<TARGET_PROPERTY:PkgConfig::NLOPT,INTERFACE_INCLUDE_DIRECTORIES>)

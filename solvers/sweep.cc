@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "solvers/solve_status.h"
 #include "solvers/sweep_ledger.h"
 
@@ -68,20 +69,6 @@ void Compositions(int n, int r, std::vector<int>* k, int at, std::vector<std::ve
     (*k)[at] = v;
     Compositions(n, r - v, k, at + 1, out);
   }
-}
-
-/// write(2) of all of `s`, retried after EINTR and short writes: 0, or the errno of the failure
-/// (EIO for a write that wrote nothing without an error).
-int WriteAllChecked(int fd, const std::string& s) {
-  std::size_t done = 0;
-  while (done < s.size()) {
-    const ssize_t k = ::write(fd, s.data() + done, s.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k < 0) return errno;
-    if (k == 0) return EIO;
-    done += static_cast<std::size_t>(k);
-  }
-  return 0;
 }
 
 double Json(const nlohmann::json& j, const char* key) {
@@ -389,30 +376,6 @@ int SweepMpiRank() {
 
 namespace {
 
-/// Writes `contents` to `path` through an exclusively created temporary (O_EXCL|O_NOFOLLOW: a
-/// planted file or symlink is never opened), fsync'd, then renamed over `path`. Throws.
-void ReplaceFile(const std::string& path, const std::string& contents) {
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
-    tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
-          std::to_string(Mix(static_cast<std::uint64_t>(
-                             Clock::now().time_since_epoch().count()) + attempt) % 100000000);
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd < 0 && errno != EEXIST)
-      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  if (fd < 0) throw std::runtime_error("cannot write " + path + ": no free temporary name");
-  int error = WriteAllChecked(fd, contents);
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
-  }
-}
-
 /// The keys of two identity objects that differ, "key: journal A, now B; …".
 std::string IdentityDifferences(const std::string& recorded, const std::string& now) {
   const nlohmann::json a = recorded.empty() ? nlohmann::json::object()
@@ -519,7 +482,7 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
     for (const auto& [i, r] : runs_) kept[i] = &r;
     for (const auto& [i, r] : retry_) kept[i] = &r;
     for (const auto& [i, r] : kept) text += SweepRunJson(*r) + "\n";
-    ReplaceFile(path, text);
+    core::ReplaceFileAtomically(path, text);
     fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
     if (fd_ < 0)
       throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
@@ -546,7 +509,7 @@ void SweepLedger::Append(const std::string& line) {
   // One write of the whole line (O_APPEND), then fdatasync: the line is on disk before the run
   // counts as saved. A short or failed write (a full disk, a file-size limit) is cut off again,
   // so that the file ends in a complete line and resume finds every saved run.
-  int error = WriteAllChecked(fd_, line);
+  int error = core::WriteFully(fd_, line);
   if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
   if (error != 0) {
     const int cut = ::ftruncate(fd_, static_cast<off_t>(size_));
@@ -635,7 +598,7 @@ SweepRun RunOne(SweepWorker& worker, int index, const std::vector<double>& start
 /// that did not succeed once the signal came is left: run again, it gives its own result.
 bool InterruptedRun(const SweepRun& run) { return Interrupted() && !run.success; }
 
-bool WriteAll(int fd, const std::string& s) { return WriteAllChecked(fd, s) == 0; }
+bool WriteAll(int fd, const std::string& s) { return core::WriteFully(fd, s) == 0; }
 
 /// A child: reads run indices (one per line) and answers each with its results line.
 [[noreturn]] void ChildMain(SweepWorker& worker, const std::vector<std::vector<double>>& starts,
