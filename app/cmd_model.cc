@@ -65,15 +65,7 @@ models::ArmModel LoadWithOverrides(const ModelOptions& o,
   try {
     return dsl::LoadModelFile(path, overrides);
   } catch (const dsl::InputError& e) {
-    std::string culprit;
-    for (const auto& kv : overrides) {
-      try {
-        dsl::LoadModelFile(path, {{kv.first, kv.second}});
-      } catch (const dsl::InputError&) {
-        culprit = kv.first;
-        break;
-      }
-    }
+    const std::string culprit = dsl::OverrideCulprit(path, overrides);
     if (e.message().rfind("unknown parameter", 0) == 0)
       throw std::invalid_argument("--param " + culprit + ": " + e.message());
     throw std::invalid_argument(

@@ -4,14 +4,16 @@
 // file; or a cluster, pipeline or synthetic-set file, by its keys; without building or solving
 // anything. Prints "FILE: ok", or the error as
 // FILE:LINE:COL: message on stderr with exit status 2.
+#include <algorithm>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "app/command.h"
-#include "dsl/model_catalog.h"
 #include "dsl/model_loader.h"
 #include "dsl/pipeline_loader.h"
 #include "dsl/problem_loader.h"
+#include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
@@ -19,25 +21,58 @@
 namespace invoc::app {
 namespace {
 
-/// The kind of a YAML file by its top-level keys: "pipeline" (`problem`), "synth" (`subjects`
-/// or `motions`), "cluster" (`source` without `costs`), else "problem" (or a model file).
-std::string FileKind(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = dsl::LoadYamlFile(file);
-  } catch (const dsl::InputError&) {
-    return "problem";  // the problem loader reports why
-  }
+/// The top-level keys of the other kinds (dsl/source_loader.cc ParseClusterFile and
+/// LoadSynthFile, dsl/pipeline_loader.cc, dsl/model_loader.cc).
+std::vector<std::string> OtherKindsKeys() {
+  std::vector<std::string> keys = {"title",   "description", "source",       "cluster",
+                                   "model",   "problem",     "ground_truth", "identify_from",
+                                   "seed",    "intervals",   "regularization", "tracker",
+                                   "subjects", "motions",    "solver"};
+  const std::vector<std::string>& model = dsl::ModelFileKeys();
+  keys.insert(keys.end(), model.begin(), model.end());
+  return keys;
+}
+
+bool Contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+/// The kind of a YAML file by its top-level keys. A problem file whenever a key only problem
+/// files have is present (task, costs, discretization, identify, ...), or a key no kind knows
+/// that is close to one ("cost" for "costs"), so that a problem file's typo gets the problem
+/// schema's "did you mean"; else "pipeline" (`problem`), "synth" (`subjects` or `motions`),
+/// "cluster" (`source`), "model" (`joints`); else "problem", whose loader says what is missing.
+std::string FileKind(const YAML::Node& root) {
   if (!root.IsMap()) return "problem";
+  const std::vector<std::string> others = OtherKindsKeys();
+  std::vector<std::string> problem_only;  // model, source, solver, ... are shared
+  for (const std::string& k : dsl::SectionKeys(""))
+    if (!Contains(others, k)) problem_only.push_back(k);
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    if (Contains(problem_only, key) ||
+        (!Contains(others, key) && !dsl::ClosestMatch(key, problem_only).empty()))
+      return "problem";
+  }
   if (root["problem"]) return "pipeline";
   if (root["subjects"] || root["motions"]) return "synth";
-  if (root["source"] && !root["costs"]) return "cluster";
+  if (root["source"]) return "cluster";
+  if (root["joints"]) return "model";
   return "problem";
 }
 
 int RunValidate(const std::string& file) {
   try {
-    const std::string kind = FileKind(file);
+    // Read once: the problem and model loaders take the parsed file (the cluster, pipeline and
+    // synthetic-set loaders read it again, as they read the files it names anyway).
+    const YAML::Node root = dsl::LoadYamlFile(file);
+    const std::string kind = FileKind(root);
+    if (kind == "model") {
+      const models::ArmModel model = dsl::ParseModelFile(file, root);
+      std::cout << file << ": ok (model " << model.name << ", " << model.dof() << " joints, "
+                << model.muscles.size() << " muscle pairs)\n";
+      return kExitSuccess;
+    }
     if (kind != "problem") {
       // Each loader checks its file whole, including the files it names.
       if (kind == "pipeline") dsl::LoadPipelineFile(file);
@@ -46,13 +81,7 @@ int RunValidate(const std::string& file) {
       std::cout << file << ": ok (" << kind << " file)\n";
       return kExitSuccess;
     }
-    if (dsl::IsModelFile(file)) {
-      const models::ArmModel model = dsl::LoadModelFile(file);
-      std::cout << file << ": ok (model " << model.name << ", " << model.dof() << " joints, "
-                << model.muscles.size() << " muscle pairs)\n";
-      return kExitSuccess;
-    }
-    const dsl::ProblemSpec spec = dsl::LoadProblemFile(file);
+    const dsl::ProblemSpec spec = dsl::ParseProblemFile(file, root);
     // What each command resolves before it solves, resolved here the same way, so that what
     // validate accepts the command does not refuse: a transfer file's robot task (start within
     // the ranges, goal reachable), a forward problem's postures (inverse kinematics).

@@ -8,6 +8,7 @@
 
 #include "costs/reaching_ik.h"
 #include "models/dynamics.h"
+#include "models/kinematics.h"
 
 namespace invoc::costs {
 namespace {
@@ -24,6 +25,22 @@ ExprVector Minus(const ExprVector& a, const ExprVector& b) {
   ExprVector out;
   for (std::size_t i = 0; i < a.size(); ++i) out.push_back(a[i] - b[i]);
   return out;
+}
+
+// Position (m) of `point` at joint angles q, by evaluating the symbolic kinematics once at
+// constants: for one posture this is far cheaper than compiling a function.
+std::vector<double> PointAt(const models::ArmModel& model, const std::string& point,
+                            const std::vector<double>& q) {
+  const ExprVector p = models::PointPosition(model, point, ExprVector(q.begin(), q.end()));
+  std::vector<double> out;
+  for (const Expr& e : p) out.push_back(core::Evaluate(e, {}, {}));
+  return out;
+}
+
+double Distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(d2);
 }
 
 }  // namespace
@@ -156,7 +173,7 @@ std::vector<std::string> ReachingProblem::term_names() const {
   return names;
 }
 
-ReachPostures ResolveReachPostures(const ReachingSpec& spec, const models::ArmFunctions& arm) {
+ReachPostures ResolveReachPostures(const ReachingSpec& spec) {
   const int n = spec.model.dof();
   auto check_q = [&](const Endpoint& e, const char* which) {
     if (static_cast<int>(e.q.size()) != n) {
@@ -197,14 +214,36 @@ ReachPostures ResolveReachPostures(const ReachingSpec& spec, const models::ArmFu
     check_q(spec.goal, "task.goal");
     p.goal_q = spec.goal.q;
     // Reference end posture: for a joint goal, the IK posture of its point's position.
-    const auto hand = arm.PointPosition(spec.goal.point, p.goal_q);
+    const auto hand = PointAt(spec.model, spec.goal.point, p.goal_q);
     p.reference_goal_q = ReachPosture(spec.model, spec.goal.point, hand, p.start_q, "task.goal");
   }
   return p;
 }
 
+bool ReachingProblem::PosturesFit(const ReachPostures& p) const {
+  const int n = spec_.model.dof();
+  const auto lower = spec_.model.LowerLimits(), upper = spec_.model.UpperLimits();
+  for (const auto* q : {&p.start_q, &p.goal_q, &p.reference_goal_q}) {
+    if (static_cast<int>(q->size()) != n) return false;
+    for (int i = 0; i < n; ++i)
+      if (!((*q)[i] >= lower[i] && (*q)[i] <= upper[i])) return false;
+  }
+  // ReachPosture's own acceptance (0.1 mm), with room for rounding.
+  const double tolerance = 1e-4 * (1.0 + 1e-9);
+  auto fits = [&](const Endpoint& e, const std::vector<double>& q) {
+    if (!e.is_position()) return q == e.q;
+    return e.position.size() == 3 &&
+           Distance(arm_->PointPosition(e.point, q), e.position) <= tolerance;
+  };
+  if (!fits(spec_.start, p.start_q) || !fits(spec_.goal, p.goal_q)) return false;
+  if (spec_.goal.is_position()) return p.reference_goal_q == p.goal_q;
+  return Distance(arm_->PointPosition(spec_.goal.point, p.reference_goal_q),
+                  arm_->PointPosition(spec_.goal.point, p.goal_q)) <= tolerance;
+}
+
 void ReachingProblem::ResolveEndpoints() {
-  ReachPostures p = ResolveReachPostures(spec_, *arm_);
+  ReachPostures p = spec_.postures && PosturesFit(*spec_.postures) ? *spec_.postures
+                                                                    : ResolveReachPostures(spec_);
   start_q_ = std::move(p.start_q);
   goal_q_ = std::move(p.goal_q);
   reference_goal_q_ = std::move(p.reference_goal_q);

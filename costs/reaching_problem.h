@@ -47,6 +47,14 @@ struct Endpoint {
   bool is_position() const { return q.empty(); }
 };
 
+/// The postures a ReachingProblem starts from, resolved by ResolveReachPostures.
+struct ReachPostures {
+  std::vector<double> start_q, goal_q;
+  /// The reference motion's end posture: goal_q for a position goal, else the IK posture of the
+  /// joint goal's point position (seeded at start_q), see BuildReferenceMotion.
+  std::vector<double> reference_goal_q;
+};
+
 struct ReachingSpec {
   models::ArmModel model;
   std::vector<TermChoice> terms;
@@ -57,6 +65,11 @@ struct ReachingSpec {
   double regularization = 1e-4;  ///< ε, relative to each regularised quantity's reference
   bool joint_bounds = true;      ///< model joint ranges as bounds on q
   bool velocity_bounds = true;   ///< model velocity limits as bounds on q̇
+  /// The postures of start and goal if already resolved (dsl::MakeReachingSpec resolves them to
+  /// locate an unreachable goal at its key): ReachingProblem then skips its inverse kinematics.
+  /// It checks them against model, start and goal first and resolves afresh if they do not fit,
+  /// so a caller that changes those need not reset this (but may, to save the check).
+  std::optional<ReachPostures> postures;
 };
 
 /// A motion sampled at the nodes: times, joint angles and each named point's positions.
@@ -66,20 +79,13 @@ struct Motion {
   std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz]
 };
 
-/// The postures a ReachingProblem starts from, resolved as its constructor resolves them.
-struct ReachPostures {
-  std::vector<double> start_q, goal_q;
-  /// The reference motion's end posture: goal_q for a position goal, else the IK posture of the
-  /// joint goal's point position (seeded at start_q), see BuildReferenceMotion.
-  std::vector<double> reference_goal_q;
-};
-
 /// Resolves start, goal and reference end postures (inverse kinematics of position endpoints,
 /// joint-count checks). Throws std::invalid_argument as the ReachingProblem constructor does
-/// ("task.goal: hand position (…) m is out of reach …"). Needs only the arm's functions, no
-/// transcription: `invoc validate` runs it (dsl::MakeReachingSpec), so that what validate
-/// accepts the solve can build.
-ReachPostures ResolveReachPostures(const ReachingSpec& spec, const models::ArmFunctions& arm);
+/// ("task.goal: hand position (…) m is out of reach …"). Needs neither the compiled arm nor the
+/// transcription (a joint goal's point is placed by evaluating the symbolic kinematics once):
+/// dsl::MakeReachingSpec runs it, so that what `invoc validate` accepts the solve can build,
+/// and stores the result in ReachingSpec::postures for the solve to reuse.
+ReachPostures ResolveReachPostures(const ReachingSpec& spec);
 
 class ReachingProblem {
  public:
@@ -112,6 +118,8 @@ class ReachingProblem {
 
  private:
   void ResolveEndpoints();
+  /// Whether given postures are those of spec_'s start and goal on spec_'s model (0.1 mm).
+  bool PosturesFit(const ReachPostures& p) const;
   void BuildReferenceMotion();
   /// Node values of the joint-space minimum-jerk motion from start_q_ to q_end, F = A⁺ ID.
   std::vector<std::vector<double>> MinimumJerkNodes(const std::vector<double>& q_end) const;

@@ -32,13 +32,4 @@ std::vector<ModelEntry> ShippedModels() {
   return out;
 }
 
-bool IsModelFile(const std::string& path) {
-  try {
-    const YAML::Node root = LoadYamlFile(path);
-    return root.IsMap() && root["joints"] && !root["costs"];
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 }  // namespace invoc::dsl

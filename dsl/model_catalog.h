@@ -17,10 +17,6 @@ struct ModelEntry {
 /// with the description "(unreadable: <reason>)" rather than dropped.
 std::vector<ModelEntry> ShippedModels();
 
-/// Whether a YAML file is a model file (a map with `joints`) rather than a problem file. An
-/// unreadable file is not (the problem-file parser then reports why).
-bool IsModelFile(const std::string& path);
-
 }  // namespace invoc::dsl
 
 #endif  // INVOC_DSL_MODEL_CATALOG_H_

@@ -377,8 +377,27 @@ models::ArmModel ParseModel(const std::string& yaml_text, const std::string& fil
   return ModelParser(file_label, overrides).Parse(LoadYamlString(yaml_text, file_label));
 }
 
+const std::vector<std::string>& ModelFileKeys() { return kTopKeys; }
+
 models::ArmModel LoadModelFile(const std::string& path, const ParameterOverrides& overrides) {
-  return ModelParser(path, overrides).Parse(LoadYamlFile(path));
+  return ParseModelFile(path, LoadYamlFile(path), overrides);
+}
+
+models::ArmModel ParseModelFile(const std::string& path, const YAML::Node& root,
+                                const ParameterOverrides& overrides) {
+  return ModelParser(path, overrides).Parse(root);
+}
+
+std::string OverrideCulprit(const std::string& path, const ParameterOverrides& overrides) {
+  const YAML::Node root = LoadYamlFile(path);
+  for (const auto& kv : overrides) {
+    try {
+      ParseModelFile(path, root, {{kv.first, kv.second}});
+    } catch (const InputError&) {
+      return kv.first;
+    }
+  }
+  return std::string();
 }
 
 models::ArmModel LoadModel(const std::string& name_or_path, const ParameterOverrides& overrides) {

@@ -7,6 +7,9 @@
 
 #include <map>
 #include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "models/arm_model.h"
 
@@ -33,8 +36,21 @@ bool IsModelPath(const std::string& value);
 /// (shipped models: ...; a model file needs a '/' or a .yaml/.urdf suffix)".
 std::string ResolveModelPath(const std::string& value, const std::string& base_dir = "");
 
+/// The top-level keys of a model file.
+const std::vector<std::string>& ModelFileKeys();
+
 /// Reads and validates a model file.
 models::ArmModel LoadModelFile(const std::string& path, const ParameterOverrides& overrides = {});
+
+/// LoadModelFile of a file already read (`root`, as LoadYamlFile gave it for `path`).
+models::ArmModel ParseModelFile(const std::string& path, const YAML::Node& root,
+                                const ParameterOverrides& overrides = {});
+
+/// Which override makes the model file at `path` invalid, when the file is valid without them
+/// and invalid with all of them: the first (in name order) that does so alone, "" when none
+/// does alone (only a combination). Lets a caller report the error at the override the user
+/// wrote (problem file `parameters`, `invoc model --param`) rather than in the model file.
+std::string OverrideCulprit(const std::string& path, const ParameterOverrides& overrides);
 
 /// ResolveModelPath + LoadModelFile.
 models::ArmModel LoadModel(const std::string& name_or_path,

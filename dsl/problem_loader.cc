@@ -13,7 +13,6 @@
 #include "costs/arm_symbols.h"
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
-#include "models/arm_functions.h"
 #include "solvers/bilevel_nested.h"
 #include "problems/path_checks.h"
 
@@ -539,7 +538,11 @@ ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_l
 }
 
 ProblemSpec LoadProblemFile(const std::string& path, const costs::CostRegistry& registry) {
-  const YAML::Node root = LoadYamlFile(path);
+  return ParseProblemFile(path, LoadYamlFile(path), registry);
+}
+
+ProblemSpec ParseProblemFile(const std::string& path, const YAML::Node& root,
+                             const costs::CostRegistry& registry) {
   std::string dir = fs::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
   return ProblemParser(path, dir, registry).Parse(root);
@@ -572,15 +575,8 @@ models::ArmModel LoadProblemModel(const ProblemSpec& spec) {
   try {
     return LoadModelFile(spec.model_path, spec.parameters);
   } catch (const InputError& e) {
-    std::string culprit = spec.parameters.begin()->first;
-    for (const auto& kv : spec.parameters) {
-      try {
-        LoadModelFile(spec.model_path, {{kv.first, kv.second}});
-      } catch (const InputError&) {
-        culprit = kv.first;
-        break;
-      }
-    }
+    std::string culprit = OverrideCulprit(spec.model_path, spec.parameters);
+    if (culprit.empty()) culprit = spec.parameters.begin()->first;  // only together
     std::ostringstream value;
     value.precision(17);
     value << spec.parameters.at(culprit);
@@ -657,9 +653,10 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
   r.velocity_bounds = spec.velocity_bounds;
   // The postures the solve starts from (inverse kinematics of position endpoints, and of a
   // joint goal's hand for the reference motion), found here so that validate refuses an
-  // unreachable goal at its key exactly where the solve would.
+  // unreachable goal at its key exactly where the solve would; kept in the spec, so that the
+  // solve does not search them again.
   try {
-    costs::ResolveReachPostures(r, models::ArmFunctions(r.model));
+    r.postures = costs::ResolveReachPostures(r);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const EndpointSpec& at = what.rfind("task.start", 0) == 0 ? *spec.start : *spec.goal;

@@ -168,6 +168,10 @@ struct ProblemSpec {
 ProblemSpec LoadProblemFile(const std::string& path,
                             const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
 
+/// LoadProblemFile of a file already read (`root`, as LoadYamlFile gave it for `path`).
+ProblemSpec ParseProblemFile(const std::string& path, const YAML::Node& root,
+                             const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
+
 /// Parses problem YAML text; errors name `file_label`, relative paths resolve against
 /// `directory`.
 ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_label,

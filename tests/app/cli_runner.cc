@@ -20,6 +20,15 @@ std::string Slurp(const fs::path& path) {
   return ss.str();
 }
 
+fs::path WriteFile(const fs::path& path, const std::string& text) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) ADD_FAILURE() << "could not write " << path;
+  return path;
+}
+
 std::string Quote(const fs::path& path) { return "\"" + path.string() + "\""; }
 
 std::string InvocCommand(const std::string& args) {

@@ -27,6 +27,10 @@ struct CliRun {
 /// The whole file as text ("" when it cannot be read).
 std::string Slurp(const fs::path& path);
 
+/// Writes `text` to `path` as is (binary), creating its folders; a failed write fails the test.
+/// Returns `path`.
+fs::path WriteFile(const fs::path& path, const std::string& text);
+
 /// `"<INVOC_EXE>" <args>`: args are shell words as typed (quote paths yourself, Quote() helps).
 std::string InvocCommand(const std::string& args);
 

@@ -65,6 +65,13 @@ TEST(ModelLoaderTest, ShippedModelsLoad) {
   EXPECT_EQ(LoadModel("planar-2link").dof(), 2);
 }
 
+TEST(ModelLoaderTest, OverrideCulpritIsTheOverrideThatAloneBreaksTheModel) {
+  const std::string path = ResolveModelPath("human-arm");
+  // A negative body mass makes every segment's mass negative; the other values are plausible.
+  EXPECT_EQ(OverrideCulprit(path, {{"body_mass", -75}, {"upper_arm_length", 0.30}}), "body_mass");
+  EXPECT_EQ(OverrideCulprit(path, {{"body_mass", 80}, {"upper_arm_length", 0.30}}), "");
+}
+
 TEST(ModelLoaderTest, ParameterOverrides) {
   const models::ArmModel m =
       LoadModel("human-arm", {{"body_mass", 80}, {"upper_arm_length", 0.30}});

@@ -9,7 +9,6 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -27,16 +26,13 @@ using invoc::testing::ChainUrdf;
 using invoc::testing::InvocBounded;
 using invoc::testing::Replaced;
 using invoc::testing::TestFolder;
+using invoc::testing::WriteFile;
 
 constexpr long kMemoryLimit = 2L << 30;
 
 /// The commands that load a problem file's model (a URDF here) before anything else.
 const std::vector<std::vector<std::string>> kCommands = {
     {"validate"}, {"check"}, {"sparsity"}, {"solve", "--out", "out"}, {"transfer", "--out", "out"}};
-
-void Write(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 /// A transfer file on robot.urdf between `base` and `tip` (two active joints asked for).
 std::string TransferFile(const std::string& base = "l0", const std::string& tip = "l2") {
@@ -64,8 +60,8 @@ struct Case {
 /// (with the URDF's place where it has one), no signal, bounded memory.
 void ExpectRefusedEverywhere(const Case& c) {
   TestFolder dir;
-  Write(dir / "robot.urdf", c.urdf);
-  Write(dir / "transfer.yaml", TransferFile(c.base, c.tip));
+  WriteFile(dir / "robot.urdf", c.urdf);
+  WriteFile(dir / "transfer.yaml", TransferFile(c.base, c.tip));
   const std::regex place(
       c.placed_in_urdf ? R"(transfer\.yaml:[0-9]+:[0-9]+: model: \S*robot\.urdf:[0-9]+:[0-9]+: )"
                        : R"(transfer\.yaml:[0-9]+:[0-9]+: model: \S*robot\.urdf: )");

@@ -11,7 +11,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <random>
 #include <regex>
@@ -40,16 +39,7 @@ const fs::path& Dir() {
 }
 
 fs::path Write(const std::string& name, const std::string& text) {
-  const fs::path p = Dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return invoc::testing::WriteFile(Dir() / name, text);
 }
 
 /// Runs `invoc args…` under the shared hostile-input bounds (10 s CPU, 2 GiB).

@@ -8,7 +8,6 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -23,6 +22,7 @@ using invoc::testing::BoundedRun;
 using invoc::testing::InvocBounded;
 using invoc::testing::kSourceDir;
 using invoc::testing::Slurp;
+using invoc::testing::WriteFile;
 using invoc::testing::TestFolder;
 
 /// An example file without its comment lines (so that the line numbers below are the file's
@@ -57,7 +57,7 @@ struct Case {
 void RunCase(const Case& c) {
   TestFolder dir;
   const fs::path file = dir / "case.yaml";
-  std::ofstream(file) << c.text;
+  WriteFile(file, c.text);
   for (std::vector<std::string> args : c.commands) {
     SCOPED_TRACE(c.name + ": invoc " + args[0]);
     args.insert(args.begin() + 1, file.string());
@@ -82,6 +82,18 @@ TEST(MessageHostile, UnreachableHandGoalIsRefusedByValidateAsBySolve) {
   RunCase({"goal 1.5 m away", Example("reach-minjerk.yaml", "hand: [0.40,", "hand: [1.5,"),
            {kValidate, kSolve}, "9:10",
            "task.goal: hand position \\(1.5000, -0.1600, -0.0500\\) m is out of reach"});
+}
+
+TEST(MessageHostile, ProblemFileWithSourceAndATypoIsValidatedAsAProblemFile) {
+  // `source:` without `costs:` once made validate read the file as a cluster file, and the user
+  // got the cluster schema's complaints about keys of a problem file.
+  const std::string message = "unknown key 'cost' in .*; did you mean 'costs'\\?";
+  RunCase({"identify file, cost:", Example("identify-planar.yaml", "costs:", "cost:"),
+           {kValidate, kSolve}, "6:1", message});
+  // No key but the typo that only problem files have: the typo is close to one.
+  RunCase({"model, source, cost:",
+           "model: planar-2link\nsource:\n  tracking: { file: x.csv }\ncost: [hand_jerk]\n",
+           {kValidate, kSolve}, "4:1", message});
 }
 
 TEST(MessageHostile, AbsurdJointAngleIsRefusedAtItsValue) {
@@ -129,8 +141,8 @@ TEST(MessageHostile, TumKitchenSourceInAProblemFileIsRefusedByValidate) {
       "model: human-arm\ndiscretization: { intervals: 10 }\n"
       "source:\n  tracking: { file: poses.csv, format: tum-kitchen }\ncosts: [hand_jerk]\n";
   TestFolder dir;
-  std::ofstream(dir / "poses.csv") << "t\n";
-  std::ofstream(dir / "case.yaml") << text;
+  WriteFile(dir / "poses.csv", "t\n");
+  WriteFile(dir / "case.yaml", text);
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"validate", "case.yaml"},
         std::vector<std::string>{"identify", "case.yaml", "--out", "out"}}) {
@@ -200,7 +212,7 @@ TEST(MessageHostile, SynthFileIpoptValuesAreChecked) {
   const auto solver = synth.find("\nsolver:");
   if (solver != std::string::npos) synth.resize(solver + 1);
   synth += "solver:\n  ipopt: { tol: { a: 1 } }\n";
-  std::ofstream(dir / "synth.yaml") << synth;
+  WriteFile(dir / "synth.yaml", synth);
   const BoundedRun r = InvocBounded({"validate", "synth.yaml"}, dir.path());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("synth.yaml:[0-9]+:17: solver.ipopt.tol: "
@@ -245,7 +257,7 @@ TEST(MessageHostile, WhatValidateAcceptsTheSolvingCommandDoesNotRefuse) {
   int accepted = 0, refused = 0;
   for (const Seed& s : seeds) {
     for (const std::string& text : NumberMutations(Example(s.example), s.values)) {
-      std::ofstream(dir / "m.yaml") << text;
+      WriteFile(dir / "m.yaml", text);
       const BoundedRun v = InvocBounded({"validate", "m.yaml"}, dir.path());
       ASSERT_EQ(v.signal, 0) << text;
       ASSERT_TRUE(v.status == 0 || v.status == 2) << v.status << "\n" << text << "\n" << v.err;

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <regex>
 #include <string>
@@ -32,11 +31,7 @@ using invoc::testing::InvocBounded;
 using invoc::testing::kSourceDir;
 using invoc::testing::Slurp;
 using invoc::testing::TestFolder;
-
-void Write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
+using invoc::testing::WriteFile;
 
 /// The planar B1 reach (examples/planar-reach.yaml without the comments), N = 20: solved in a
 /// fraction of a second, with `extra` appended (e.g. a solver block).
@@ -82,10 +77,10 @@ nlohmann::json Result(const fs::path& out) {
 TEST(SecurityHostile, IpoptOutputFileIsRefusedAndItsTargetUntouched) {
   TestFolder dir;
   const fs::path victim = dir / "victim.txt", absent = dir / "nowhere" / "created.txt";
-  Write(victim, "precious\n");
+  WriteFile(victim, "precious\n");
   for (const fs::path& target : {fs::path("victim.txt"), victim, absent}) {
     const fs::path problem = dir / "problem.yaml";
-    Write(problem, PlanarProblem("planar-2link", "solver:\n  ipopt:\n    tol: 1.0e-8\n"
+    WriteFile(problem, PlanarProblem("planar-2link", "solver:\n  ipopt:\n    tol: 1.0e-8\n"
                                                  "    output_file: " + target.string() + "\n"));
     for (const char* command : {"validate", "solve"}) {
       std::vector<std::string> args = {command, problem.string()};
@@ -105,9 +100,9 @@ TEST(SecurityHostile, IpoptOutputFileIsRefusedAndItsTargetUntouched) {
 
 TEST(SecurityHostile, IpoptOptionFileNameIsRefused) {
   TestFolder dir;
-  Write(dir / "evil.opt", "max_iter 1\n");
+  WriteFile(dir / "evil.opt", "max_iter 1\n");
   const fs::path problem = dir / "problem.yaml";
-  Write(problem, PlanarProblem("planar-2link",
+  WriteFile(problem, PlanarProblem("planar-2link",
                                "solver:\n  ipopt: { option_file_name: evil.opt }\n"));
   const BoundedRun r = InvocBounded({"validate", problem.string()}, dir.path());
   ExpectLocated(r, problem.string(), "solver.ipopt.option_file_name: .*refused");
@@ -121,8 +116,8 @@ TEST(SecurityHostile, SynthFileIpoptOutputFileIsRefused) {
   const auto solver = synth.find("\nsolver:");
   if (solver != std::string::npos) synth.resize(solver + 1);
   synth += "solver:\n  ipopt: { output_file: victim.txt }\n";
-  Write(dir / "victim.txt", "precious\n");
-  Write(dir / "synth.yaml", synth);
+  WriteFile(dir / "victim.txt", "precious\n");
+  WriteFile(dir / "synth.yaml", synth);
   const BoundedRun r =
       InvocBounded({"synth", (dir / "synth.yaml").string(), "--out", (dir / "out").string()},
                    dir.path());
@@ -136,9 +131,9 @@ TEST(SecurityHostile, PlantedIpoptOptInTheWorkingFolderIsIgnored) {
   // Without the guard Ipopt reads ./ipopt.opt: `max_iter 1` would stop the solve after one
   // iteration (status maximum_iterations, exit 1) and `output_file` would write a file here.
   TestFolder clean, planted;
-  Write(clean / "problem.yaml", PlanarProblem());
-  Write(planted / "problem.yaml", PlanarProblem());
-  Write(planted / "ipopt.opt", "max_iter 1\noutput_file ipopt-planted.out\ntol 1e-1\n");
+  WriteFile(clean / "problem.yaml", PlanarProblem());
+  WriteFile(planted / "problem.yaml", PlanarProblem());
+  WriteFile(planted / "ipopt.opt", "max_iter 1\noutput_file ipopt-planted.out\ntol 1e-1\n");
   const BoundedRun a = InvocBounded(
       {"solve", "problem.yaml", "--out", (clean / "out").string()}, clean.path());
   const BoundedRun b = InvocBounded(
@@ -160,8 +155,8 @@ TEST(SecurityHostile, PlantedModelFileDoesNotReplaceTheShippedModel) {
   TestFolder dir;
   // Every name a lookup of `planar-2link` could have tried in the working folder and in the
   // problem file's folder.
-  for (const char* name : {"planar-2link", "planar-2link.yaml"}) Write(dir / name, kPlantedModel);
-  Write(dir / "problem.yaml", PlanarProblem());
+  for (const char* name : {"planar-2link", "planar-2link.yaml"}) WriteFile(dir / name, kPlantedModel);
+  WriteFile(dir / "problem.yaml", PlanarProblem());
   // validate: the 2 joint angles of the task fit the shipped 2-link arm, not the planted one.
   const BoundedRun v = InvocBounded({"validate", "problem.yaml"}, dir.path());
   EXPECT_EQ(v.status, 0) << v.err;
@@ -179,14 +174,14 @@ TEST(SecurityHostile, ModelPathIsRelativeToTheFileThatNamesIt) {
   TestFolder dir;
   // ./sub/problem.yaml names ./model.yaml: the one in sub/, not the planted one in the
   // working folder.
-  Write(dir / "model.yaml", kPlantedModel);
+  WriteFile(dir / "model.yaml", kPlantedModel);
   std::string model = Slurp(fs::path(kSourceDir) / "models/data/planar-2link.yaml");
-  Write(dir / "sub" / "model.yaml", model);
-  Write(dir / "sub" / "problem.yaml", PlanarProblem("./model.yaml"));
+  WriteFile(dir / "sub" / "model.yaml", model);
+  WriteFile(dir / "sub" / "problem.yaml", PlanarProblem("./model.yaml"));
   const BoundedRun v = InvocBounded({"validate", "sub/problem.yaml"}, dir.path());
   EXPECT_EQ(v.status, 0) << v.err;
   // A name with a suffix is a path too, and one that does not exist is an error at `model`.
-  Write(dir / "sub" / "missing.yaml", PlanarProblem("no-such-model.yaml"));
+  WriteFile(dir / "sub" / "missing.yaml", PlanarProblem("no-such-model.yaml"));
   const BoundedRun e = InvocBounded({"validate", "sub/missing.yaml"}, dir.path());
   ExpectLocated(e, "sub/missing.yaml", "model: no such model file 'sub/no-such-model.yaml'");
   EXPECT_NE(e.err.find("sub/missing.yaml:1:8:"), std::string::npos) << e.err;
@@ -194,8 +189,8 @@ TEST(SecurityHostile, ModelPathIsRelativeToTheFileThatNamesIt) {
 
 TEST(SecurityHostile, UnknownModelNameSaysHowToNameAFile) {
   TestFolder dir;
-  Write(dir / "planar-2lnk", kPlantedModel);  // a file of that name does not make it a path
-  Write(dir / "problem.yaml", PlanarProblem("planar-2lnk"));
+  WriteFile(dir / "planar-2lnk", kPlantedModel);  // a file of that name does not make it a path
+  WriteFile(dir / "problem.yaml", PlanarProblem("planar-2lnk"));
   const BoundedRun r = InvocBounded({"validate", "problem.yaml"}, dir.path());
   ExpectLocated(r, "problem.yaml", "model: unknown model 'planar-2lnk'; did you mean 'planar-2link'");
   EXPECT_NE(r.err.find("a model file needs a '/'"), std::string::npos) << r.err;
@@ -261,7 +256,7 @@ TEST(SecurityHostile, FifoInputsAreRefusedWithoutBlocking) {
   for (const Case& c : cases) {
     std::vector<std::string> args = c.args;
     if (!c.file.empty()) {
-      Write(dir / c.file, c.text);
+      WriteFile(dir / c.file, c.text);
       for (std::string& a : args)
         if (a == "{}") a = (dir / c.file).string();
     }
