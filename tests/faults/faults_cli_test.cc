@@ -406,19 +406,27 @@ TEST(Faults, CtrlCDuringASweepSummarisesAndResumes) {
 // interrupted, exit 130.
 TEST(Faults, CtrlCDuringASolveOrIdentifyWritesTheLastIterate) {
   TestFolder dir;
-  // A solve that cannot converge (tol 1e-30) and so runs until interrupted.
+  // A solve that cannot converge to its tolerance (1e-30) and stops only when Ipopt gives up at
+  // round-off (measured: 23 to 96 iterations of ~20 ms at 2000 intervals, tiny-step stops off),
+  // so that ≥ 18 iterations (~0.4 s, more under ASan) follow the fifth, where it is interrupted.
+  // At the example's 50 intervals it ended 12 iterations (15 ms) after the tenth: the signal
+  // sometimes came too late.
   std::string text = Slurp(kPlanarReach);
   const auto at = text.find("solver:");
   ASSERT_NE(at, std::string::npos);
   text = text.substr(0, at) +
-         "solver:\n  max_iter: 100000\n  ipopt: { tol: 1.0e-30, acceptable_iter: 0 }\n";
+         "solver:\n  max_iter: 100000\n  ipopt: { tol: 1.0e-30, acceptable_iter: 0, "
+         "tiny_step_tol: 0, tiny_step_y_tol: 0 }\n";
+  const auto intervals = text.find("intervals: 50\n");
+  ASSERT_NE(intervals, std::string::npos);
+  text.replace(intervals, std::string("intervals: 50").size(), "intervals: 2000");
   std::ofstream(dir / "long.yaml") << text;
   const fs::path out = dir / "out";
   fs::create_directories(dir / "log");
   const pid_t pid =
       SpawnInvoc("solve " + Quote(dir / "long.yaml") + " --out " + Quote(out), dir / "log");
   // Wait for Ipopt's iterations (solve prints every fifth).
-  ASSERT_TRUE(WaitFor([&] { return Slurp(dir / "log/stdout.txt").find("\n    10") !=
+  ASSERT_TRUE(WaitFor([&] { return Slurp(dir / "log/stdout.txt").find("\n     5") !=
                                    std::string::npos; }, 60))
       << Slurp(dir / "log/stdout.txt") << Slurp(dir / "log/stderr.txt");
   ASSERT_EQ(::kill(pid, SIGINT), 0);
@@ -428,7 +436,7 @@ TEST(Faults, CtrlCDuringASolveOrIdentifyWritesTheLastIterate) {
   const Json j = Json::parse(Slurp(out / "result.json"));
   EXPECT_EQ(j["status"], "interrupted");
   EXPECT_EQ(j["point"], "last_iterate");
-  EXPECT_GE(j["iterations"].get<int>(), 10);
+  EXPECT_GE(j["iterations"].get<int>(), 5);
   const std::string csv = Slurp(out / "trajectory.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), j["intervals"].get<int>() + 2);
   EXPECT_EQ(j["files"]["trajectory.csv"]["bytes"].get<std::size_t>(), csv.size());
