@@ -84,14 +84,8 @@ CliRun WaitInvoc(pid_t pid, const fs::path& dir) {
 }
 
 bool BuiltWithAsan() {
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef INVOC_TEST_ASAN
   return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  return true;
-#else
-  return false;
-#endif
 #else
   return false;
 #endif

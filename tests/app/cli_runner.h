@@ -49,11 +49,25 @@ CliRun Invoc(const std::string& args, const fs::path& dir);
 pid_t SpawnInvoc(const std::string& args, const fs::path& dir);
 CliRun WaitInvoc(pid_t pid, const fs::path& dir);
 
+#if defined(__SANITIZE_ADDRESS__)
+#define INVOC_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define INVOC_TEST_ASAN 1
+#endif
+#endif
+
 /// The resource bounds of a hostile-input run (docs/robustness.md): a runaway, not a timing.
 /// RLIMIT_AS is not set in ASan builds, whose shadow memory reserves terabytes of address
 /// space; the peak RSS is reported in every build so that a test can bound it there too.
+/// The CPU bound is 10 s; AddressSanitizer and UndefinedBehaviorSanitizer run the same
+/// program 2-3 times slower, so the sanitized build (scripts/ci-sanitize.sh) allows 30 s.
 struct Bounds {
+#ifdef INVOC_TEST_ASAN
+  long cpu_seconds = 30;          ///< RLIMIT_CPU: SIGXCPU ends the child past it
+#else
   long cpu_seconds = 10;          ///< RLIMIT_CPU: SIGXCPU ends the child past it
+#endif
   long address_space = 2L << 30;  ///< RLIMIT_AS, bytes
 };
 
