@@ -588,6 +588,15 @@ models::ArmModel LoadProblemModel(const ProblemSpec& spec) {
   }
 }
 
+double EstimateNlpBytes(int intervals, const models::ArmModel& model) {
+  // intervals × the model's state per node (s = 4·dof + 2·muscle pairs variables) sets the NLP
+  // and Ipopt's factorisation. Measured peak per interval (N 250..2000, 3 iterations): planar
+  // 2-link (s = 8) 14 KB, human arm (s = 34) 92 KB, i.e. ≈ 1460·s + 37·s² bytes; estimated at
+  // about twice that, 3000·s + 80·s², over a base of 32 MiB.
+  const double state = 4.0 * model.dof() + 2.0 * model.muscles.size();
+  return 32.0 * (1 << 20) + double(intervals) * (3000.0 * state + 80.0 * state * state);
+}
+
 void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
                        const costs::CostRegistry& registry) {
   if (spec.start) CheckEndpoint(spec, *spec.start, "task.start", model);
@@ -604,13 +613,8 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
       throw spec.ErrorAt(c.where, "costs." + c.name + ": " + e.what());
     }
   }
-  // intervals × the model's state per node (s = 4·dof + 2·muscle pairs variables) sets the NLP
-  // and Ipopt's factorisation. Measured peak per interval (N 250..2000, 3 iterations): planar
-  // 2-link (s = 8) 14 KB, human arm (s = 34) 92 KB, i.e. ≈ 1460·s + 37·s² bytes; estimated at
-  // about twice that, 3000·s + 80·s², over a base of 32 MiB.
-  const double state = 4.0 * model.dof() + 2.0 * model.muscles.size();
   const std::string excess = core::MemoryExcess(
-      32.0 * (1 << 20) + spec.intervals * (3000.0 * state + 80.0 * state * state),
+      EstimateNlpBytes(spec.intervals, model),
       "the NLP of " + std::to_string(spec.intervals) + " intervals of model " + model.name,
       "lower discretization.intervals");
   if (!excess.empty())

@@ -183,6 +183,10 @@ ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_l
 /// errors inside the model file name the model file.
 models::ArmModel LoadProblemModel(const ProblemSpec& spec);
 
+/// The memory of the NLP of `intervals` intervals of `model` and of Ipopt's factorisation
+/// (bytes): the estimate CheckAgainstModel holds against the budget at the intervals key.
+double EstimateNlpBytes(int intervals, const models::ArmModel& model);
+
 /// Checks what needs the model: the number of joint angles of q endpoints, point names, and each
 /// term's options (by building its integrand: a muscle term on a model without muscles, an
 /// unknown point). Throws InputError at the offending place.

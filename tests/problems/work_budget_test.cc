@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -22,11 +23,16 @@
 #include <string>
 #include <vector>
 
+#include "costs/reaching_problem.h"
+#include "dsl/model_loader.h"
+#include "dsl/problem_loader.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
 #include "problems/clustering.h"
 #include "problems/dtw.h"
 #include "problems/robot_execution.h"
+#include "problems/synthetic.h"
+#include "solvers/ipopt_solver.h"
 #include "solvers/sweep.h"
 
 namespace invoc {
@@ -322,6 +328,8 @@ long StatusKb(const char* name) {
 double PeakGrowth(const std::function<std::function<void()>()>& prepare) {
   int fd[2];
   if (pipe(fd) != 0) return -1;
+  // Output buffered so far would be written again by a child that flushes (Ipopt's does).
+  std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
@@ -375,6 +383,8 @@ void ExpectEstimateBoundsPeak(const std::string& name, const std::vector<double>
           << name << " at " << s << ": measured " << peak << " B, estimate " << estimate(s);
     }
     measured.push_back(peak);
+    std::printf("%s at %g: measured %.1f MiB, estimate %.1f MiB\n", name.c_str(), s,
+                peak / (1 << 20), estimate(s) / (1 << 20));
   }
   const double est_growth = estimate(sizes.back()) - estimate(sizes.front());
   const double meas_growth = measured.back() - measured.front();
@@ -458,6 +468,119 @@ TEST(EstimatesBoundPeakMemory, SweepStartsFromInits) {
       [](double count) { return core::NestedVectorBytes(count, 3); },
       [](double count) -> std::function<void()> {
         return [count] { solvers::SweepStarts(solvers::SweepInit::kRandom, 3, count, 1); };
+      });
+}
+
+
+/// The problem of `text(N)` built (symbols, transcription, compiled node functions) and three
+/// Ipopt iterations (the factorisation is made in the first) at each N, against the estimate
+/// held at discretization.intervals.
+void ExpectNlpEstimateBoundsPeak(const std::string& name, const std::vector<double>& sizes,
+                                 const std::function<std::string(long)>& text) {
+  const std::string dir = testing::TempDir();
+  const models::ArmModel model = dsl::LoadProblemModel(dsl::ParseProblem(text(10), "p.yaml", dir));
+  ExpectEstimateBoundsPeak(
+      name, sizes, [&](double n) { return dsl::EstimateNlpBytes(n, model); },
+      [&](double n) -> std::function<void()> {
+        const dsl::ProblemSpec spec = dsl::ParseProblem(text(n), "p.yaml", dir);
+        auto reaching = std::make_shared<costs::ReachingSpec>(
+            dsl::MakeReachingSpec(spec, dsl::LoadProblemModel(spec)));
+        return [reaching] {
+          costs::ReachingProblem problem(*reaching);
+          solvers::IpoptSolverOptions o;
+          o.max_iter = 3;
+          solvers::IpoptSolver(o).Solve(problem.transcription().nlp());
+        };
+      });
+}
+
+TEST(EstimatesBoundPeakMemory, NlpAndIpoptFromIntervalsPlanar) {
+  // The reach of examples/planar-reach.yaml (s = 8 variables a node).
+  ExpectNlpEstimateBoundsPeak(
+      "ReachingProblem + 3 Ipopt iterations (planar 2-link)", {250, 1000, 2000}, [](long n) {
+        return "model: planar-2link\ndiscretization: { intervals: " + std::to_string(n) +
+               ", duration: 1.0 }\ntask:\n  start: { q: [0.3, 1.9] }\n  goal:  { q: [0.9, 1.2] }\n"
+               "costs:\n  hand_jerk: { weight: 0.5 }\n  joint_jerk: { weight: 0.3 }\n"
+               "  torque_change: { weight: 0.2 }\n";
+      });
+}
+
+TEST(EstimatesBoundPeakMemory, NlpAndIpoptFromIntervalsHumanArm) {
+  // The reach of examples/reach-minjerk.yaml (s = 34 variables a node, muscles included): the
+  // estimate's s² term, the factorisation's fill, dominates here.
+  ExpectNlpEstimateBoundsPeak(
+      "ReachingProblem + 3 Ipopt iterations (human arm)", {100, 300, 600}, [](long n) {
+        return "model: human-arm\ndiscretization: { intervals: " + std::to_string(n) +
+               ", duration: 0.9 }\ntask:\n  start: { q: [0.3, 0.2, 0.0, 1.4, 0.0] }\n"
+               "  goal:  { hand: [0.40, -0.16, -0.05] }\ncosts:\n  hand_jerk: { weight: 1.0 }\n";
+      });
+}
+
+/// A random walk of `length` steps of 1 cm per axis at most: recorded motions are smooth, so the
+/// DTW paths and the DBA barycentres are those of real data rather than of noise.
+Path3 RandomWalk(std::mt19937_64& rng, int length) {
+  std::uniform_real_distribution<double> step(-0.01, 0.01);
+  Path3 p(length);
+  for (int i = 1; i < length; ++i)
+    for (int c = 0; c < 3; ++c) p[i][c] = p[i - 1][c] + step(rng);
+  return p;
+}
+
+TEST(EstimatesBoundPeakMemory, ClusteringFromPathLength) {
+  // Six random walks cut to length L, k-means without a window (k 2, 1 restart, 2 rounds, 1 DBA
+  // iteration): the DBA warping paths grow as L², the estimate's largest term here.
+  std::mt19937_64 rng(8);
+  std::vector<Path3> all;
+  for (int i = 0; i < 6; ++i) all.push_back(RandomWalk(rng, 4000));
+  problems::ClusterOptions o;
+  o.k = 2;
+  o.restarts = 1;
+  o.max_iterations = 2;
+  o.dba_iterations = 1;
+  o.threads = 1;
+  auto cut = [&all](double length) {
+    std::vector<Path3> paths;
+    for (const Path3& p : all) paths.emplace_back(p.begin(), p.begin() + long(length));
+    return paths;
+  };
+  ExpectEstimateBoundsPeak(
+      "Cluster (6 paths, k-means, no window)", {1000, 2000, 4000},
+      [&](double length) { return problems::EstimateCluster(cut(length), o).bytes; },
+      [&](double length) -> std::function<void()> {
+        auto paths = std::make_shared<std::vector<Path3>>(cut(length));
+        return [paths, o] { problems::Cluster(*paths, o); };
+      });
+}
+
+TEST(EstimatesBoundPeakMemory, SyntheticFramesFromTrackerRate) {
+  // Two demonstrations of the human arm with 10 s rests, at tracker rates up to 1000 Hz (the
+  // key's limit): the frames and the text of poses.csv and labels.csv. The forward solve is the
+  // initial guess (the solve's memory is the intervals estimate's, not the frames').
+  problems::SyntheticSpec s;
+  s.model = dsl::LoadModel("human-arm");
+  s.types = {{"up", {{"hand_jerk", 1.0}}, {0.30, -0.10, 0.30}, 1.0},
+             {"down", {{"joint_jerk", 1.0}}, {0.30, -0.20, -0.35}, 0.8}};
+  s.start_q = {0.3, 0.2, 0.0, 1.4, 0.0};
+  s.subjects = 1;
+  s.intervals = 12;
+  s.rest = 10.0;
+  const problems::ForwardSolve guess = [](core::Nlp& nlp, std::string* status) {
+    std::vector<double> x(nlp.num_variables());
+    nlp.InitialGuess(x.data());
+    *status = "initial_guess";
+    return x;
+  };
+  auto at = [s](double rate) {
+    problems::SyntheticSpec r = s;
+    r.rate = rate;
+    return r;
+  };
+  ExpectEstimateBoundsPeak(
+      "GenerateSynthetic + TumKitchenFiles (2 demonstrations, rest 10 s)", {250, 500, 1000},
+      [&](double rate) { return problems::EstimateSynthetic(at(rate)).bytes; },
+      [&](double rate) -> std::function<void()> {
+        const problems::SyntheticSpec r = at(rate);
+        return [r, guess] { problems::TumKitchenFiles(problems::GenerateSynthetic(r, guess)); };
       });
 }
 
