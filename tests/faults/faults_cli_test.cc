@@ -406,17 +406,18 @@ TEST(Faults, CtrlCDuringASweepSummarisesAndResumes) {
 // interrupted, exit 130.
 TEST(Faults, CtrlCDuringASolveOrIdentifyWritesTheLastIterate) {
   TestFolder dir;
-  // A solve that cannot converge to its tolerance (1e-30) and stops only when Ipopt gives up at
-  // round-off (measured: 23 to 96 iterations of ~20 ms at 2000 intervals, tiny-step stops off),
-  // so that ≥ 18 iterations (~0.4 s, more under ASan) follow the fifth, where it is interrupted.
-  // At the example's 50 intervals it ended 12 iterations (15 ms) after the tenth: the signal
-  // sometimes came too late.
+  // A solve that cannot end by itself before its iteration limit: the tolerance (1e-30) is out
+  // of reach, the acceptable-point stop is off (acceptable_tol 1e-30 and 10^6 acceptable
+  // iterates: with Ipopt 3.11's acceptable_iter 0 it stopped as "acceptable" at once, after 23
+  // to 64 iterations, sometimes before the signal came), and so are the tiny-step stops.
+  // Measured: still iterating after 120 s at 2000 intervals. So only the signal ends it (the
+  // iteration limit, minutes away, only keeps a broken handler from hanging the test).
   std::string text = Slurp(kPlanarReach);
   const auto at = text.find("solver:");
   ASSERT_NE(at, std::string::npos);
   text = text.substr(0, at) +
-         "solver:\n  max_iter: 100000\n  ipopt: { tol: 1.0e-30, acceptable_iter: 0, "
-         "tiny_step_tol: 0, tiny_step_y_tol: 0 }\n";
+         "solver:\n  max_iter: 3000\n  ipopt: { tol: 1.0e-30, acceptable_tol: 1.0e-30, "
+         "acceptable_iter: 1000000, tiny_step_tol: 0, tiny_step_y_tol: 0 }\n";
   const auto intervals = text.find("intervals: 50\n");
   ASSERT_NE(intervals, std::string::npos);
   text.replace(intervals, std::string("intervals: 50").size(), "intervals: 2000");
