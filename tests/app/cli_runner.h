@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "../asan_build.h"
+
 namespace invoc::testing {
 
 namespace fs = std::filesystem;
@@ -49,13 +51,6 @@ CliRun Invoc(const std::string& args, const fs::path& dir);
 pid_t SpawnInvoc(const std::string& args, const fs::path& dir);
 CliRun WaitInvoc(pid_t pid, const fs::path& dir);
 
-#if defined(__SANITIZE_ADDRESS__)
-#define INVOC_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define INVOC_TEST_ASAN 1
-#endif
-#endif
 
 /// The resource bounds of a hostile-input run (docs/robustness.md): a runaway, not a timing.
 /// RLIMIT_AS is not set in ASan builds, whose shadow memory reserves terabytes of address

@@ -294,13 +294,7 @@ TEST(ClusterEstimate, BoundsAPairOfUnequalLengthsInAWindow) {
 
 // AddressSanitizer's shadow memory and quarantine (freed blocks kept back) add to the peak
 // resident memory what no estimate counts: the peak bound is not checked under it.
-#if defined(__SANITIZE_ADDRESS__)
-#define INVOC_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define INVOC_TEST_ASAN 1
-#endif
-#endif
+#include "../asan_build.h"  // INVOC_TEST_ASAN
 #ifdef INVOC_TEST_ASAN
 constexpr bool kAsan = true;
 #else
