@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(invoc VERSION 0.1.0 LANGUAGES CXX)
 
-# Layers (docs/architecture.md): core <- models <- costs ; core <- solvers ; dsl -> everything ; app -> dsl.
+# Layers (docs/architecture.md), arrows downward only:
+#   core <- models <- costs <- formulation <- problems <- dsl <- pipeline <- report <- app ;
+#   core <- solvers (only solvers talks to Ipopt, NLopt, SuiteSparse).
 option(INVOC_BUILD_TESTS "Build the test suite" ON)
 option(INVOC_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(INVOC_WITH_MPI "Build MPI sweeps when MPI is found" ON)
@@ -50,9 +52,12 @@ set(INVOC_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models/data")
 add_subdirectory(core)
 add_subdirectory(models)
 add_subdirectory(costs)
+add_subdirectory(formulation)
 add_subdirectory(solvers)
 add_subdirectory(problems)
 add_subdirectory(dsl)
+add_subdirectory(pipeline)
+add_subdirectory(report)
 add_subdirectory(app)
 
 if(INVOC_BUILD_TESTS)

@@ -25,7 +25,7 @@ set(INVOC_APP_SOURCES
 
 add_executable(invoc ${INVOC_APP_SOURCES})
 target_include_directories(invoc PRIVATE ${INVOC_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(invoc PRIVATE invoc::core invoc::solvers invoc::zoo CLI11::CLI11)
+target_link_libraries(invoc PRIVATE invoc::core invoc::solvers invoc::zoo invoc::pipeline invoc::report CLI11::CLI11)
 if(TARGET invoc::dsl)
   target_link_libraries(invoc PRIVATE invoc::dsl)
 endif()
@@ -36,9 +36,7 @@ endif()
 
 # Result files (result.json, trajectory.csv, atomic writes) and the SVG line-plot builder, shared
 # by solve and the later identify/transfer/cluster commands.
-target_sources(invoc PRIVATE result_files.cc output_folder.cc svg_plot.cc)
-# Loading an identify file (shared by identify, sweep and sparsity) and spy plots (sparsity).
-target_sources(invoc PRIVATE identify_input.cc spy_plot.cc)
+target_sources(invoc PRIVATE output_folder.cc)
 target_link_libraries(invoc PRIVATE nlohmann_json::nlohmann_json)
 
 # CLI11 and nlohmann-json are header-only and heavy: compile them once for all subcommand files

@@ -13,7 +13,7 @@
 #include "app/solve_limits.h"
 #include "core/derivative_check.h"
 #include "core/kkt.h"
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
 #include "solvers/ipopt_solver.h"
@@ -47,14 +47,14 @@ std::vector<double> CheckPoint(const core::Nlp& nlp) {
 
 // Checks the forward NLP of a problem file (and its KKT reformulation with --kkt).
 int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& check_options) {
-  std::unique_ptr<costs::ReachingProblem> problem;
+  std::unique_ptr<formulation::ReachingProblem> problem;
   try {
     const dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
     models::ArmModel model = dsl::LoadProblemModel(spec);
     dsl::CheckAgainstModel(spec, model);
-    costs::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
+    formulation::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
     if (opts.kkt) reaching.joint_bounds = reaching.velocity_bounds = false;
-    problem = std::make_unique<costs::ReachingProblem>(reaching);
+    problem = std::make_unique<formulation::ReachingProblem>(reaching);
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

@@ -18,8 +18,8 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
-#include "app/svg_plot.h"
+#include "report/result_files.h"
+#include "report/svg_plot.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
 #include "problems/clustering.h"
@@ -46,7 +46,7 @@ std::string Num(double v) {
   return buf;
 }
 
-std::string RecordingCsv(const costs::Recording& r) {
+std::string RecordingCsv(const models::Recording& r) {
   std::ostringstream s;
   const bool elbow = r.elbow.size() == r.hand.size() && !r.elbow.empty();
   s << "t,hand_x,hand_y,hand_z" << (elbow ? ",elbow_x,elbow_y,elbow_z" : "") << "\n";
@@ -69,18 +69,18 @@ const char* Colour(int c) {
 
 std::string ClusterSvg(const std::vector<problems::NamedRecording>& recs,
                        const problems::ClusterResult& r,
-                       const std::vector<costs::Recording>& reps, const std::string& title) {
+                       const std::vector<models::Recording>& reps, const std::string& title) {
   const char* names[3] = {"x (m)", "y (m)", "z (m)"};
   const int planes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-  SvgFigure fig(3, 380, 340);
+  report::SvgFigure fig(3, 380, 340);
   fig.set_title(title);
   for (const auto& pl : planes) {
-    LinePlot plot(std::string("hand paths, ") + "xyz"[pl[0]] + "-" + "xyz"[pl[1]],
+    report::LinePlot plot(std::string("hand paths, ") + "xyz"[pl[0]] + "-" + "xyz"[pl[1]],
                   names[pl[0]], names[pl[1]]);
     plot.set_equal_aspect(true);
     std::vector<bool> named(r.k, false);
     for (std::size_t i = 0; i < recs.size(); ++i) {
-      PlotSeries s;
+      report::PlotSeries s;
       const int c = r.labels[i];
       if (!named[c]) {
         s.name = "cluster " + std::to_string(c) + " (" + std::to_string(r.sizes[c]) + ")";
@@ -94,7 +94,7 @@ std::string ClusterSvg(const std::vector<problems::NamedRecording>& recs,
       plot.AddSeries(std::move(s));
     }
     for (int c = 0; c < r.k && c < static_cast<int>(reps.size()); ++c) {
-      PlotSeries s;
+      report::PlotSeries s;
       s.name = c == 0 ? "representatives" : "";
       s.color = Colour(c);
       s.dashed = true;
@@ -142,7 +142,7 @@ int RunCluster(const ClusterCommandOptions& opts) {
     return kExitBadInput;
   }
   std::vector<problems::Path3> paths;
-  std::vector<costs::Recording> recordings;
+  std::vector<models::Recording> recordings;
   for (const auto& r : recs) {
     paths.push_back(r.recording.hand);
     recordings.push_back(r.recording);
@@ -158,7 +158,7 @@ int RunCluster(const ClusterCommandOptions& opts) {
       problems::PairwiseDtw(paths, spec.cluster.dtw, spec.cluster.threads);
   const Clock::time_point t_matrix = Clock::now();
   const problems::ClusterResult r = problems::ClusterWithMatrix(paths, d, spec.cluster);
-  const std::vector<costs::Recording> reps =
+  const std::vector<models::Recording> reps =
       problems::Representatives(r, recordings, spec.cluster, spec.representative_rate);
   const Clock::time_point t_cluster = Clock::now();
 
@@ -202,13 +202,13 @@ int RunCluster(const ClusterCommandOptions& opts) {
                       {"matrix_s", Seconds(t_load, t_matrix)},
                       {"cluster_s", Seconds(t_matrix, t_cluster)}};
   try {
-    // Together, result.json last (app/result_files.h).
+    // Together, result.json last (report/result_files.h).
     std::vector<std::pair<std::string, std::string>> files = {{"clusters.csv", clusters.str()},
                                                               {"distances.csv", dist.str()}};
     for (int c = 0; c < r.k; ++c)
       files.emplace_back("cluster_" + std::to_string(c) + ".csv", RecordingCsv(reps[c]));
     files.emplace_back("clusters.svg", ClusterSvg(recs, r, reps, spec.title));
-    WriteResultSet(out, std::move(files), result);
+    report::WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc cluster: " << e.what() << "\n";
     return kExitBadInput;

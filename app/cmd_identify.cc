@@ -18,7 +18,7 @@
 #include <string>
 
 #include "app/command.h"
-#include "app/identify_input.h"
+#include "pipeline/identify_input.h"
 #include "app/identify_run.h"
 #include "app/output_folder.h"
 #include "app/solve_limits.h"
@@ -51,7 +51,7 @@ int RunIdentify(const IdentifyOptions& opts) {
   ro.out = OutputPath(opts.out, opts.file);
   std::unique_ptr<OutputFolder> folder;
   try {
-    IdentifyInput input = LoadIdentifyInput(opts.file, opts.method);
+    pipeline::IdentifyInput input = pipeline::LoadIdentifyInput(opts.file, opts.method);
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
     ro.recording_name = input.spec.source->file;

@@ -26,11 +26,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
-#include "app/identify_input.h"
+#include "pipeline/identify_input.h"
 #include "app/identify_run.h"
 #include "app/joint_identify_run.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
+#include "report/result_files.h"
 #include "app/solve_limits.h"
 #include "dsl/pipeline_loader.h"
 #include "dsl/yaml_error.h"
@@ -105,14 +105,14 @@ IdentifyRunSummary IdentifyMembers(const dsl::PipelineFileSpec& spec,
                                    const std::vector<problems::NamedRecording>& recs,
                                    const problems::ClusterResult& cl, int c,
                                    const IdentifyRunOptions& ro) {
-  std::vector<IdentifyInput> inputs;
+  std::vector<pipeline::IdentifyInput> inputs;
   std::vector<std::string> names;
   int rep = 0;
   for (std::size_t i = 0; i < recs.size(); ++i) {
     if (cl.labels[i] != c) continue;
     if (static_cast<int>(i) == cl.medoids[c]) rep = static_cast<int>(names.size());
     inputs.push_back(
-        MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, recs[i].recording));
+        pipeline::MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, recs[i].recording));
     names.push_back(recs[i].name);
   }
   return RunJointIdentification(inputs, names, rep, ro);
@@ -165,7 +165,7 @@ int RunPipeline(const PipelineOptions& opts) {
 
   // --- cluster ---------------------------------------------------------------------------------
   std::vector<problems::Path3> paths;
-  std::vector<costs::Recording> recordings;
+  std::vector<models::Recording> recordings;
   for (const auto& r : recs) {
     paths.push_back(r.recording.hand);
     recordings.push_back(r.recording);
@@ -178,7 +178,7 @@ int RunPipeline(const PipelineOptions& opts) {
   }
   const problems::DistanceMatrix d = problems::PairwiseDtw(paths, copts.dtw, copts.threads);
   const problems::ClusterResult cl = problems::ClusterWithMatrix(paths, d, copts);
-  const std::vector<costs::Recording> reps =
+  const std::vector<models::Recording> reps =
       problems::Representatives(cl, recordings, copts, spec.cluster.representative_rate);
   const double cluster_s = Seconds(t0, Clock::now());
   std::ostringstream clusters_csv;
@@ -233,7 +233,7 @@ int RunPipeline(const PipelineOptions& opts) {
     try {
       s = joint ? IdentifyMembers(spec, model, recs, cl, c, ro)
                 : RunIdentification(
-                      MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, reps[c]), ro);
+                      pipeline::MakeIdentifyInput(spec.problem, model, problems::Trajectory{}, reps[c]), ro);
     } catch (const dsl::InputError& e) {
       error = e.what();
       s.status = solvers::status::kInvalidProblem;
@@ -247,8 +247,8 @@ int RunPipeline(const PipelineOptions& opts) {
       std::cerr << "invoc pipeline: " << name << ": " << error << "\n";
       s.rmsd_mm = std::nan("");
       try {
-        WriteFileAtomically(out / name / "result.json",
-                            JsonText({{"command", "identify"}, {"file", ro.file},
+        report::WriteFileAtomically(out / name / "result.json",
+                            report::JsonText({{"command", "identify"}, {"file", ro.file},
                                       {"status", s.status}, {"message", error}}));
       } catch (const std::exception& e) {
         std::cerr << "invoc pipeline: " << name << ": " << e.what() << "\n";
@@ -361,7 +361,7 @@ int RunPipeline(const PipelineOptions& opts) {
   try {
     std::vector<std::pair<std::string, std::string>> files = {
         {"clusters.csv", clusters_csv.str()}, {"summary.md", md.str()}};
-    WriteResultSet(out, std::move(files), result);
+    report::WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc pipeline: " << e.what() << "\n";
     return kExitBadInput;

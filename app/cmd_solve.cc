@@ -12,9 +12,9 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
+#include "report/result_files.h"
 #include "app/solve_limits.h"
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/solve_status.h"
@@ -67,7 +67,7 @@ int RunSolve(const SolveOptions& opts) {
   solvers::InstallInterruptHandlers();
 
   dsl::ProblemSpec spec;
-  costs::ReachingSpec reaching;
+  formulation::ReachingSpec reaching;
   try {
     spec = dsl::LoadProblemFile(opts.file);
     ApplySolveLimits(opts.limits, &spec);
@@ -85,9 +85,9 @@ int RunSolve(const SolveOptions& opts) {
   if (!folder) return kExitBadInput;
   // Set-up: the symbols, the transcription and the compiled node functions.
   const Clock::time_point t_setup = Clock::now();
-  std::unique_ptr<costs::ReachingProblem> problem;
+  std::unique_ptr<formulation::ReachingProblem> problem;
   try {
-    problem = std::make_unique<costs::ReachingProblem>(reaching);
+    problem = std::make_unique<formulation::ReachingProblem>(reaching);
   } catch (const std::invalid_argument& e) {
     std::cerr << LocateBuildError(spec, e.what()).what() << "\n";
     return kExitBadInput;
@@ -116,14 +116,14 @@ int RunSolve(const SolveOptions& opts) {
   const solvers::SolveReport report = solver.Solve(problem->transcription().nlp());
   if (!opts.quiet && !last_printed && report.iterations > 0) PrintIteration(last);
 
-  ResultTiming timing;
+  report::ResultTiming timing;
   timing.setup_s = setup_s;
   timing.solver_s = report.timing.solver_s;
   timing.function_evaluations_s = report.timing.function_evaluations_s;
   timing.total_s = Seconds(t_begin, Clock::now());
 
   const std::vector<std::string> names = problem->term_names();
-  nlohmann::json result = ResultJson(report, names, spec.Weights(), timing);
+  nlohmann::json result = report::ResultJson(report, names, spec.Weights(), timing);
   result["command"] = "solve";
   result["file"] = opts.file;
   result["model"] = reaching.model.name;
@@ -142,7 +142,7 @@ int RunSolve(const SolveOptions& opts) {
     x.resize(nlp.num_variables());
     nlp.InitialGuess(x.data());
   }
-  const costs::Motion motion = problem->Extract(x.data());
+  const formulation::Motion motion = problem->Extract(x.data());
   {
     const auto values = problem->NormalizedTermValues(x.data());
     for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
@@ -154,13 +154,13 @@ int RunSolve(const SolveOptions& opts) {
   result["references"] = references;
 
   try {
-    // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+    // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
     std::vector<std::pair<std::string, std::string>> files = {
-        {"trajectory.csv", TrajectoryCsv(motion, reaching.model.ActiveJointNames())},
-        {"hand.svg", HandFigureSvg({{"computed", motion}},
+        {"trajectory.csv", report::TrajectoryCsv(motion, reaching.model.ActiveJointNames())},
+        {"hand.svg", report::HandFigureSvg({{"computed", motion}},
                                    fs::path(opts.file).filename().string() + " (" +
                                        report.status + ")")}};
-    WriteResultSet(out, std::move(files), result);
+    report::WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;

@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "app/command.h"
-#include "app/identify_input.h"
+#include "pipeline/identify_input.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
-#include "app/spy_plot.h"
-#include "costs/identify_problem.h"
-#include "costs/reaching_problem.h"
+#include "report/result_files.h"
+#include "report/spy_plot.h"
+#include "formulation/identify_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "solvers/sparsity_report.h"
 
@@ -160,14 +160,14 @@ std::string CaseLabel(const Case& c) {
   return "N" + std::to_string(c.intervals) + "_" + core::SchemeName(c.scheme);
 }
 
-std::vector<SpyGroup> Spy(const std::vector<solvers::IndexGroup>& g) {
-  std::vector<SpyGroup> out;
+std::vector<report::SpyGroup> Spy(const std::vector<solvers::IndexGroup>& g) {
+  std::vector<report::SpyGroup> out;
   for (const auto& x : g) out.push_back({x.name, x.begin, x.end});
   return out;
 }
 
 std::string SpySvg(const solvers::SparsityReport& r, const std::string& title) {
-  std::vector<SpyPanel> panels(3);
+  std::vector<report::SpyPanel> panels(3);
   panels[0].title = "constraint Jacobian";
   panels[0].pattern = r.jacobian;
   panels[0].row_groups = Spy(r.row_groups);
@@ -180,7 +180,7 @@ std::string SpySvg(const solvers::SparsityReport& r, const std::string& title) {
   panels[2].pattern = r.kkt.pattern;
   panels[2].mirror = true;
   panels[2].row_groups = panels[2].col_groups = Spy(r.kkt.groups);
-  return SpyFigureSvg(panels, title);
+  return report::SpyFigureSvg(panels, title);
 }
 
 const solvers::OrderingStats* Find(const solvers::SparsityReport& r, const std::string& name) {
@@ -207,21 +207,21 @@ void PrintBlocks(const solvers::SparsityReport& r) {
 int RunSparsity(const SparsityCommandOptions& opts) {
   const Clock::time_point t_begin = Clock::now();
   // Input: an identify file (source) or a solve file (task).
-  IdentifyInput input;
+  pipeline::IdentifyInput input;
   bool identify_file = false;
   std::vector<Case> cases;
   try {
     dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
     identify_file = spec.source.has_value();
     if (identify_file) {
-      input = LoadIdentifyInput(opts.file);
+      input = pipeline::LoadIdentifyInput(opts.file);
     } else {
       input.spec = spec;
       input.model = dsl::LoadProblemModel(spec);
       dsl::CheckAgainstModel(spec, input.model);
       input.identify = spec.identify ? *spec.identify : dsl::IdentifySpec{};
       input.problem.llp = dsl::MakeReachingSpec(spec, input.model);
-      input.problem.distance = costs::ParseDistance(input.identify.distance);
+      input.problem.distance = formulation::ParseDistance(input.identify.distance);
       input.problem.fit_degree = input.identify.path_fit_degree;
     }
     cases = MakeCases(opts.vary, input.problem.llp.intervals, input.problem.llp.scheme);
@@ -258,25 +258,25 @@ int RunSparsity(const SparsityCommandOptions& opts) {
     std::printf("invoc sparsity %s: model %s, %zu case%s\n", opts.file.c_str(),
                 input.model.name.c_str(), cases.size(), cases.size() == 1 ? "" : "s");
   for (const Case& c : cases) {
-    costs::IdentifySpec ispec = input.problem;
+    formulation::IdentifySpec ispec = input.problem;
     ispec.llp.intervals = c.intervals;
     ispec.llp.scheme = c.scheme;
-    std::unique_ptr<costs::IdentifyProblem> problem;
+    std::unique_ptr<formulation::IdentifyProblem> problem;
     std::vector<double> x0;
     try {
       if (!identify_file) {
         // The KKT problem of identifying the file's own reference motion.
-        costs::ReachingProblem reference(ispec.llp);
+        formulation::ReachingProblem reference(ispec.llp);
         core::BlockNlp& nlp = reference.transcription().nlp();
         x0.resize(nlp.num_variables());
         nlp.InitialGuess(x0.data());
-        const costs::Motion m = reference.Extract(x0.data());
+        const formulation::Motion m = reference.Extract(x0.data());
         ispec.data = {};
         ispec.data.t = m.t;
         for (const auto& v : m.points.at("hand")) ispec.data.hand.push_back({v[0], v[1], v[2]});
         ispec.use_elbow = false;
       }
-      problem = std::make_unique<costs::IdentifyProblem>(ispec);
+      problem = std::make_unique<formulation::IdentifyProblem>(ispec);
     } catch (const std::invalid_argument& e) {
       std::cerr << input.spec.ErrorAt(input.spec.root_where, e.what()).what() << "\n";
       return kExitBadInput;
@@ -371,16 +371,16 @@ int RunSparsity(const SparsityCommandOptions& opts) {
   result["file"] = opts.file;
   result["model"] = input.model.name;
   result["source"] = identify_file ? "identify file" : "solve file (KKT of its reference motion)";
-  result["distance"] = costs::DistanceName(input.problem.distance);
+  result["distance"] = formulation::DistanceName(input.problem.distance);
   result["nlp"] = first_nlp;
   result["cases"] = jcases;
   result["timing"] = {{"total_s",
                        std::chrono::duration<double>(Clock::now() - t_begin).count()}};
   try {
-    // Together, result.json last (app/result_files.h).
+    // Together, result.json last (report/result_files.h).
     std::vector<std::pair<std::string, std::string>> files = svgs;
     files.emplace(files.begin(), "sparsity.csv", csv);
-    WriteResultSet(out, std::move(files), result);
+    report::WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc sparsity: " << e.what() << "\n";
     return kExitBadInput;

@@ -33,12 +33,12 @@
 #include "app/command.h"
 #include "core/atomic_file.h"
 #include "core/work_budget.h"
-#include "app/identify_input.h"
+#include "pipeline/identify_input.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
+#include "report/result_files.h"
 #include "app/solve_limits.h"
-#include "app/svg_plot.h"
-#include "costs/identify_problem.h"
+#include "report/svg_plot.h"
+#include "formulation/identify_problem.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/bilevel_nested.h"
 #include "solvers/ipopt_solver.h"
@@ -73,10 +73,10 @@ struct SweepCommandOptions {
 /// lengths). So a run is a function of its start alone, as the sweep requires.
 class IdentifySweepWorker : public solvers::SweepWorker {
  public:
-  IdentifySweepWorker(const IdentifyInput& input, solvers::IpoptSolverOptions options)
+  IdentifySweepWorker(const pipeline::IdentifyInput& input, solvers::IpoptSolverOptions options)
       : input_(input), options_(std::move(options)) {
     options_.progress = nullptr;
-    problem_ = MakeIdentifyProblem(input);
+    problem_ = pipeline::MakeIdentifyProblem(input);
     if (input.identify.method == "kkt") {
       core::BlockNlp& llp = problem_->reaching().transcription().nlp();
       std::vector<double> x0(llp.num_variables());
@@ -91,7 +91,7 @@ class IdentifySweepWorker : public solvers::SweepWorker {
   solvers::SweepRun Run(int index, const std::vector<double>& start) override {
     solvers::SweepRun run;
     run.index = index;
-    costs::ReachingProblem& reaching = problem_->reaching();
+    formulation::ReachingProblem& reaching = problem_->reaching();
     reaching.SetWeights(start);
     std::vector<double> x;
     if (kkt_) {
@@ -145,9 +145,9 @@ class IdentifySweepWorker : public solvers::SweepWorker {
     std::copy(w.begin(), w.end(), x0.begin() + l.weight_offset());
     std::copy(x.begin(), x.end(), x0.begin() + l.x_offset());
     std::copy(lambda.begin(), lambda.end(), x0.begin() + l.lambda_offset());
-    if (problem_->spec().distance != costs::Distance::kPath) return;
-    constexpr double kChordSmoothing = 1e-6;  // m, costs/identify_problem.h
-    const costs::Motion m = problem_->reaching().Extract(x.data());
+    if (problem_->spec().distance != formulation::Distance::kPath) return;
+    constexpr double kChordSmoothing = 1e-6;  // m, formulation/identify_problem.h
+    const formulation::Motion m = problem_->reaching().Extract(x.data());
     const int n = problem_->reaching().transcription().intervals();
     const std::vector<std::string> names = {"hand", "elbow"};
     const int points = problem_->spec().use_elbow ? 2 : 1;
@@ -165,9 +165,9 @@ class IdentifySweepWorker : public solvers::SweepWorker {
     }
   }
 
-  const IdentifyInput& input_;
+  const pipeline::IdentifyInput& input_;
   solvers::IpoptSolverOptions options_;
-  std::unique_ptr<costs::IdentifyProblem> problem_;
+  std::unique_ptr<formulation::IdentifyProblem> problem_;
   std::shared_ptr<core::BlockNlp> kkt_;
 };
 
@@ -197,7 +197,7 @@ std::string ContentHash(const std::string& path) { return core::Fnv1a64HexOfFile
 /// What determines the runs besides their starts (solvers::SweepOptions::identity): the content
 /// of every file the problem reads, and the options that change a run's result. Not --jobs,
 /// --quiet or --stop-after, which do not.
-std::string SweepIdentity(const IdentifyInput& input, const SweepCommandOptions& opts) {
+std::string SweepIdentity(const pipeline::IdentifyInput& input, const SweepCommandOptions& opts) {
   nlohmann::json id;
   id["problem_file"] = ContentHash(input.spec.file);
   id["model_file"] = ContentHash(input.spec.model_path);
@@ -223,15 +223,15 @@ nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<
 /// red; the diagonal (final = initial) dashed.
 std::string WeightsSvg(const std::vector<solvers::SweepRun>& runs,
                        const std::vector<std::string>& names, const std::string& title) {
-  SvgFigure fig(std::min<int>(3, std::max<std::size_t>(1, names.size())), 360, 320);
+  report::SvgFigure fig(std::min<int>(3, std::max<std::size_t>(1, names.size())), 360, 320);
   fig.set_title(title);
   for (std::size_t j = 0; j < names.size(); ++j) {
-    LinePlot plot(names[j], "initial weight", "final weight");
-    PlotSeries diag{"final = initial", {0.0, 1.0}, {0.0, 1.0}, "#999999", true, false};
+    report::LinePlot plot(names[j], "initial weight", "final weight");
+    report::PlotSeries diag{"final = initial", {0.0, 1.0}, {0.0, 1.0}, "#999999", true, false};
     plot.AddSeries(diag);
     for (const solvers::SweepRun& r : runs) {
       if (r.final_weights.size() <= j || r.initial_weights.size() <= j) continue;
-      PlotSeries p{"", {r.initial_weights[j]}, {r.final_weights[j]},
+      report::PlotSeries p{"", {r.initial_weights[j]}, {r.final_weights[j]},
                    r.success ? "#1f77b4" : "#d62728", false, true};
       plot.AddSeries(p);
     }
@@ -252,12 +252,12 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
                  "(install libopenmpi-dev and rebuild with INVOC_WITH_MPI=ON)\n";
     return kExitBadInput;
   }
-  IdentifyInput input;
+  pipeline::IdentifyInput input;
   solvers::SweepInit init;
   std::vector<std::vector<double>> starts;
   try {
     init = solvers::ParseSweepInit(opts.init);
-    input = LoadIdentifyInput(opts.file);
+    input = pipeline::LoadIdentifyInput(opts.file);
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
     // --inits sizes the starts and one result record (~1 KiB) per run: checked before any
@@ -453,7 +453,7 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
                                    label + ": final against initial weights (" +
                                        std::to_string(succeeded) + "/" + std::to_string(done) +
                                        " solved; red: not solved)")}};
-    WriteResultSet(out, std::move(files), result);
+    report::WriteResultSet(out, std::move(files), result);
   } catch (const std::exception& e) {
     std::cerr << "invoc sweep: " << e.what() << "\n";
     return kExitBadInput;

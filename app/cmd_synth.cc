@@ -12,7 +12,7 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
-#include "app/result_files.h"
+#include "report/result_files.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
 #include "problems/synthetic.h"
@@ -117,8 +117,8 @@ int RunSynth(const SynthOptions& opts) {
   truth["timing"] = {{"total_s", std::chrono::duration<double>(
                                      std::chrono::steady_clock::now() - t0).count()}};
   try {
-    // Together, ground_truth.json last with the others' manifest (app/result_files.h).
-    WriteResultSet(out, problems::TumKitchenFiles(set), truth, "ground_truth.json");
+    // Together, ground_truth.json last with the others' manifest (report/result_files.h).
+    report::WriteResultSet(out, problems::TumKitchenFiles(set), truth, "ground_truth.json");
   } catch (const std::exception& e) {
     std::cerr << "invoc synth: " << e.what() << "\n";
     return kExitBadInput;

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "app/result_files.h"
-#include "costs/identifiability.h"
-#include "costs/identify_problem.h"
-#include "costs/reaching_problem.h"
+#include "report/result_files.h"
+#include "formulation/identifiability.h"
+#include "formulation/identify_problem.h"
+#include "formulation/reaching_problem.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/bilevel_nested.h"
 #include "solvers/ipopt_solver.h"
@@ -39,7 +39,7 @@ void PrintIteration(const solvers::IterationInfo& it) {
 
 /// Joints of the identified motion outside the model's ranges: the KKT lower level has no
 /// bounds (docs/method.md), so they are checked afterwards.
-std::vector<std::string> RangeCheck(const costs::Motion& m, const models::ArmModel& model) {
+std::vector<std::string> RangeCheck(const formulation::Motion& m, const models::ArmModel& model) {
   std::vector<std::string> warnings;
   const auto names = model.ActiveJointNames();
   const auto lo = model.LowerLimits(), hi = model.UpperLimits();
@@ -74,22 +74,22 @@ nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<
   return j;
 }
 
-costs::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
+formulation::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
                                                       const std::vector<double>& weights,
                                                       const std::vector<std::string>& terms,
                                                       bool* ok) {
   *ok = true;
   try {
-    return costs::AnalyzeIdentifiability(llp, x, weights, terms);
+    return formulation::AnalyzeIdentifiability(llp, x, weights, terms);
   } catch (const std::exception& e) {
     *ok = false;
-    costs::IdentifiabilityReport failed;
+    formulation::IdentifiabilityReport failed;
     failed.warnings.push_back(std::string("identifiability report failed: ") + e.what());
     return failed;
   }
 }
 
-nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& r) {
+nlohmann::json IdentifiabilityJson(const formulation::IdentifiabilityReport& r) {
   nlohmann::json j;
   j["terms"] = r.terms;
   j["variables"] = r.variables;
@@ -111,21 +111,21 @@ nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& r) {
   return j;
 }
 
-IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunOptions& ro) {
+IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& in, const IdentifyRunOptions& ro) {
   const Clock::time_point t_begin = ro.started;
   const dsl::ProblemSpec& spec = in.spec;
   const models::ArmModel& model = in.model;
-  const IdentifyEndpoints& ends = in.endpoints;
-  const costs::IdentifySpec& ispec = in.problem;
+  const pipeline::IdentifyEndpoints& ends = in.endpoints;
+  const formulation::IdentifySpec& ispec = in.problem;
   const std::vector<double>& w0 = in.initial_weights;
   const dsl::IdentifySpec& id = in.identify;
-  const costs::Recording& recording = in.recording;
+  const models::Recording& recording = in.recording;
 
   // --- set-up: the lower level and the distance functions -----------------------------------
   const Clock::time_point t_setup = Clock::now();
-  std::unique_ptr<costs::IdentifyProblem> problem = MakeIdentifyProblem(in);
+  std::unique_ptr<formulation::IdentifyProblem> problem = pipeline::MakeIdentifyProblem(in);
   double setup_s = Seconds(t_setup, Clock::now());
-  costs::ReachingProblem& reaching = problem->reaching();
+  formulation::ReachingProblem& reaching = problem->reaching();
   core::BlockNlp& llp = reaching.transcription().nlp();
   const std::vector<std::string> names = reaching.term_names();
 
@@ -261,14 +261,14 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
   }
 
   // --- what the solution means ---------------------------------------------------------------
-  const costs::Motion motion = reaching.Extract(x.data());
+  const formulation::Motion motion = reaching.Extract(x.data());
   const double rmsd_mm = problem->RmsdMm(motion);
   const std::vector<std::string> range_warnings = RangeCheck(motion, model);
 
   const Clock::time_point t_ident = Clock::now();
   llp.SetWeights(w);
   bool ident_ok = true;
-  const costs::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, names, &ident_ok);
+  const formulation::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, names, &ident_ok);
   const double ident_s = Seconds(t_ident, Clock::now());
 
   // Each term alone (w = eᵢ): its own forward optimum and that optimum's RMSD (Fig. 7).
@@ -291,13 +291,13 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
   }
   const double single_s = Seconds(t_single, Clock::now());
 
-  ResultTiming timing;
+  report::ResultTiming timing;
   timing.setup_s = setup_s;
   timing.solver_s = solver_s;
   timing.function_evaluations_s = evaluations_s;
   timing.total_s = Seconds(t_begin, Clock::now());
 
-  nlohmann::json result = ResultJson(report, names, w, timing);
+  nlohmann::json result = report::ResultJson(report, names, w, timing);
   result["timing"]["identifiability_s"] = ident_s;
   result["timing"]["single_terms_s"] = single_s;
   result["command"] = "identify";
@@ -346,12 +346,12 @@ IdentifyRunSummary RunIdentification(const IdentifyInput& in, const IdentifyRunO
   char title[160];
   std::snprintf(title, sizeof title, "%s: recorded and identified paths (RMSD %.3g mm, %s)",
                 label.c_str(), rmsd_mm, report.status.c_str());
-  // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+  // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
   std::vector<std::pair<std::string, std::string>> files = {
-      {"trajectory.csv", TrajectoryCsv(motion, model.ActiveJointNames())},
-      {"paths.svg", PathsFigureSvg(recording, motion, title)},
-      {"single_terms.svg", SingleTermsSvg(names, single_rmsd, rmsd_mm, label)}};
-  WriteResultSet(out, std::move(files), result);
+      {"trajectory.csv", report::TrajectoryCsv(motion, model.ActiveJointNames())},
+      {"paths.svg", report::PathsFigureSvg(recording, motion, title)},
+      {"single_terms.svg", report::SingleTermsSvg(names, single_rmsd, rmsd_mm, label)}};
+  report::WriteResultSet(out, std::move(files), result);
 
   if (!ro.quiet) {
     std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/identify_input.h"
-#include "costs/identifiability.h"
+#include "pipeline/identify_input.h"
+#include "formulation/identifiability.h"
 
 namespace invoc::app {
 
@@ -45,18 +45,18 @@ struct IdentifyRunSummary {
 /// term → value (null where not finite), for result.json.
 nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v);
 /// The identifiability report as result.json writes it.
-nlohmann::json IdentifiabilityJson(const costs::IdentifiabilityReport& report);
-/// costs::AnalyzeIdentifiability at the solution, never throwing: a failed analysis gives an
+nlohmann::json IdentifiabilityJson(const formulation::IdentifiabilityReport& report);
+/// formulation::AnalyzeIdentifiability at the solution, never throwing: a failed analysis gives an
 /// empty report with the reason as a warning and *ok = false, so that the results already
 /// computed are still written (result.json then says identifiability.status "failed").
-costs::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
+formulation::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
                                                       const std::vector<double>& weights,
                                                       const std::vector<std::string>& terms,
                                                       bool* ok);
 
 /// Runs the identification and writes the four files. Throws dsl::InputError for input the
 /// problem rejects (FILE:LINE:COL) and std::runtime_error when a file cannot be written.
-IdentifyRunSummary RunIdentification(const IdentifyInput& input, const IdentifyRunOptions& options);
+IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input, const IdentifyRunOptions& options);
 
 }  // namespace invoc::app
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "app/result_files.h"
-#include "costs/joint_identify_problem.h"
+#include "report/result_files.h"
+#include "formulation/joint_identify_problem.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
@@ -29,18 +29,18 @@ double RootMeanSquare(const std::vector<double>& v) {
 
 }  // namespace
 
-IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inputs,
+IdentifyRunSummary RunJointIdentification(const std::vector<pipeline::IdentifyInput>& inputs,
                                           const std::vector<std::string>& names,
                                           int representative, const IdentifyRunOptions& ro) {
   if (inputs.empty()) throw std::invalid_argument("RunJointIdentification: no members");
-  const IdentifyInput& first = inputs[0];
+  const pipeline::IdentifyInput& first = inputs[0];
   const dsl::ProblemSpec& spec = first.spec;
   const Clock::time_point t_setup = Clock::now();
-  std::vector<costs::IdentifySpec> specs;
-  for (const IdentifyInput& in : inputs) specs.push_back(in.problem);
-  std::unique_ptr<costs::JointIdentifyProblem> problem;
+  std::vector<formulation::IdentifySpec> specs;
+  for (const pipeline::IdentifyInput& in : inputs) specs.push_back(in.problem);
+  std::unique_ptr<formulation::JointIdentifyProblem> problem;
   try {
-    problem = std::make_unique<costs::JointIdentifyProblem>(specs);
+    problem = std::make_unique<formulation::JointIdentifyProblem>(specs);
   } catch (const std::invalid_argument& e) {
     throw spec.ErrorAt(spec.root_where, e.what());
   }
@@ -83,7 +83,7 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
   const bool converged = report.solved();
 
   // --- what the solution means ---------------------------------------------------------------
-  std::vector<costs::Motion> motions;
+  std::vector<formulation::Motion> motions;
   std::vector<double> rmsd;
   for (int j = 0; j < m; ++j) {
     const std::vector<double> xj = problem->MemberSolution(j, x);
@@ -93,7 +93,7 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
   const double rmsd_mm = RootMeanSquare(rmsd);
   llp.SetWeights(w);
   bool ident_ok = true;
-  const costs::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, terms, &ident_ok);
+  const formulation::IdentifiabilityReport ident = IdentifiabilityOrWarning(llp, x, w, terms, &ident_ok);
   // Each term alone: the stacked lower level's optimum at w = eᵢ and its RMSD over the members.
   std::vector<double> single(terms.size());
   {
@@ -115,13 +115,13 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
     llp.SetWeights(w);
   }
 
-  ResultTiming timing;
+  report::ResultTiming timing;
   timing.setup_s = setup_s;
   timing.solver_s = result.lower.timing.solver_s + report.timing.solver_s;
   timing.function_evaluations_s =
       result.lower.timing.function_evaluations_s + report.timing.function_evaluations_s;
   timing.total_s = Seconds(ro.started, Clock::now());
-  nlohmann::json j = ResultJson(report, terms, w, timing);
+  nlohmann::json j = report::ResultJson(report, terms, w, timing);
   j["command"] = "identify";
   j["file"] = ro.file;
   j["method"] = "kkt";
@@ -145,7 +145,7 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
   j["representative"] = names.at(representative);
   nlohmann::json members = nlohmann::json::array();
   for (int k = 0; k < m; ++k) {
-    const IdentifyInput& in = inputs[k];
+    const pipeline::IdentifyInput& in = inputs[k];
     members.push_back({{"name", names[k]},
                        {"samples", in.recording.t.size()},
                        {"duration", in.problem.llp.duration},
@@ -160,19 +160,19 @@ IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inpu
   }
   j["members"] = members;
 
-  const IdentifyInput& rep = inputs[representative];
-  const costs::Motion& motion = motions[representative];
+  const pipeline::IdentifyInput& rep = inputs[representative];
+  const formulation::Motion& motion = motions[representative];
   char title[200];
   std::snprintf(title, sizeof title,
                 "%s: %s, recorded and identified paths (joint over %d, RMSD %.3g mm, %s)",
                 ro.file.c_str(), names[representative].c_str(), m, rmsd[representative],
                 report.status.c_str());
-  // Together, result.json last (app/result_files.h): a failed write leaves the previous set.
+  // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
   std::vector<std::pair<std::string, std::string>> files = {
-      {"trajectory.csv", TrajectoryCsv(motion, rep.model.ActiveJointNames())},
-      {"paths.svg", PathsFigureSvg(rep.recording, motion, title)},
-      {"single_terms.svg", SingleTermsSvg(terms, single, rmsd_mm, ro.file)}};
-  WriteResultSet(ro.out, std::move(files), j);
+      {"trajectory.csv", report::TrajectoryCsv(motion, rep.model.ActiveJointNames())},
+      {"paths.svg", report::PathsFigureSvg(rep.recording, motion, title)},
+      {"single_terms.svg", report::SingleTermsSvg(terms, single, rmsd_mm, ro.file)}};
+  report::WriteResultSet(ro.out, std::move(files), j);
 
   IdentifyRunSummary summary;
   summary.status = report.status;

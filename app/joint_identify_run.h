@@ -1,4 +1,4 @@
-// One weight vector from several recordings at once (costs/joint_identify_problem.h): `invoc
+// One weight vector from several recordings at once (formulation/joint_identify_problem.h): `invoc
 // pipeline` with `identify_from: members` identifies each cluster from all its members jointly,
 // one KKT lower-level block per member (each with its own duration, start and goal from its own
 // smoothed recording), instead of from the medoid alone. Writes into a folder
@@ -18,11 +18,11 @@
 
 namespace invoc::app {
 
-/// `inputs` from MakeIdentifyInput, one per member (method kkt), `names` their recordings'
+/// `inputs` from pipeline::MakeIdentifyInput, one per member (method kkt), `names` their recordings'
 /// names, `representative` the index of the member whose motion is written and drawn. Throws
 /// dsl::InputError for input the problem rejects and std::runtime_error when a file cannot be
 /// written.
-IdentifyRunSummary RunJointIdentification(const std::vector<IdentifyInput>& inputs,
+IdentifyRunSummary RunJointIdentification(const std::vector<pipeline::IdentifyInput>& inputs,
                                           const std::vector<std::string>& names,
                                           int representative, const IdentifyRunOptions& options);
 

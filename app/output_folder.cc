@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "app/result_files.h"
+#include "report/result_files.h"
 
 namespace invoc::app {
 
@@ -89,7 +89,7 @@ void ProtectInputs(const fs::path& dir, const std::vector<fs::path>& given,
   }
   for (const fs::path& input : inputs) {
     if (input.empty() || !fs::exists(input, ec)) continue;
-    ProtectInputFile(input);
+    report::ProtectInputFile(input);
     for (const std::string& name : outputs) {
       const fs::path target = dir / name;
       if (fs::exists(target, ec) && fs::equivalent(target, input, ec))

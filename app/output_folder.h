@@ -57,7 +57,7 @@ class OutputFolder {
 /// `dir`, or paths relative to it — is one of `inputs` (a folder among them stands for the files
 /// directly in it; std::filesystem::equivalent: the same file by any name, hard links and
 /// symlinks included). Creates and changes nothing. Also registers `inputs` with
-/// WriteFileAtomically (app/result_files.h), which refuses to replace any of them whatever the
+/// WriteFileAtomically (report/result_files.h), which refuses to replace any of them whatever the
 /// name it is given — the net under outputs whose names are known only when written.
 void ProtectInputs(const std::filesystem::path& dir,
                    const std::vector<std::filesystem::path>& inputs,

@@ -9,11 +9,11 @@ target_link_libraries(dtw_benchmark PRIVATE invoc::problems benchmark::benchmark
 # B1-inverse (N = 25, 50, 100) and B2-inverse (N = 40) of docs/benchmarks.md: set-up, KKT
 # Hessian per call, whole identification, a sweep run with the set-up shared.
 add_executable(kkt_benchmark kkt_benchmark.cc)
-target_link_libraries(kkt_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers
+target_link_libraries(kkt_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers
                       benchmark::benchmark)
 
 # B1-forward (N = 25…200) and B2-minjerk / B2-forward (docs/benchmarks.md): a program printing the
 # anchor table's columns (not Google Benchmark: each row is a whole process step).
 add_executable(forward_benchmark forward_benchmark.cc)
-target_link_libraries(forward_benchmark PRIVATE invoc::costs invoc::dsl invoc::solvers)
+target_link_libraries(forward_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers)
 target_compile_definitions(forward_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "solvers/ipopt_solver.h"
 
@@ -42,10 +42,10 @@ double PeakRssMb() {
 Row RunOnce(const std::string& file, int intervals) {
   const auto t0 = Clock::now();
   const invoc::dsl::ProblemSpec spec = invoc::dsl::LoadProblemFile(file);
-  invoc::costs::ReachingSpec rs =
+  invoc::formulation::ReachingSpec rs =
       invoc::dsl::MakeReachingSpec(spec, invoc::dsl::LoadProblemModel(spec));
   if (intervals > 0) rs.intervals = intervals;
-  invoc::costs::ReachingProblem problem(rs);
+  invoc::formulation::ReachingProblem problem(rs);
   const double setup = std::chrono::duration<double>(Clock::now() - t0).count();
   const auto report = invoc::solvers::IpoptSolver(invoc::dsl::MakeSolverOptions(spec))
                           .Solve(problem.transcription().nlp());

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "costs/identify_problem.h"
-#include "costs/reaching_problem.h"
+#include "formulation/identify_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/model_loader.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
@@ -24,8 +24,8 @@ const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_chan
 
 /// B1: planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s, fixed scales S, no
 /// regularisation.
-costs::ReachingSpec B1Spec(int n, const std::vector<double>& w) {
-  costs::ReachingSpec s;
+formulation::ReachingSpec B1Spec(int n, const std::vector<double>& w) {
+  formulation::ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
   const auto& reg = costs::CostRegistry::Builtin();
   const double ref[] = {1 / 4.0e-2, 1 / 1.5e-3, 1 / 8.4e-2};
@@ -41,8 +41,8 @@ costs::ReachingSpec B1Spec(int n, const std::vector<double>& w) {
 }
 
 /// B2: human-arm, start q (0.1, 0.1, 0.3, 1.6, 0), goal hand (0.42, −0.05, −0.08), T = 1.1 s.
-costs::ReachingSpec B2Spec(int n, const std::vector<double>& w) {
-  costs::ReachingSpec s;
+formulation::ReachingSpec B2Spec(int n, const std::vector<double>& w) {
+  formulation::ReachingSpec s;
   s.model = dsl::LoadModel("human-arm");
   const auto& reg = costs::CostRegistry::Builtin();
   for (std::size_t i = 0; i < kTerms.size(); ++i)
@@ -64,38 +64,38 @@ solvers::IpoptSolverOptions Tol() {
 
 /// The recording: the forward optimum's hand path (B1: N = 50, w = (0.5, 0.3, 0.2); B2: N = 40,
 /// w = (0.25, 0.45, 0.30)), computed once.
-const costs::Recording& Data(bool b2) {
-  static std::unique_ptr<costs::Recording> cache[2];
+const models::Recording& Data(bool b2) {
+  static std::unique_ptr<models::Recording> cache[2];
   auto& c = cache[b2];
   if (!c) {
-    costs::ReachingProblem fwd(b2 ? B2Spec(40, {0.25, 0.45, 0.30}) : B1Spec(50, {0.5, 0.3, 0.2}));
+    formulation::ReachingProblem fwd(b2 ? B2Spec(40, {0.25, 0.45, 0.30}) : B1Spec(50, {0.5, 0.3, 0.2}));
     const auto r = solvers::IpoptSolver(Tol()).Solve(fwd.transcription().nlp());
-    const costs::Motion m = fwd.Extract(r.x.data());
-    c = std::make_unique<costs::Recording>();
+    const formulation::Motion m = fwd.Extract(r.x.data());
+    c = std::make_unique<models::Recording>();
     c->t = m.t;
     for (const auto& v : m.points.at("hand")) c->hand.push_back({v[0], v[1], v[2]});
   }
   return *c;
 }
 
-costs::IdentifySpec Spec(bool b2, int n) {
-  costs::IdentifySpec spec;
+formulation::IdentifySpec Spec(bool b2, int n) {
+  formulation::IdentifySpec spec;
   spec.llp = b2 ? B2Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3}) : B1Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3});
   spec.data = Data(b2);
-  spec.distance = costs::Distance::kTime;
+  spec.distance = formulation::Distance::kTime;
   return spec;
 }
 
 /// Set-up as a user pays it: the lower level (symbols, transcription, compiled node kinds) and
 /// the KKT NLP (its kinds derived and compiled) from the lower level's initial guess.
 struct Built {
-  std::unique_ptr<costs::IdentifyProblem> problem;
+  std::unique_ptr<formulation::IdentifyProblem> problem;
   std::shared_ptr<core::BlockNlp> kkt;
 };
 
 Built Build(bool b2, int n) {
   Built b;
-  b.problem = std::make_unique<costs::IdentifyProblem>(Spec(b2, n));
+  b.problem = std::make_unique<formulation::IdentifyProblem>(Spec(b2, n));
   core::BlockNlp& llp = b.problem->reaching().transcription().nlp();
   std::vector<double> x0(llp.num_variables());
   llp.InitialGuess(x0.data());
@@ -129,7 +129,7 @@ void Hessian(benchmark::State& state, bool b2) {
 }
 
 /// One identification: lower level at w₀, then the KKT solve, through `kkt` (built by `build`).
-void Identify(benchmark::State& state, costs::IdentifyProblem& p,
+void Identify(benchmark::State& state, formulation::IdentifyProblem& p,
               const solvers::KktBuilder& build, bool report) {
   const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build, Tol(), Tol());
   if (report) {
@@ -151,7 +151,7 @@ void Whole(benchmark::State& state, bool b2) {
   const int n = static_cast<int>(state.range(0));
   Data(b2);
   for (auto _ : state) {
-    auto problem = std::make_unique<costs::IdentifyProblem>(Spec(b2, n));
+    auto problem = std::make_unique<formulation::IdentifyProblem>(Spec(b2, n));
     Identify(state, *problem,
              [&](const std::vector<double>& x, const std::vector<double>& l) {
                return std::static_pointer_cast<core::Nlp>(problem->BuildKkt(x, l));

@@ -1,6 +1,6 @@
 // Writing a file so that a reader never finds a part of it: an exclusively created temporary in
 // the same folder, written in full and fsync'd, then renamed over the target. The one primitive
-// under the solving commands' result files (app/result_files.h) and a sweep's journal
+// under the solving commands' result files (report/result_files.h) and a sweep's journal
 // (solvers/sweep.h), with the content fingerprint both record (FNV-1a).
 #ifndef INVOC_CORE_ATOMIC_FILE_H_
 #define INVOC_CORE_ATOMIC_FILE_H_

@@ -6,7 +6,7 @@
 // vector w (the parts must have the same number of weights). Kinds are shared with the parts —
 // nothing is recompiled — and each instance is copied with its variables shifted by the part's
 // variable offset and its constraint rows by the part's row offset. Used for identifying one
-// weight vector from several recordings at once (costs/joint_identify_problem.h): the KKT
+// weight vector from several recordings at once (formulation/joint_identify_problem.h): the KKT
 // reformulation of the stack is one lower-level block per recording.
 #ifndef INVOC_CORE_BLOCK_NLP_STACK_H_
 #define INVOC_CORE_BLOCK_NLP_STACK_H_

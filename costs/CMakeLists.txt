@@ -1,5 +1,4 @@
-# invoc::costs — one cost term per file, the registry, and the reaching problem built from a model
-# and terms. Depends on invoc::models and invoc::core; knows no solver and no YAML.
+# invoc::costs — one cost term per file, the registry. Depends on invoc::models and invoc::core; knows no solver and no YAML.
 add_library(invoc_costs
   arm_symbols.cc
   cost_registry.cc
@@ -14,12 +13,6 @@ add_library(invoc_costs
   geodesic.cc
   absolute_work.cc
   elbow_jerk.cc
-  reaching_ik.cc
-  reaching_problem.cc
-  identify_problem.cc
-  identifiability.cc
-  recording_smoothing.cc
-  joint_identify_problem.cc
 )
 add_library(invoc::costs ALIAS invoc_costs)
 target_include_directories(invoc_costs PUBLIC ${INVOC_ROOT})

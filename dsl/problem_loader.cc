@@ -624,7 +624,7 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
                        "discretization.intervals: " + excess);
 }
 
-costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {
+formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {
   if (!spec.start || !spec.goal)
     throw spec.ErrorAt(spec.root_where, "the problem file: missing 'task' (start and goal)");
   if (!spec.duration)
@@ -633,7 +633,7 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
                        "discretization: missing 'duration' (s)");
   CheckEndpoint(spec, *spec.start, "task.start", model);
   CheckEndpoint(spec, *spec.goal, "task.goal", model);
-  costs::ReachingSpec r;
+  formulation::ReachingSpec r;
   r.model = std::move(model);
   const std::vector<double> w = spec.Weights();
   for (std::size_t i = 0; i < spec.costs.size(); ++i) {
@@ -641,7 +641,7 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
     r.terms.push_back({c.name, c.options, w[i], c.reference});
   }
   auto endpoint = [](const EndpointSpec& e) {
-    costs::Endpoint out;
+    formulation::Endpoint out;
     out.q = e.q;
     out.position = e.position;
     out.point = e.point;
@@ -660,7 +660,7 @@ costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel m
   // unreachable goal at its key exactly where the solve would; kept in the spec, so that the
   // solve does not search them again.
   try {
-    r.postures = costs::ResolveReachPostures(r);
+    r.postures = formulation::ResolveReachPostures(r);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const EndpointSpec& at = what.rfind("task.start", 0) == 0 ? *spec.start : *spec.goal;

@@ -1,4 +1,4 @@
-// Problem files (YAML) → dsl::ProblemSpec → costs::ReachingSpec and solver options.
+// Problem files (YAML) → dsl::ProblemSpec → formulation::ReachingSpec and solver options.
 //
 // The keys are the contract of docs/dsl.md ("Keys"); their table is
 // dsl/problem_schema.h and every key is documented in docs/dsl.md. A file is validated as a whole
@@ -9,7 +9,7 @@
 //   ProblemSpec spec = LoadProblemFile("examples/reach-minjerk.yaml");
 //   models::ArmModel model = LoadProblemModel(spec);
 //   CheckAgainstModel(spec, model);                     // optional: term options vs. the model
-//   costs::ReachingSpec reaching = MakeReachingSpec(spec, model);
+//   formulation::ReachingSpec reaching = MakeReachingSpec(spec, model);
 //   solvers::IpoptSolverOptions solver = MakeSolverOptions(spec);
 #ifndef INVOC_DSL_PROBLEM_LOADER_H_
 #define INVOC_DSL_PROBLEM_LOADER_H_
@@ -21,7 +21,7 @@
 
 #include "core/transcription.h"
 #include "costs/cost_registry.h"
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/model_loader.h"
 #include "dsl/yaml_error.h"
 #include "models/arm_model.h"
@@ -112,7 +112,7 @@ struct IdentifySpec {
   int path_fit_degree = 12;
   Location where;
   /// Polynomial smoothing of the recording before it is compared and before start and goal are
-  /// taken from it (costs/recording_smoothing.h): degree d (0: none), rest ends.
+  /// taken from it (formulation/recording_smoothing.h): degree d (0: none), rest ends.
   int smoothing = 10;
   bool smoothing_rest_ends = true;
 };
@@ -195,7 +195,7 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
 
 /// The forward problem of a file. Requires `task` (start and goal) and `discretization.duration`
 /// (InputError otherwise) and checks joint-angle counts and point names against the model.
-costs::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model);
+formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model);
 
 /// The initial weights of identification (identify.initial_weights, default "costs"),
 /// normalised to sum 1, in the order of `spec.costs`. InputError where they sum to zero.

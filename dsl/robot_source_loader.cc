@@ -443,9 +443,9 @@ TransferTask ResolveTransferTask(const ProblemSpec& spec) {
   return out;
 }
 
-costs::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,
+formulation::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,
                                              const problems::RobotTask& task, double duration) {
-  costs::ReachingSpec r;
+  formulation::ReachingSpec r;
   r.model = std::move(robot);
   const std::vector<double> w = spec.Weights();
   for (std::size_t i = 0; i < spec.costs.size(); ++i) {

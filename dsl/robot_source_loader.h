@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "costs/cost_registry.h"
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "models/arm_model.h"
 #include "problems/robot_source.h"
@@ -80,7 +80,7 @@ TransferTask ResolveTransferTask(const ProblemSpec& spec);
 
 /// The robot's forward problem for a resolved task and a duration: the file's terms and
 /// discretisation on `robot`, start q = task.start_q, goal = the task's hand position.
-costs::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,
+formulation::ReachingSpec MakeTransferReachingSpec(const ProblemSpec& spec, models::ArmModel robot,
                                              const problems::RobotTask& task, double duration);
 
 }  // namespace invoc::dsl

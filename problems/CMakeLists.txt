@@ -12,7 +12,7 @@ add_library(invoc_problems
 )
 add_library(invoc::problems ALIAS invoc_problems)
 target_include_directories(invoc_problems PUBLIC ${INVOC_ROOT})
-target_link_libraries(invoc_problems PUBLIC invoc::costs invoc::models invoc::core
+target_link_libraries(invoc_problems PUBLIC invoc::formulation invoc::models invoc::core
                                      PRIVATE Threads::Threads)
 # The DTW inner loop is the hot path (B3 of docs/benchmarks.md): -O3 vectorises the anti-diagonal loop;
 # -fno-math-errno lets sqrt become a vector instruction (sqrt of a sum of squares never sets

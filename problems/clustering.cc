@@ -364,10 +364,10 @@ ClusterResult Cluster(const std::vector<Path3>& paths, const ClusterOptions& o) 
   return ClusterWithMatrix(paths, PairwiseDtw(paths, o.dtw, o.threads), o);
 }
 
-std::vector<costs::Recording> Representatives(const ClusterResult& result,
-                                              const std::vector<costs::Recording>& recordings,
+std::vector<models::Recording> Representatives(const ClusterResult& result,
+                                              const std::vector<models::Recording>& recordings,
                                               const ClusterOptions& options, double rate) {
-  std::vector<costs::Recording> out;
+  std::vector<models::Recording> out;
   for (int c = 0; c < result.k; ++c) {
     if (options.method == ClusterMethod::kKMedoids) {
       out.push_back(recordings.at(result.medoids[c]));
@@ -382,18 +382,18 @@ std::vector<costs::Recording> Representatives(const ClusterResult& result,
     Point3 start{0, 0, 0};
     bool elbow = true;
     for (int i : members) {
-      const costs::Recording& r = recordings.at(i);
+      const models::Recording& r = recordings.at(i);
       duration += r.t.back() - r.t.front();
       for (int a = 0; a < 3; ++a) start[a] += r.hand.front()[a] / members.size();
       elbow &= r.elbow.size() == r.hand.size();
     }
     duration /= members.size();
-    costs::Recording rep;
+    models::Recording rep;
     std::vector<Point3> esum(len, Point3{0, 0, 0});
     std::vector<int> ecount(len, 0);
     if (elbow)
       for (int i : members) {
-        const costs::Recording& r = recordings[i];
+        const models::Recording& r = recordings[i];
         for (const auto& [ci, j] : DtwAlignment(result.centres[c], r.hand, options.dtw)) {
           for (int a = 0; a < 3; ++a) esum[ci][a] += r.elbow[j][a];
           ++ecount[ci];

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/identify_problem.h"
+#include "formulation/identify_problem.h"
 #include "problems/dtw.h"
 
 namespace invoc::problems {
@@ -88,8 +88,8 @@ Path3 DbaBarycentre(const std::vector<const Path3*>& members, Path3 centre, int 
 /// k-means — the DBA barycentre of the members' hand paths (elbow averaged along the same
 /// alignments where all members have one), timed uniformly over the members' mean duration
 /// and resampled at `rate` Hz.
-std::vector<costs::Recording> Representatives(const ClusterResult& result,
-                                              const std::vector<costs::Recording>& recordings,
+std::vector<models::Recording> Representatives(const ClusterResult& result,
+                                              const std::vector<models::Recording>& recordings,
                                               const ClusterOptions& options, double rate);
 
 }  // namespace invoc::problems

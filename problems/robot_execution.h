@@ -31,7 +31,7 @@ struct NodeTrajectory {
 };
 
 /// Splits the transcription's node vectors z = (q, q̇, q̈, [F], q⃛, [Ḟ]) of an n-joint arm with m
-/// muscle pairs (costs/reaching_problem.h's layout).
+/// muscle pairs (formulation/reaching_problem.h's layout).
 NodeTrajectory SplitNodes(const std::vector<double>& t, const std::vector<std::vector<double>>& z,
                           int n, int m = 0);
 

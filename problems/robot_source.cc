@@ -168,7 +168,7 @@ RobotTask ResolveRobotTask(const models::ArmModel& model, const RobotSourceOptio
       throw RobotSourceError(key, buf);
     }
     const models::IkResult r = solve_ik(p, seed);
-    // 0.1 mm, as costs/reaching_ik.h: far above the IK's accuracy, below any tracking error.
+    // 0.1 mm, as formulation/reaching_ik.h: far above the IK's accuracy, below any tracking error.
     if (r.rms_error > 1e-4) {
       char buf[400];
       std::snprintf(buf, sizeof buf,

@@ -108,7 +108,7 @@ void ReadHumanPath(const std::string& path, HumanReach* reach);
 /// Resolves start, goal and the map against the robot `model` (whose joint ranges are the ones
 /// the OCP will use). Checks that the start posture lies within the ranges and that the goal is
 /// inside the workspace (|goal − c_shoulder| ≤ reach) and reachable within the joint ranges
-/// (inverse kinematics seeded at the start posture, residual ≤ 0.1 mm, costs/reaching_ik.h); each
+/// (inverse kinematics seeded at the start posture, residual ≤ 0.1 mm, formulation/reaching_ik.h); each
 /// failure is a RobotSourceError naming the option and, for the goal, the distance by which it is
 /// missed. `human_reach` is used when the options' human reach is 0 and no scale is given.
 RobotTask ResolveRobotTask(const models::ArmModel& model, const RobotSourceOptions& options,

@@ -149,7 +149,7 @@ SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& so
       seg.duration = mt.duration * (1.0 + uniform(spec.duration_spread));
       seg.warp = uniform(spec.time_warp);
 
-      costs::ReachingSpec rs;
+      formulation::ReachingSpec rs;
       rs.model = spec.model;
       for (const auto& [term, w] : mt.weights)
         rs.terms.push_back({term, registry.Defaults(term), w, {}});
@@ -158,13 +158,13 @@ SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& so
       rs.duration = seg.duration;
       rs.intervals = spec.intervals;
       rs.regularization = spec.regularization;
-      costs::ReachingProblem problem(rs);
+      formulation::ReachingProblem problem(rs);
       const std::vector<double> x = solve(problem.transcription().nlp(), &seg.solver_status);
       if (x.empty())
         throw std::runtime_error("synthetic: the forward solve of motion '" + mt.name +
                                  "' (subject " + std::to_string(subject) + ") failed: " +
                                  seg.solver_status);
-      const costs::Motion motion = problem.Extract(x.data());
+      const formulation::Motion motion = problem.Extract(x.data());
       const auto& hand = motion.points.at("hand");
       const auto elbow_it = motion.points.find("elbow");
       const auto& elbow = elbow_it != motion.points.end() ? elbow_it->second : hand;

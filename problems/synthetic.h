@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "core/nlp.h"
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "problems/dtw.h"
 
 namespace invoc::problems {
@@ -108,7 +108,7 @@ SyntheticSet GenerateSynthetic(const SyntheticSpec& spec, const ForwardSolve& so
 /// Writes poses.csv and labels.csv into `folder` (created), atomically per file.
 void WriteTumKitchen(const SyntheticSet& set, const std::string& folder);
 /// The texts of poses.csv and labels.csv (name, text), for a caller that writes them itself
-/// (invoc synth: together, through exclusively created temporaries, app/result_files.h).
+/// (invoc synth: together, through exclusively created temporaries, report/result_files.h).
 std::vector<std::pair<std::string, std::string>> TumKitchenFiles(const SyntheticSet& set);
 
 }  // namespace invoc::problems

@@ -16,7 +16,7 @@ std::vector<NamedRecording> LoadTrackingSource(const TrackingSourceOptions& o) {
                                                               : ReadTrajectoryCsv(f);
     if (t.t.empty() && o.rate <= 0)
       throw DataError(f, 0, "no time column: give the source's rate (Hz)");
-    costs::Recording r = t.ToRecording(o.rate);
+    models::Recording r = t.ToRecording(o.rate);
     if (o.rate > 0 && !t.t.empty()) r = Resample(r, o.rate);
     out.push_back({std::filesystem::path(f).stem().string(), std::move(r)});
   }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/identify_problem.h"
+#include "formulation/identify_problem.h"
 #include "problems/trajectory_csv.h"
 #include "problems/tum_kitchen.h"
 
@@ -33,7 +33,7 @@ struct TrackingSourceOptions {
 /// A recorded motion with a name (file stem, or the TUM segment's "<first>-<last>").
 struct NamedRecording {
   std::string name;
-  costs::Recording recording;
+  models::Recording recording;
 };
 
 /// Loads every motion of the source, in file / segment order. DataError for bad data.

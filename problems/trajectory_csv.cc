@@ -95,8 +95,8 @@ std::array<int, 3> Triple(const CsvReader& csv, const std::string& prefix) {
 
 }  // namespace
 
-costs::Recording Trajectory::ToRecording(double rate) const {
-  costs::Recording r;
+models::Recording Trajectory::ToRecording(double rate) const {
+  models::Recording r;
   if (!t.empty()) {
     r.t = t;
   } else {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/identify_problem.h"
+#include "formulation/identify_problem.h"
 #include "problems/csv_reader.h"
 #include "problems/dtw.h"
 
@@ -27,7 +27,7 @@ struct Trajectory {
 
   /// The recording for identification: `t` as read, or k / rate when the file has none.
   /// Throws std::invalid_argument if there is no time column and rate ≤ 0.
-  costs::Recording ToRecording(double rate = 0.0) const;
+  models::Recording ToRecording(double rate = 0.0) const;
 };
 
 /// Reads a trajectory.csv (layout above). DataError "FILE:LINE: …" for a missing position

@@ -133,9 +133,9 @@ ShoulderOrigin ParseShoulderOrigin(const std::string& name) {
                               "' (allowed: frame, mean, median)");
 }
 
-costs::Recording Resample(const costs::Recording& r, double rate) {
+models::Recording Resample(const models::Recording& r, double rate) {
   if (rate <= 0.0) throw std::invalid_argument("Resample: rate must be > 0");
-  costs::Recording out;
+  models::Recording out;
   if (r.t.empty()) return out;
   const double t0 = r.t.front(), span = r.t.back() - t0;
   if (!(span * rate <= kMaxSamples))
@@ -286,7 +286,7 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
     auto origin_at = [&](std::size_t k) {
       return o.shoulder_origin == ShoulderOrigin::kFrame ? frames[k].shoulder : origin;
     };
-    costs::Recording raw, shoulder;
+    models::Recording raw, shoulder;
     for (std::size_t k = a; k <= b; ++k) {
       raw.t.push_back(frames[k].t);
       raw.hand.push_back(to_base(frames[k].hand, origin_at(k)));

@@ -5,7 +5,7 @@
 //   labels.csv  instance, lefthand, righthand, trunk — the activity label of each frame
 //               (optional: without it the reaches are found by hand speed).
 //
-// Each reaching motion becomes a costs::Recording of the hand (and elbow) in the model's base
+// Each reaching motion becomes a models::Recording of the hand (and elbow) in the model's base
 // frame B (docs/models.md, "Conventions": origin at the shoulder joint centre, x forward, y left, z up):
 //
 //   p_B(t) = R_ψ (p_W(t) − s̄_W),   R_ψ = rotation about z by −ψ,
@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/identify_problem.h"
+#include "formulation/identify_problem.h"
 #include "problems/dtw.h"
 
 namespace invoc::problems {
@@ -72,7 +72,7 @@ struct TumKitchenOptions {
   ShoulderOrigin shoulder_origin = ShoulderOrigin::kMedian;
   /// s: the frames up to this long before and after a segment, while the hand stays within 1 cm
   /// of the segment's edge frame (the hand at rest), become the recording's rest samples
-  /// (costs::Recording::hand_before/after): the smoothing fit estimates start and goal from them
+  /// (models::Recording::hand_before/after): the smoothing fit estimates start and goal from them
   /// too. 0: none.
   double rest_window = 0.2;
   double rate = 50.0;          ///< Hz of the resampled recordings; ≤ 0 keeps the frames
@@ -84,7 +84,7 @@ struct TrackedSegment {
   long first_instance = 0;  ///< instance numbers of the first and last frame
   long last_instance = 0;
   double start_time = 0.0;  ///< s, data-set clock
-  costs::Recording recording;  ///< frame B, t from 0, uniform rate
+  models::Recording recording;  ///< frame B, t from 0, uniform rate
   Path3 shoulder;              ///< s_W at the recording's samples (m, world), as tracked
   Point3 origin{};             ///< the origin used (m, world): s̄_W, or the first frame's s_W
   double heading_deg = 0.0;    ///< ψ used
@@ -97,7 +97,7 @@ std::vector<TrackedSegment> LoadTumKitchen(const std::string& folder,
 
 /// Linear resampling of a recording to t = 0, 1/rate, … ≤ t_end (rate > 0); times shifted to
 /// start at 0. Elbow resampled alongside when present.
-costs::Recording Resample(const costs::Recording& r, double rate);
+models::Recording Resample(const models::Recording& r, double rate);
 
 }  // namespace invoc::problems
 

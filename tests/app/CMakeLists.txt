@@ -47,7 +47,7 @@ add_test(NAME cli_check_bad_file_exits_2
                  ${INVOC_ROOT}/tests/data/problems/does-not-exist.yaml)
 
 # invoc pipeline end to end on data/synthetic-kitchen (tests/app/pipeline_cli_test.cc).
-invoc_cli_test(pipeline_cli_test LIBS invoc::costs invoc::dsl invoc::problems invoc::solvers)
+invoc_cli_test(pipeline_cli_test LIBS invoc::formulation invoc::dsl invoc::problems invoc::solvers)
 
 # The one-command kitchen example: pipeline (identify per cluster) then transfer to the iCub with
 # the identified weights (examples/kitchen-transfer/run.sh).

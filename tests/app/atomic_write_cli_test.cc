@@ -1,4 +1,4 @@
-// Results are written atomically (issue 9, app/result_files.h): `invoc solve` killed with SIGKILL
+// Results are written atomically (issue 9, report/result_files.h): `invoc solve` killed with SIGKILL
 // at random moments while it overwrites an earlier run's files leaves each file either the old
 // complete one or a new complete one — never a part — and a normal run afterwards leaves no
 // temporary behind (it also removes those of the killed runs).

@@ -23,8 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "costs/identifiability.h"
-#include "costs/identify_problem.h"
+#include "formulation/identifiability.h"
+#include "formulation/identify_problem.h"
 #include "dsl/source_loader.h"
 #include "solvers/ipopt_solver.h"
 
@@ -136,7 +136,7 @@ Sensitivity HandPathSensitivity(const invoc::problems::SyntheticSpec& s,
   o.ipopt["tol"] = "1e-10";
   const solvers::IpoptSolver solver(o);
   auto forward = [&](const std::vector<double>& wk, std::vector<double>* x) {
-    costs::ReachingSpec rs;
+    formulation::ReachingSpec rs;
     rs.model = s.model;
     for (std::size_t i = 0; i < terms.size(); ++i)
       rs.terms.push_back({terms[i], costs::CostRegistry::Builtin().Defaults(terms[i]), wk[i], {}});
@@ -145,7 +145,7 @@ Sensitivity HandPathSensitivity(const invoc::problems::SyntheticSpec& s,
     rs.duration = type.duration;
     rs.intervals = s.intervals;
     rs.regularization = s.regularization;
-    auto p = std::make_unique<costs::ReachingProblem>(rs);
+    auto p = std::make_unique<formulation::ReachingProblem>(rs);
     const solvers::SolveReport r = solver.Solve(p->transcription().nlp());
     EXPECT_TRUE(r.solved()) << type.name << ": " << r.Summary();
     *x = r.x;
@@ -153,7 +153,7 @@ Sensitivity HandPathSensitivity(const invoc::problems::SyntheticSpec& s,
   };
   std::vector<double> x0;
   auto p0 = forward(w, &x0);
-  const auto report = costs::AnalyzeIdentifiability(p0->transcription().nlp(), x0, w, terms);
+  const auto report = formulation::AnalyzeIdentifiability(p0->transcription().nlp(), x0, w, terms);
   Sensitivity out;
   out.d = report.weak_direction;
   // c = d × (1, 1, 1)/√3: in the simplex plane, orthogonal to d.
@@ -161,13 +161,13 @@ Sensitivity HandPathSensitivity(const invoc::problems::SyntheticSpec& s,
   out.c = {(out.d[1] - out.d[2]) * r3, (out.d[2] - out.d[0]) * r3, (out.d[0] - out.d[1]) * r3};
   const double cn = std::sqrt(out.c[0] * out.c[0] + out.c[1] * out.c[1] + out.c[2] * out.c[2]);
   for (double& v : out.c) v /= cn;
-  const costs::Motion m0 = p0->Extract(x0.data());
-  costs::IdentifySpec is;
+  const formulation::Motion m0 = p0->Extract(x0.data());
+  formulation::IdentifySpec is;
   is.llp = p0->spec();
   for (const auto& v : m0.points.at("hand")) is.data.hand.push_back({v[0], v[1], v[2]});
   is.data.t = m0.t;
-  is.distance = costs::Distance::kPath;
-  const costs::IdentifyProblem distance(is);
+  is.distance = formulation::Distance::kPath;
+  const formulation::IdentifyProblem distance(is);
   for (int dir = 0; dir < 2; ++dir) {
     const std::vector<double>& u = dir == 0 ? out.d : out.c;
     double sum = 0.0;

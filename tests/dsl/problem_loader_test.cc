@@ -96,7 +96,7 @@ TEST(ProblemLoader, FullFileParsesToTheExpectedSpec) {
   const models::ArmModel model = LoadProblemModel(spec);
   EXPECT_EQ(model.parameters.at("body_mass"), 80.0);  // the override reached the model
   CheckAgainstModel(spec, model);
-  const costs::ReachingSpec r = MakeReachingSpec(spec, model);
+  const formulation::ReachingSpec r = MakeReachingSpec(spec, model);
   EXPECT_EQ(r.model.name, "human-arm");
   ASSERT_EQ(r.terms.size(), 2u);
   EXPECT_EQ(r.terms[0].weight, 0.7);
@@ -170,7 +170,7 @@ TEST(ProblemLoader, AxesAsStringAndPointPosition) {
   EXPECT_FALSE(spec.costs[0].reference.has_value());
   EXPECT_EQ(spec.start->point, "elbow");
   EXPECT_EQ(spec.start->position, (std::vector<double>{0.31, 0.0, 0.0}));
-  const costs::ReachingSpec r = MakeReachingSpec(spec, LoadProblemModel(spec));
+  const formulation::ReachingSpec r = MakeReachingSpec(spec, LoadProblemModel(spec));
   EXPECT_EQ(r.start.point, "elbow");
 }
 
@@ -183,10 +183,10 @@ TEST(ProblemLoader, ResolvedPosturesAreKeptAndReusedOnlyWhileTheyFit) {
       "  goal: { hand: [0.3, 0.3, 0] }\n"
       "costs: [hand_jerk]\n",
       "test.yaml", kData);
-  costs::ReachingSpec r = MakeReachingSpec(spec, LoadProblemModel(spec));
+  formulation::ReachingSpec r = MakeReachingSpec(spec, LoadProblemModel(spec));
   ASSERT_TRUE(r.postures.has_value());
   EXPECT_EQ(r.postures->start_q, (std::vector<double>{0.3, 1.9}));
-  // 0.1 mm: the acceptance of the goal's inverse kinematics (costs/reaching_ik.h).
+  // 0.1 mm: the acceptance of the goal's inverse kinematics (formulation/reaching_ik.h).
   const double reach = 1e-4;
   auto distance = [](const std::vector<double>& a, const std::vector<double>& b) {
     return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
@@ -194,27 +194,27 @@ TEST(ProblemLoader, ResolvedPosturesAreKeptAndReusedOnlyWhileTheyFit) {
   {
     // Postures that fit (the goal's moved by 1e-6 rad, the hand by about a micrometre) but
     // differ from what inverse kinematics finds are used as given: the search is not repeated.
-    costs::ReachingSpec planted = r;
+    formulation::ReachingSpec planted = r;
     for (double& q : planted.postures->goal_q) q += 1e-6;
     planted.postures->reference_goal_q = planted.postures->goal_q;
-    const costs::ReachingProblem p(planted);
+    const formulation::ReachingProblem p(planted);
     EXPECT_EQ(p.goal_q(), planted.postures->goal_q);
     EXPECT_LT(distance(p.arm().PointPosition("hand", p.goal_q()), r.goal.position), reach);
   }
   {
     // A goal changed after the postures were resolved: they no longer fit, and are found again.
-    costs::ReachingSpec moved = r;
+    formulation::ReachingSpec moved = r;
     moved.goal.position = {0.25, 0.35, 0.0};
-    const costs::ReachingProblem p(moved);
+    const formulation::ReachingProblem p(moved);
     EXPECT_LT(distance(p.arm().PointPosition("hand", p.goal_q()), moved.goal.position), reach);
     EXPECT_GT(distance(p.arm().PointPosition("hand", r.postures->goal_q), moved.goal.position),
               10 * reach);
   }
   {
     // So does a changed start.
-    costs::ReachingSpec restarted = r;
+    formulation::ReachingSpec restarted = r;
     restarted.start.q = {0.2, 1.7};
-    const costs::ReachingProblem p(restarted);
+    const formulation::ReachingProblem p(restarted);
     EXPECT_EQ(p.start_q(), restarted.start.q);
     EXPECT_LT(distance(p.arm().PointPosition("hand", p.goal_q()), r.goal.position), reach);
   }

@@ -9,7 +9,7 @@ set(INVOC_FUZZ_TARGETS problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_
                        tum_kitchen_fuzz)
 foreach(target ${INVOC_FUZZ_TARGETS})
   add_executable(${target} ${target}.cc)
-  target_link_libraries(${target} PRIVATE invoc::dsl invoc::problems invoc::costs)
+  target_link_libraries(${target} PRIVATE invoc::dsl invoc::problems invoc::formulation)
   target_compile_definitions(${target} PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
   if(INVOC_FUZZ)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "tests/fuzz/fuzz_util.h"
 
@@ -27,9 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // takes seconds under ASan, which would leave a minute's fuzzing a few dozen inputs).
     if (model.dof() > 2) return;
     spec.intervals = std::min(spec.intervals, 4);
-    const costs::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
+    const formulation::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
     try {
-      costs::ReachingProblem problem(reaching);
+      formulation::ReachingProblem problem(reaching);
     } catch (const std::invalid_argument&) {
     }
   });

@@ -34,6 +34,6 @@ set_tests_properties(cli.cluster_bad_key PROPERTIES
 # The nuisance-by-nuisance diagnosis of weight recovery on the synthetic kitchen generator
 # (docs/method.md, "Noisy recordings"): a command-line driver, not a test.
 add_executable(kitchen_diagnose kitchen_diagnose.cc)
-target_link_libraries(kitchen_diagnose PRIVATE invoc::problems invoc::dsl invoc::costs
+target_link_libraries(kitchen_diagnose PRIVATE invoc::problems invoc::dsl invoc::formulation
                       invoc::solvers invoc::models)
 target_compile_definitions(kitchen_diagnose PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")

@@ -154,9 +154,9 @@ TEST(ClusteringTest, DbaOfTimeWarpedCopiesIsCloseToTheUnderlyingPath) {
 
 TEST(ClusteringTest, RepresentativesAreRecordingsOfTheRightDuration) {
   const Demo demo = KitchenDemo(4, 13);
-  std::vector<costs::Recording> recs;
+  std::vector<models::Recording> recs;
   for (const Path3& p : demo.paths) {
-    costs::Recording r;
+    models::Recording r;
     for (std::size_t k = 0; k < p.size(); ++k) r.t.push_back(k * 0.02);
     r.hand = p;
     r.elbow.assign(p.size(), Point3{0, 0, -0.28});

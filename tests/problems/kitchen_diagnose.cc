@@ -26,10 +26,10 @@
 #include <string>
 #include <unistd.h>
 
-#include "costs/identifiability.h"
-#include "costs/identify_problem.h"
-#include "costs/joint_identify_problem.h"
-#include "costs/recording_smoothing.h"
+#include "formulation/identifiability.h"
+#include "formulation/identify_problem.h"
+#include "formulation/joint_identify_problem.h"
+#include "formulation/recording_smoothing.h"
 #include "dsl/source_loader.h"
 #include "models/inverse_kinematics.h"
 #include "problems/synthetic.h"
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 3; ++i)
           if (kTerms[i] == term) wt[i] = v;
       auto forward = [&](const std::vector<double>& w, std::vector<double>* xout) {
-        costs::ReachingSpec rs;
+        formulation::ReachingSpec rs;
         rs.model = s.model;
         const auto& reg = costs::CostRegistry::Builtin();
         for (int i = 0; i < 3; ++i) rs.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], {}});
@@ -149,16 +149,16 @@ int main(int argc, char** argv) {
         rs.duration = g.duration;
         rs.intervals = kn.n;
         rs.regularization = s.regularization;
-        auto p = std::make_unique<costs::ReachingProblem>(rs);
+        auto p = std::make_unique<formulation::ReachingProblem>(rs);
         const auto r = fsolver.Solve(p->transcription().nlp());
         *xout = r.x;
         return p;
       };
       std::vector<double> x0;
       auto p0 = forward(wt, &x0);
-      const auto id = costs::AnalyzeIdentifiability(p0->transcription().nlp(), x0, wt, kTerms);
-      const costs::Motion m0 = p0->Extract(x0.data());
-      costs::Recording r0;
+      const auto id = formulation::AnalyzeIdentifiability(p0->transcription().nlp(), x0, wt, kTerms);
+      const formulation::Motion m0 = p0->Extract(x0.data());
+      models::Recording r0;
       r0.t = m0.t;
       for (const auto& v : m0.points.at("hand")) r0.hand.push_back({v[0], v[1], v[2]});
       const auto& d = id.weak_direction;
@@ -168,11 +168,11 @@ int main(int argc, char** argv) {
       double cn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
       for (double& v : c) v /= cn;
       for (const char* dist : {"path", "time"}) {
-        costs::IdentifySpec is;
+        formulation::IdentifySpec is;
         is.llp = p0->spec();
         is.data = r0;
-        is.distance = costs::ParseDistance(dist);
-        costs::IdentifyProblem ip(is);
+        is.distance = formulation::ParseDistance(dist);
+        formulation::IdentifyProblem ip(is);
         double sens[2] = {0, 0};
         for (int dir = 0; dir < 2; ++dir) {
           const auto& u = dir == 0 ? d : c;
@@ -196,10 +196,10 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::map<int, std::vector<costs::IdentifySpec>> by_type;
+  std::map<int, std::vector<formulation::IdentifySpec>> by_type;
   for (std::size_t si = 0; si < set.segments.size(); ++si) {
     const problems::SyntheticSegment& g = set.segments[si];
-    costs::Recording rec;
+    models::Recording rec;
     if (kn.oracle_shoulder) {
       const double psi = g.heading_deg * M_PI / 180, c = std::cos(psi), sn = std::sin(psi);
       for (long f = g.first_instance; f <= g.last_instance; ++f) {
@@ -216,10 +216,10 @@ int main(int argc, char** argv) {
       rec = loaded.at(si).recording;
       std::printf("  rest samples %zu before, %zu after\n", rec.hand_before.size(), rec.hand_after.size());
     }
-    costs::SmoothingReport sr;
-    rec = costs::SmoothRecording(rec, {kn.smooth, kn.rest}, &sr);
-    costs::IdentifySpec spec;
-    costs::ReachingSpec& l = spec.llp;
+    formulation::SmoothingReport sr;
+    rec = formulation::SmoothRecording(rec, {kn.smooth, kn.rest}, &sr);
+    formulation::IdentifySpec spec;
+    formulation::ReachingSpec& l = spec.llp;
     l.model = s.model;
     const auto& reg = costs::CostRegistry::Builtin();
     for (const auto& t : kTerms) l.terms.push_back({t, reg.Defaults(t), 1.0 / 3, {}});
@@ -253,12 +253,12 @@ int main(int argc, char** argv) {
       if (kn.endpoints == "ik" || kn.goal == "q") l.goal.q = last.q, l.goal.position.clear();
     }
     spec.data = rec;
-    spec.distance = costs::ParseDistance(kn.distance);
+    spec.distance = formulation::ParseDistance(kn.distance);
     if (kn.joint) {
       by_type[g.type].push_back(spec);
       continue;
     }
-    costs::IdentifyProblem problem(spec);
+    formulation::IdentifyProblem problem(spec);
     const auto res = solvers::SolveBilevelKkt(
         problem.reaching().transcription().nlp(),
         [&](const std::vector<double>& x, const std::vector<double>& lam) {
@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
     const auto w = problem.Weights(res.upper.x);
     const auto x = problem.LlpSolution(res.upper.x);
     const double rmsd = problem.RmsdMm(problem.reaching().Extract(x.data()));
-    const auto id = costs::AnalyzeIdentifiability(problem.reaching().transcription().nlp(), x, w,
+    const auto id = formulation::AnalyzeIdentifiability(problem.reaching().transcription().nlp(), x, w,
                                                   kTerms);
     const auto& mt = s.types[g.type];
     std::vector<double> wt(3, 0.0);
@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   for (auto& [type, specs] : by_type) {
-    costs::JointIdentifyProblem jp(specs);
+    formulation::JointIdentifyProblem jp(specs);
     const auto res = solvers::SolveBilevelKkt(
         jp.llp(),
         [&](const std::vector<double>& x, const std::vector<double>& lam) {
@@ -296,7 +296,7 @@ int main(int argc, char** argv) {
         Opt("1e-8"), Opt("1e-8"));
     const auto w = jp.Weights(res.upper.x);
     const auto x = jp.LlpSolution(res.upper.x);
-    const auto id = costs::AnalyzeIdentifiability(jp.llp(), x, w, kTerms);
+    const auto id = formulation::AnalyzeIdentifiability(jp.llp(), x, w, kTerms);
     double rmsd2 = 0;
     for (int j = 0; j < jp.size(); ++j) {
       const auto xj = jp.MemberSolution(j, x);

@@ -235,10 +235,10 @@ TEST(TumKitchenTest, ErrorsNameFileAndLine) {
 }
 
 TEST(TumKitchenTest, ResampleIsLinearAndKeepsTheEnds) {
-  costs::Recording r;
+  models::Recording r;
   r.t = {1.0, 1.5, 2.0};
   r.hand = {{0, 0, 0}, {1, 2, 3}, {3, 2, 1}};
-  const costs::Recording u = Resample(r, 4.0);
+  const models::Recording u = Resample(r, 4.0);
   ASSERT_EQ(u.t.size(), 5u);
   EXPECT_DOUBLE_EQ(u.t[4], 1.0);
   EXPECT_DOUBLE_EQ(u.hand[1][1], 1.0);   // halfway to (1, 2, 3)

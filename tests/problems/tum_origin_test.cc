@@ -89,7 +89,7 @@ TEST(TumKitchenOrigin, RestSamplesAroundEachReach) {
   const auto segs = Load(clean, "rest", ShoulderOrigin::kMedian);
   ASSERT_FALSE(segs.empty());
   for (const TrackedSegment& s : segs) {
-    const costs::Recording& r = s.recording;
+    const models::Recording& r = s.recording;
     ASSERT_EQ(r.hand_before.size(), 5u) << s.name;
     ASSERT_EQ(r.hand_after.size(), 5u) << s.name;
     ASSERT_EQ(r.elbow_before.size(), 5u) << s.name;

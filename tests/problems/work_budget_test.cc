@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "costs/reaching_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/model_loader.h"
 #include "dsl/problem_loader.h"
 #include "dsl/source_loader.h"
@@ -477,10 +477,10 @@ void ExpectNlpEstimateBoundsPeak(const std::string& name, const std::vector<doub
       name, sizes, [&](double n) { return dsl::EstimateNlpBytes(n, model); },
       [&](double n) -> std::function<void()> {
         const dsl::ProblemSpec spec = dsl::ParseProblem(text(n), "p.yaml", dir);
-        auto reaching = std::make_shared<costs::ReachingSpec>(
+        auto reaching = std::make_shared<formulation::ReachingSpec>(
             dsl::MakeReachingSpec(spec, dsl::LoadProblemModel(spec)));
         return [reaching] {
-          costs::ReachingProblem problem(*reaching);
+          formulation::ReachingProblem problem(*reaching);
           solvers::IpoptSolverOptions o;
           o.max_iter = 3;
           solvers::IpoptSolver(o).Solve(problem.transcription().nlp());

@@ -6,4 +6,4 @@ invoc_test_executable(solvers_tests
 # The sparsity report against Ipopt's printed counts, on the planar arm's forward and KKT NLPs.
 invoc_test_executable(sparsity_report_test
   SOURCES sparsity_report_test.cc
-  LIBS invoc::solvers invoc::costs invoc::dsl)
+  LIBS invoc::solvers invoc::formulation invoc::dsl)

@@ -12,17 +12,17 @@
 #include <numeric>
 #include <string>
 
-#include "costs/identify_problem.h"
-#include "costs/reaching_problem.h"
+#include "formulation/identify_problem.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/model_loader.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::solvers {
 namespace {
 
-costs::ReachingSpec PlanarSpec(int n, core::Scheme scheme) {
+formulation::ReachingSpec PlanarSpec(int n, core::Scheme scheme) {
   // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
-  costs::ReachingSpec s;
+  formulation::ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
   const auto& reg = costs::CostRegistry::Builtin();
   const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
@@ -108,7 +108,7 @@ TEST_P(SparsityAgainstIpopt, ForwardAndKktCountsEqualIpopts) {
   const core::Scheme scheme = GetParam();
   const std::string tag = core::SchemeName(scheme);
   // The recording: the forward problem's own initial guess (the counts do not depend on data).
-  costs::ReachingProblem fwd(PlanarSpec(20, scheme));
+  formulation::ReachingProblem fwd(PlanarSpec(20, scheme));
   core::BlockNlp& llp = fwd.transcription().nlp();
   const SparsityReport rf = AnalyzeSparsity(llp, "forward");
   ExpectConsistent(rf, llp);
@@ -121,21 +121,21 @@ TEST_P(SparsityAgainstIpopt, ForwardAndKktCountsEqualIpopts) {
 
   std::vector<double> x0(llp.num_variables());
   llp.InitialGuess(x0.data());
-  const costs::Motion m = fwd.Extract(x0.data());
-  for (const costs::Distance d : {costs::Distance::kTime, costs::Distance::kPath}) {
-    costs::IdentifySpec spec;
+  const formulation::Motion m = fwd.Extract(x0.data());
+  for (const formulation::Distance d : {formulation::Distance::kTime, formulation::Distance::kPath}) {
+    formulation::IdentifySpec spec;
     spec.llp = PlanarSpec(20, scheme);
     spec.data.t = m.t;
     for (const auto& v : m.points.at("hand")) spec.data.hand.push_back({v[0], v[1], v[2]});
     spec.distance = d;
-    costs::IdentifyProblem problem(spec);
+    formulation::IdentifyProblem problem(spec);
     core::BlockNlp& l = problem.reaching().transcription().nlp();
     auto kkt = problem.BuildKkt(x0, std::vector<double>(l.num_constraints(), 0.0));
     const SparsityReport rk = AnalyzeSparsity(*kkt, "kkt", &problem.layout());
     ExpectConsistent(rk, *kkt);
     // The path distance fixes S_0 = 0 by its bounds: Ipopt removes that variable.
-    EXPECT_EQ(rk.fixed_variables, d == costs::Distance::kPath ? 1 : 0);
-    ExpectIpoptAgrees(rk, *kkt, std::string("kkt_") + costs::DistanceName(d) + "_" + tag);
+    EXPECT_EQ(rk.fixed_variables, d == formulation::Distance::kPath ? 1 : 0);
+    ExpectIpoptAgrees(rk, *kkt, std::string("kkt_") + formulation::DistanceName(d) + "_" + tag);
     // Stationarity rows × x hold the lower-level Lagrangian Hessian, both triangles.
     long stat_x = 0;
     for (const RegionCount& c : rk.jacobian_regions)

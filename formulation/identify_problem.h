@@ -1,0 +1,117 @@
+// The inverse problem: which convex combination of cost terms reproduces a recorded reach?
+//
+// The lower level is a ReachingProblem (without bounds: see core/kkt.h); the upper level
+// minimises the mean squared distance, in mm², between recorded and computed points (hand, and
+// optionally elbow), over (w, X, λ) subject to the lower level's KKT conditions.
+//
+// distance = time: node k (time t_k) is compared with the recording at the same normalised
+//   time, d² = 10⁶/M Σ_k ‖p(q_k) − P_data(t_k/T)‖².
+// distance = path: both paths are parametrised by normalised arc length. The computed path's
+//   cumulative chord lengths are upper-level variables S_k with S_0 = 0 and
+//   S_{k+1} − S_k − √(‖p_{k+1} − p_k‖² + ε²) = 0 (smoothed chord, ε = 1e-6 m); node k is compared
+//   with P(S_k / S_N), where P(σ) is a smooth Chebyshev least-squares fit of the recorded path
+//   against its own normalised arc length (degree 12: a reach is smooth; the fit's residual is
+//   reported). Equal path length, as in the paper.
+#ifndef INVOC_FORMULATION_IDENTIFY_PROBLEM_H_
+#define INVOC_FORMULATION_IDENTIFY_PROBLEM_H_
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/kkt.h"
+#include "models/recording.h"
+#include "formulation/reaching_problem.h"
+
+namespace invoc::formulation {
+
+using models::Recording;
+
+enum class Distance { kPath, kTime };
+Distance ParseDistance(const std::string& name);
+const char* DistanceName(Distance d);
+
+struct IdentifySpec {
+  ReachingSpec llp;      ///< model, candidate terms (weights = initial weights), task, grid
+  Recording data;
+  Distance distance = Distance::kPath;
+  bool use_elbow = false;
+  int fit_degree = 12;   ///< Chebyshev degree of the path fit
+};
+
+class IdentifyProblem {
+ public:
+  /// Throws std::invalid_argument for a recording with fewer than 4 samples or mismatched
+  /// columns, or elbow matching without elbow data or an elbow point.
+  explicit IdentifyProblem(const IdentifySpec& spec);
+
+  ReachingProblem& reaching() { return *reaching_; }
+  const IdentifySpec& spec() const { return spec_; }
+
+  /// Builds the single-level NLP, starting from a lower-level solution (x, λ) at the initial
+  /// weights. Finalized and ready to solve.
+  std::shared_ptr<core::BlockNlp> BuildKkt(const std::vector<double>& llp_x,
+                                           const std::vector<double>& llp_lambda);
+  const core::KktLayout& layout() const { return layout_; }
+
+  /// The pieces of BuildKkt, for a KKT NLP that holds this problem's lower level among others
+  /// (formulation/joint_identify_problem.h): the upper-level variables (arc lengths S_k, path
+  /// distance) and constraints it needs; its distance blocks, with its lower-level variables
+  /// starting at `x_offset`, its own variables at `extra_offset` and rows at `extra_row`, the
+  /// mean squared distance (mm²) multiplied by `scale`; and the initial S_k from llp_x.
+  int num_extra_variables() const;
+  int num_extra_constraints() const;
+  void AddDistanceBlocks(core::BlockNlp* kkt, int x_offset, int extra_offset, int extra_row,
+                         double scale);
+  void InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
+                          int extra_offset) const;
+
+  /// Weights from a KKT solution vector.
+  std::vector<double> Weights(const std::vector<double>& kkt_x) const;
+  /// Lower-level solution vector from a KKT solution vector.
+  std::vector<double> LlpSolution(const std::vector<double>& kkt_x) const;
+  /// RMSD (mm) between the recording and a computed motion, under the chosen distance
+  /// (computed directly from the motion, independently of the NLP's blocks).
+  double RmsdMm(const Motion& motion) const;
+  /// The upper-level objective D(x) — the same mean squared distance (mm²) as the KKT objective
+  /// blocks — of a lower-level solution vector x, and its gradient ∂D/∂x if `gradient` is not
+  /// null. For the nested methods.
+  double Distance(const std::vector<double>& llp_x, std::vector<double>* gradient) const;
+  /// Max |residual| (mm) of the smooth fit of the recorded hand path.
+  double fit_residual_mm() const { return fit_residual_mm_; }
+
+ private:
+  void AddTimeDistance(core::BlockNlp* kkt, const std::string& point,
+                       const std::vector<std::array<double, 3>>& data, double coef, int x_offset);
+  void AddPathDistance(core::BlockNlp* kkt, const std::string& point,
+                       const std::vector<std::array<double, 3>>& data, double coef, int x_offset,
+                       int s0, int row0);
+
+  // Compiled distance pieces per matched point, for Distance(): node (q[, S_k, S_N]; params) →
+  // (d², ∇d²) and, for the path distance, chord (q_a, q_b) → (c, ∇c).
+  struct PointDistance {
+    std::string point;
+    core::Function node, chord;
+    std::vector<std::vector<double>> node_params;  // per node
+  };
+  void BuildDistanceFunctions();
+
+  IdentifySpec spec_;
+  std::unique_ptr<ReachingProblem> reaching_;
+  std::vector<PointDistance> distances_;
+  core::KktLayout layout_;
+  double fit_residual_mm_ = 0.0;
+};
+
+/// Chebyshev least-squares fit of a 3-D path against its normalised arc length σ ∈ [0, 1]:
+/// coefficients c[axis][j] of P_axis(σ) = Σ_j c_j T_j(2σ − 1). `residual_mm` receives the max
+/// fit error.
+std::array<std::vector<double>, 3> FitPathByArcLength(
+    const std::vector<std::array<double, 3>>& path, int degree, double* residual_mm);
+/// Normalised cumulative chord lengths of a path (0 … 1).
+std::vector<double> NormalizedArcLength(const std::vector<std::array<double, 3>>& path);
+
+}  // namespace invoc::formulation
+
+#endif  // INVOC_FORMULATION_IDENTIFY_PROBLEM_H_

@@ -1,0 +1,332 @@
+#include "formulation/reaching_problem.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "formulation/reaching_ik.h"
+#include "models/dynamics.h"
+#include "models/kinematics.h"
+
+namespace invoc::formulation {
+namespace {
+
+// Minimum-jerk time profile σ(s) = 10s³ − 15s⁴ + 6s⁵ and its first three s-derivatives.
+void MinimumJerkProfile(double s, double d[4]) {
+  d[0] = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  d[1] = 30.0 * s * s * (1.0 - 2.0 * s + s * s);
+  d[2] = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s);
+  d[3] = 60.0 * (1.0 - 6.0 * s + 6.0 * s * s);
+}
+
+core::ExprVector Minus(const core::ExprVector& a, const core::ExprVector& b) {
+  core::ExprVector out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(a[i] - b[i]);
+  return out;
+}
+
+// Position (m) of `point` at joint angles q, by evaluating the symbolic kinematics once at
+// constants: for one posture this is far cheaper than compiling a function.
+std::vector<double> PointAt(const models::ArmModel& model, const std::string& point,
+                            const std::vector<double>& q) {
+  const core::ExprVector p = models::PointPosition(model, point, core::ExprVector(q.begin(), q.end()));
+  std::vector<double> out;
+  for (const core::Expr& e : p) out.push_back(core::Evaluate(e, {}, {}));
+  return out;
+}
+
+double Distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(d2);
+}
+
+}  // namespace
+
+ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegistry& registry)
+    : spec_(spec) {
+  if (spec_.terms.empty()) throw std::invalid_argument("no cost terms given");
+  arm_ = std::make_unique<models::ArmFunctions>(spec_.model);
+  symbols_ = std::make_unique<costs::ArmSymbols>(spec_.model);
+  ResolveEndpoints();
+  BuildReferenceMotion();
+
+  costs::ArmSymbols& arm = *symbols_;
+  const int n = arm.dof(), m = arm.num_muscles();
+  core::OcpSpec ocp;
+  ocp.state = arm.State();
+  ocp.control = arm.Control();
+  ocp.state_names = arm.StateNames();
+  ocp.control_names = arm.ControlNames();
+  // ṡ = (q̇, q̈, q⃛[, Ḟ]): a chain of integrators.
+  ocp.dynamics = arm.qd();
+  ocp.dynamics.insert(ocp.dynamics.end(), arm.qdd().begin(), arm.qdd().end());
+  ocp.dynamics.insert(ocp.dynamics.end(), arm.qddd().begin(), arm.qddd().end());
+  ocp.dynamics.insert(ocp.dynamics.end(), arm.force_rates().begin(), arm.force_rates().end());
+
+  for (const TermChoice& t : spec_.terms) {
+    const costs::CostTermInfo* info = registry.Find(t.name);
+    if (!info) {
+      std::string known;
+      for (const auto& name : registry.Names()) known += (known.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("unknown cost term '" + t.name + "'; known terms: " + known);
+    }
+    ocp.term_names.push_back(t.name);
+    ocp.terms.push_back(info->integrand(arm, t.options));
+    ocp.weights.push_back(t.weight);
+  }
+
+  if (m > 0) ocp.path = Minus(arm.MuscleTorque(), arm.Torque());
+
+  // Start and goal as parameters, so that they can change without recompiling.
+  const core::ExprVector q_start = core::Expr::Symbols("q_start", n);
+  ocp.parameters = q_start;
+  ocp.parameter_values = start_q_;
+  ocp.start = Minus(arm.q(), q_start);
+  for (int i = 0; i < n; ++i) ocp.start.push_back(arm.qd()[i]);
+  for (int i = 0; i < n; ++i) ocp.start.push_back(arm.qdd()[i]);
+  if (spec_.goal.is_position()) {
+    const core::ExprVector p_goal = core::Expr::Symbols("p_goal", 3);
+    ocp.parameters.insert(ocp.parameters.end(), p_goal.begin(), p_goal.end());
+    ocp.parameter_values.insert(ocp.parameter_values.end(), spec_.goal.position.begin(),
+                                spec_.goal.position.end());
+    ocp.goal = Minus(arm.Point(spec_.goal.point).position, p_goal);
+  } else {
+    const core::ExprVector q_goal = core::Expr::Symbols("q_goal", n);
+    ocp.parameters.insert(ocp.parameters.end(), q_goal.begin(), q_goal.end());
+    ocp.parameter_values.insert(ocp.parameter_values.end(), goal_q_.begin(), goal_q_.end());
+    ocp.goal = Minus(arm.q(), q_goal);
+  }
+  for (int i = 0; i < n; ++i) ocp.goal.push_back(arm.qd()[i]);
+  for (int i = 0; i < n; ++i) ocp.goal.push_back(arm.qdd()[i]);
+
+  // Normalisation: integrals of each term over the reference motion (trapezoidal rule on the
+  // reference nodes), unless the file fixes a reference value.
+  const core::ExprVector z = [&] {
+    core::ExprVector v = ocp.state;
+    v.insert(v.end(), ocp.control.begin(), ocp.control.end());
+    return v;
+  }();
+  core::ExprVector reg_parts{costs::SquaredNorm(arm.qddd())};
+  if (m > 0) {
+    reg_parts.push_back(costs::SquaredNorm(arm.forces()));
+    reg_parts.push_back(costs::SquaredNorm(arm.force_rates()));
+  }
+  core::ExprVector measured = ocp.terms;
+  measured.insert(measured.end(), reg_parts.begin(), reg_parts.end());
+  const core::Function measure("reference_terms", {z, ocp.parameters}, {measured});
+  std::vector<double> integrals(measured.size(), 0.0);
+  const int nodes = spec_.intervals;
+  const double h = spec_.duration / nodes;
+  for (int k = 0; k <= nodes; ++k) {
+    const double beta = (k == 0 || k == nodes) ? h / 2 : h;
+    const auto values = measure({reference_nodes_[k], ocp.parameter_values})[0];
+    for (std::size_t i = 0; i < values.size(); ++i) integrals[i] += beta * values[i];
+  }
+  references_.clear();
+  for (std::size_t i = 0; i < spec_.terms.size(); ++i) {
+    double ref = spec_.terms[i].reference ? *spec_.terms[i].reference : integrals[i];
+    if (!(ref > 0.0) || !std::isfinite(ref)) {
+      if (spec_.terms[i].reference)
+        throw std::invalid_argument("cost term " + spec_.terms[i].name +
+                                    ": reference must be positive");
+      // The term vanishes on the reference motion (a planar jerk of a vertical reach, say):
+      // fall back to the unnormalised term rather than dividing by zero.
+      ref = 1.0;
+    }
+    references_.push_back(ref);
+    ocp.term_scales.push_back(1.0 / ref);
+  }
+  core::Expr reg(0.0);
+  for (std::size_t j = 0; j < reg_parts.size(); ++j) {
+    const double ref = integrals[spec_.terms.size() + j];
+    reg += spec_.regularization / (ref > 0.0 && std::isfinite(ref) ? ref : 1.0) * reg_parts[j];
+  }
+  ocp.regularization = reg;
+
+  // Bounds from the model's declared limits.
+  const int nz = static_cast<int>(z.size());
+  ocp.lower.assign(nz, -core::kInf);
+  ocp.upper.assign(nz, core::kInf);
+  const std::vector<int> active = spec_.model.ActiveJoints();
+  for (int i = 0; i < n; ++i) {
+    const models::Joint& j = spec_.model.joints[active[i]];
+    if (spec_.joint_bounds && j.lower > -1e19) ocp.lower[i] = j.lower;
+    if (spec_.joint_bounds && j.upper < 1e19) ocp.upper[i] = j.upper;
+    if (spec_.velocity_bounds && j.velocity_limit < 1e19) {
+      ocp.lower[n + i] = -j.velocity_limit;
+      ocp.upper[n + i] = j.velocity_limit;
+    }
+  }
+  ocp.duration = spec_.duration;
+  ocp.intervals = spec_.intervals;
+  ocp.scheme = spec_.scheme;
+  transcription_ = std::make_unique<core::Transcription>(ocp);
+  transcription_->SetInitialGuess(guess_nodes_);
+}
+
+std::vector<std::string> ReachingProblem::term_names() const {
+  std::vector<std::string> names;
+  for (const TermChoice& t : spec_.terms) names.push_back(t.name);
+  return names;
+}
+
+ReachPostures ResolveReachPostures(const ReachingSpec& spec) {
+  const int n = spec.model.dof();
+  auto check_q = [&](const Endpoint& e, const char* which) {
+    if (static_cast<int>(e.q.size()) != n) {
+      std::ostringstream os;
+      os << which << ": expected " << n << " joint angles (model " << spec.model.name << ": ";
+      const auto names = spec.model.ActiveJointNames();
+      for (std::size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
+      os << "), got " << e.q.size();
+      throw std::invalid_argument(os.str());
+    }
+  };
+  auto check_position = [&](const Endpoint& e, const char* which) {
+    if (e.position.size() != 3)
+      throw std::invalid_argument(std::string(which) + ": a position needs 3 coordinates, got " +
+                                  std::to_string(e.position.size()));
+  };
+  std::vector<double> neutral(n, 0.0);
+  const auto lower = spec.model.LowerLimits(), upper = spec.model.UpperLimits();
+  for (int i = 0; i < n; ++i) {
+    // Seed inverse kinematics inside the range: 0 if allowed, else the middle.
+    if (lower[i] > 0.0 || upper[i] < 0.0) neutral[i] = 0.5 * (lower[i] + upper[i]);
+  }
+  ReachPostures p;
+  if (spec.start.is_position()) {
+    check_position(spec.start, "task.start");
+    p.start_q = ReachPosture(spec.model, spec.start.point, spec.start.position, neutral,
+                             "task.start");
+  } else {
+    check_q(spec.start, "task.start");
+    p.start_q = spec.start.q;
+  }
+  if (spec.goal.is_position()) {
+    check_position(spec.goal, "task.goal");
+    p.goal_q = ReachPosture(spec.model, spec.goal.point, spec.goal.position, p.start_q,
+                            "task.goal");
+    p.reference_goal_q = p.goal_q;
+  } else {
+    check_q(spec.goal, "task.goal");
+    p.goal_q = spec.goal.q;
+    // Reference end posture: for a joint goal, the IK posture of its point's position.
+    const auto hand = PointAt(spec.model, spec.goal.point, p.goal_q);
+    p.reference_goal_q = ReachPosture(spec.model, spec.goal.point, hand, p.start_q, "task.goal");
+  }
+  return p;
+}
+
+bool ReachingProblem::PosturesFit(const ReachPostures& p) const {
+  const int n = spec_.model.dof();
+  const auto lower = spec_.model.LowerLimits(), upper = spec_.model.UpperLimits();
+  for (const auto* q : {&p.start_q, &p.goal_q, &p.reference_goal_q}) {
+    if (static_cast<int>(q->size()) != n) return false;
+    for (int i = 0; i < n; ++i)
+      if (!((*q)[i] >= lower[i] && (*q)[i] <= upper[i])) return false;
+  }
+  // ReachPosture's own acceptance (0.1 mm), with room for rounding.
+  const double tolerance = 1e-4 * (1.0 + 1e-9);
+  auto fits = [&](const Endpoint& e, const std::vector<double>& q) {
+    if (!e.is_position()) return q == e.q;
+    return e.position.size() == 3 &&
+           Distance(arm_->PointPosition(e.point, q), e.position) <= tolerance;
+  };
+  if (!fits(spec_.start, p.start_q) || !fits(spec_.goal, p.goal_q)) return false;
+  if (spec_.goal.is_position()) return p.reference_goal_q == p.goal_q;
+  return Distance(arm_->PointPosition(spec_.goal.point, p.reference_goal_q),
+                  arm_->PointPosition(spec_.goal.point, p.goal_q)) <= tolerance;
+}
+
+void ReachingProblem::ResolveEndpoints() {
+  ReachPostures p = spec_.postures && PosturesFit(*spec_.postures) ? *spec_.postures
+                                                                    : ResolveReachPostures(spec_);
+  start_q_ = std::move(p.start_q);
+  goal_q_ = std::move(p.goal_q);
+  reference_goal_q_ = std::move(p.reference_goal_q);
+}
+
+void ReachingProblem::BuildReferenceMotion() {
+  reference_nodes_ = MinimumJerkNodes(reference_goal_q_);
+  guess_nodes_ = spec_.goal.is_position() ? reference_nodes_ : MinimumJerkNodes(goal_q_);
+}
+
+std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
+    const std::vector<double>& q_end) const {
+  const int n = spec_.model.dof();
+  const int m = static_cast<int>(spec_.model.muscles.size());
+  const double T = spec_.duration;
+  const int N = spec_.intervals;
+  std::vector<std::vector<double>> nodes(N + 1, std::vector<double>(4 * n + 2 * m, 0.0));
+  std::vector<Eigen::VectorXd> forces(N + 1, Eigen::VectorXd::Zero(m));
+  std::unique_ptr<core::Function> moment_arms;
+  if (m > 0) {
+    const core::ExprVector q = symbols_->q();
+    core::ExprVector flat;
+    for (const auto& row : models::MomentArmMatrix(spec_.model, q))
+      flat.insert(flat.end(), row.begin(), row.end());
+    moment_arms = std::make_unique<core::Function>("moment_arms", std::vector<core::ExprVector>{q},
+                                                   std::vector<core::ExprVector>{flat});
+  }
+  for (int k = 0; k <= N; ++k) {
+    double d[4];
+    MinimumJerkProfile(static_cast<double>(k) / N, d);
+    std::vector<double> q(n), qd(n), qdd(n);
+    auto& z = nodes[k];
+    for (int i = 0; i < n; ++i) {
+      const double span = q_end[i] - start_q_[i];
+      q[i] = start_q_[i] + span * d[0];
+      qd[i] = span * d[1] / T;
+      qdd[i] = span * d[2] / (T * T);
+      z[i] = q[i];
+      z[n + i] = qd[i];
+      z[2 * n + i] = qdd[i];
+      z[3 * n + m + i] = span * d[3] / (T * T * T);
+    }
+    if (m > 0) {
+      // F = A⁺ ID(q, q̇, q̈): the least-norm muscle forces producing the reference torques.
+      const auto tau = arm_->InverseDynamics(q, qd, qdd);
+      const auto a = (*moment_arms)({q})[0];
+      Eigen::MatrixXd A(n, m);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) A(i, j) = a[i * m + j];
+      forces[k] = A.completeOrthogonalDecomposition().solve(
+          Eigen::Map<const Eigen::VectorXd>(tau.data(), n));
+      for (int j = 0; j < m; ++j) z[3 * n + j] = forces[k][j];
+    }
+  }
+  if (m > 0) {
+    // Ḟ by finite differences of F along the motion (central inside, one-sided at the ends).
+    const double h = T / N;
+    for (int k = 0; k <= N; ++k) {
+      const int lo = std::max(0, k - 1), hi = std::min(N, k + 1);
+      const Eigen::VectorXd fd = (forces[hi] - forces[lo]) / ((hi - lo) * h);
+      for (int j = 0; j < m; ++j) nodes[k][4 * n + m + j] = fd[j];
+    }
+  }
+  return nodes;
+}
+
+Motion ReachingProblem::Extract(const double* x) const {
+  Motion motion;
+  motion.t = transcription_->Times();
+  const int n = spec_.model.dof();
+  const auto nodes = transcription_->Nodes(x);
+  for (const auto& z : nodes) {
+    std::vector<double> q(z.begin(), z.begin() + n);
+    const auto p = arm_->PointPositions(q);
+    for (std::size_t i = 0; i < spec_.model.points.size(); ++i)
+      motion.points[spec_.model.points[i].name].push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+    motion.q.push_back(std::move(q));
+  }
+  return motion;
+}
+
+std::vector<double> ReachingProblem::NormalizedTermValues(const double* x) const {
+  return transcription_->TermIntegrals(x);
+}
+
+}  // namespace invoc::formulation

@@ -1,0 +1,137 @@
+// The lower-level problem of invoc: the optimal reaching motion of an arm under a weighted sum
+// of cost terms, transcribed into a node-structured NLP (core/transcription.h).
+//
+//   node state s = (q, q̇, q̈[, F]), control u = (q⃛[, Ḟ]), ṡ = (q̇, q̈, q⃛[, Ḟ])
+//   path constraint (with muscles):  A(q) F − ID(q, q̇, q̈) = 0
+//   start: q = q_start, q̇ = q̈ = 0;   goal: q = q_goal or p_hand(q) = p_goal, q̇ = q̈ = 0
+//   cost:  Σᵢ wᵢ ∫ ℓᵢ dt / refᵢ  +  ε ∫ (‖q⃛‖²/ref_q⃛ + ‖F‖²/ref_F + ‖Ḟ‖²/ref_Ḟ) dt
+//
+// refᵢ normalises term i: by default its integral over the *reference motion* of the task, the
+// joint-space minimum-jerk interpolation q(t) = q₀ + (q₁ − q₀)(10s³ − 15s⁴ + 6s⁵), s = t/T,
+// from the start posture to the posture that inverse kinematics gives for the goal hand position
+// (seeded at the start posture), with F = A⁺ ID. It depends only on the model, the duration, the
+// start posture and the goal hand position — what a recording fixes too — so weights identified
+// from a solved motion's recording come back unscaled. The ε terms regularise the modes that no
+// cost term sees (redundant muscle forces, the alternating mode of Ḟ, the joint null space of a
+// hand-only cost); docs/method.md ("Regularisation") says why the default ε is 1e-4.
+#ifndef INVOC_FORMULATION_REACHING_PROBLEM_H_
+#define INVOC_FORMULATION_REACHING_PROBLEM_H_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/transcription.h"
+#include "costs/arm_symbols.h"
+#include "costs/cost_registry.h"
+#include "models/arm_functions.h"
+#include "models/arm_model.h"
+
+namespace invoc::formulation {
+
+/// A configured term: registry name, options, weight and optional fixed reference value.
+struct TermChoice {
+  std::string name;
+  costs::TermOptions options;
+  double weight = 1.0;
+  std::optional<double> reference;  ///< nullopt: 'auto' (the reference motion)
+};
+
+/// Start or goal: joint angles (rad, active joints) or a position of `point` (m, base frame).
+struct Endpoint {
+  std::vector<double> q;
+  std::vector<double> position;
+  std::string point = "hand";
+  bool is_position() const { return q.empty(); }
+};
+
+/// The postures a ReachingProblem starts from, resolved by ResolveReachPostures.
+struct ReachPostures {
+  std::vector<double> start_q, goal_q;
+  /// The reference motion's end posture: goal_q for a position goal, else the IK posture of the
+  /// joint goal's point position (seeded at start_q), see BuildReferenceMotion.
+  std::vector<double> reference_goal_q;
+};
+
+struct ReachingSpec {
+  models::ArmModel model;
+  std::vector<TermChoice> terms;
+  Endpoint start, goal;
+  double duration = 1.0;
+  int intervals = 50;
+  core::Scheme scheme = core::Scheme::kTrapezoidal;
+  double regularization = 1e-4;  ///< ε, relative to each regularised quantity's reference
+  bool joint_bounds = true;      ///< model joint ranges as bounds on q
+  bool velocity_bounds = true;   ///< model velocity limits as bounds on q̇
+  /// The postures of start and goal if already resolved (dsl::MakeReachingSpec resolves them to
+  /// locate an unreachable goal at its key): ReachingProblem then skips its inverse kinematics.
+  /// It checks them against model, start and goal first and resolves afresh if they do not fit,
+  /// so a caller that changes those need not reset this (but may, to save the check).
+  std::optional<ReachPostures> postures;
+};
+
+/// A motion sampled at the nodes: times, joint angles and each named point's positions.
+struct Motion {
+  std::vector<double> t;
+  std::vector<std::vector<double>> q;                               ///< [k][joint]
+  std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz]
+};
+
+/// Resolves start, goal and reference end postures (inverse kinematics of position endpoints,
+/// joint-count checks). Throws std::invalid_argument as the ReachingProblem constructor does
+/// ("task.goal: hand position (…) m is out of reach …"). Needs neither the compiled arm nor the
+/// transcription (a joint goal's point is placed by evaluating the symbolic kinematics once):
+/// dsl::MakeReachingSpec runs it, so that what `invoc validate` accepts the solve can build,
+/// and stores the result in ReachingSpec::postures for the solve to reuse.
+ReachPostures ResolveReachPostures(const ReachingSpec& spec);
+
+class ReachingProblem {
+ public:
+  /// Builds the symbols, the transcription, the normalisation and the initial guess. Throws
+  /// std::invalid_argument with a readable message for an unknown term, a wrong number of joint
+  /// angles, or a goal that inverse kinematics cannot reach.
+  explicit ReachingProblem(const ReachingSpec& spec,
+                           const costs::CostRegistry& registry = costs::CostRegistry::Builtin());
+
+  core::Transcription& transcription() { return *transcription_; }
+  const core::Transcription& transcription() const { return *transcription_; }
+  const ReachingSpec& spec() const { return spec_; }
+  const models::ArmFunctions& arm() const { return *arm_; }
+  std::vector<std::string> term_names() const;
+
+  /// Resolved start and goal postures (goal: the inverse-kinematics posture for a hand goal).
+  const std::vector<double>& start_q() const { return start_q_; }
+  const std::vector<double>& goal_q() const { return goal_q_; }
+  /// Reference value refᵢ of each term (its integral over the reference motion, or as given).
+  const std::vector<double>& references() const { return references_; }
+  /// The reference motion's node values (for a hand goal also the initial guess).
+  const std::vector<std::vector<double>>& reference_nodes() const { return reference_nodes_; }
+
+  /// Changes the weights (no recompilation).
+  void SetWeights(const std::vector<double>& w) { transcription_->SetWeights(w); }
+  /// The motion of a solution vector x.
+  Motion Extract(const double* x) const;
+  /// Each term's normalised integral ∫ ℓᵢ dt / refᵢ at x.
+  std::vector<double> NormalizedTermValues(const double* x) const;
+
+ private:
+  void ResolveEndpoints();
+  /// Whether given postures are those of spec_'s start and goal on spec_'s model (0.1 mm).
+  bool PosturesFit(const ReachPostures& p) const;
+  void BuildReferenceMotion();
+  /// Node values of the joint-space minimum-jerk motion from start_q_ to q_end, F = A⁺ ID.
+  std::vector<std::vector<double>> MinimumJerkNodes(const std::vector<double>& q_end) const;
+
+  ReachingSpec spec_;
+  std::unique_ptr<models::ArmFunctions> arm_;
+  std::unique_ptr<costs::ArmSymbols> symbols_;
+  std::unique_ptr<core::Transcription> transcription_;
+  std::vector<double> start_q_, goal_q_, reference_goal_q_, references_;
+  std::vector<std::vector<double>> reference_nodes_, guess_nodes_;
+};
+
+}  // namespace invoc::formulation
+
+#endif  // INVOC_FORMULATION_REACHING_PROBLEM_H_

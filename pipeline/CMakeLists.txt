@@ -1,0 +1,18 @@
+# invoc::pipeline — the use cases as library calls: each takes loaded specs and an options struct,
+# reports progress to an Observer (pipeline/observer.h) and returns a result struct. Never prints,
+# never writes result files (report/ does), never parses command lines (app/ does).
+add_library(invoc_pipeline observer.cc)
+add_library(invoc::pipeline ALIAS invoc_pipeline)
+target_include_directories(invoc_pipeline PUBLIC ${INVOC_ROOT})
+target_link_libraries(invoc_pipeline PUBLIC invoc::dsl invoc::problems invoc::formulation
+                                            invoc::solvers invoc::core)
+
+# Identification: the method registry, single and joint identification.
+target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc methods/kkt_method.cc
+                                      methods/nested_method.cc)
+
+# Sweeps and transfer.
+target_sources(invoc_pipeline PRIVATE transfer.cc)
+
+# Clustering, the kitchen pipeline, solve, sparsity, synthesize.
+# target_sources(invoc_pipeline PRIVATE ...)

@@ -1,0 +1,12 @@
+# invoc::report — writers that turn results into files: result.json, trajectory CSV, atomic
+# writes with a manifest, SVG figures and spy plots. Never solves; never reads YAML.
+add_library(invoc_report
+  result_files.cc
+  svg_plot.cc
+  spy_plot.cc
+  transfer_result.cc
+)
+add_library(invoc::report ALIAS invoc_report)
+target_include_directories(invoc_report PUBLIC ${INVOC_ROOT})
+target_link_libraries(invoc_report PUBLIC invoc::pipeline invoc::formulation invoc::solvers invoc::core
+                                          nlohmann_json::nlohmann_json)

@@ -1,0 +1,323 @@
+#include "report/result_files.h"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "report/svg_plot.h"
+#include "core/atomic_file.h"
+
+namespace invoc::report {
+namespace {
+
+void AppendNumber(std::string* out, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  *out += buf;
+}
+
+/// nlohmann-json writes NaN and inf as null; keep that explicit for values that may be NaN.
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+}  // namespace
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Whether `name` is `<one of names>.tmp.<pid>[.<suffix>]` with `pid` no longer a process.
+bool IsStaleTemporaryOf(const std::string& name, const std::set<std::string>& names) {
+  static const std::string kTmp = ".tmp.";
+  for (std::size_t at = name.find(kTmp); at != std::string::npos; at = name.find(kTmp, at + 1)) {
+    if (names.count(name.substr(0, at)) == 0) continue;
+    std::string digits = name.substr(at + kTmp.size());
+    digits = digits.substr(0, digits.find('.'));
+    if (digits.empty() || digits.size() > 10 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const long pid = std::strtol(digits.c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return true;
+  }
+  return false;
+}
+
+/// Removes the `<name>.tmp.<pid>[.<suffix>]` siblings of `targets` left by writers that were
+/// killed (their pid is no longer a process), in one scan of each folder however many targets
+/// (a clustering writes a file per cluster). A live pid's temporary is another writer's and is
+/// left alone. fs::remove on a planted symlink removes the link, never its target.
+void RemoveStaleTemporaries(const std::vector<fs::path>& targets) {
+  std::map<fs::path, std::set<std::string>> folders;
+  for (const fs::path& t : targets)
+    folders[t.has_parent_path() ? t.parent_path() : fs::path(".")].insert(t.filename().string());
+  for (const auto& [dir, names] : folders) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (!IsStaleTemporaryOf(it->path().filename().string(), names)) continue;
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
+
+/// The inputs of this command (ProtectInputFile).
+std::vector<fs::path>& ProtectedInputs() {
+  static std::vector<fs::path> inputs;
+  return inputs;
+}
+
+/// A temporary written in full (core::WriteTemporary) and the file it becomes.
+struct Temporary {
+  fs::path path;
+  fs::path target;
+};
+
+void PrepareFolder(const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec)
+    throw std::runtime_error("cannot create folder " + path.parent_path().string() + ": " +
+                             ec.message());
+}
+
+}  // namespace
+
+void ProtectInputFile(const fs::path& input) {
+  std::error_code ec;
+  if (fs::exists(input, ec)) ProtectedInputs().push_back(input);
+}
+
+void CheckNotAnInput(const fs::path& target) {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  for (const fs::path& input : ProtectedInputs())
+    if (fs::equivalent(target, input, ec))
+      throw std::runtime_error("refusing to write " + target.string() + ": it is " +
+                               input.string() +
+                               ", an input of this command; choose another --out");
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& contents) {
+  WriteFilesTogether(path.has_parent_path() ? path.parent_path() : fs::path(),
+                     {{path.filename().string(), contents}});
+}
+
+void WriteFilesTogether(const fs::path& dir,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<fs::path> targets;
+  for (const auto& [name, contents] : files) targets.push_back(dir / name);
+  if (targets.empty()) return;
+  PrepareFolder(targets.front());
+  for (const fs::path& target : targets) CheckNotAnInput(target);
+  RemoveStaleTemporaries(targets);
+  std::vector<Temporary> written;
+  try {
+    for (std::size_t i = 0; i < files.size(); ++i)
+      written.push_back({core::WriteTemporary(targets[i], files[i].second), targets[i]});
+  } catch (...) {
+    for (const Temporary& t : written) {
+      std::error_code ignored;
+      fs::remove(t.path, ignored);
+    }
+    throw;
+  }
+  // Everything is on disk: the renames, the last file last (the commit point). A rename can
+  // still fail (a new directory entry may need a block: ENOSPC). Then the files of this set
+  // already renamed are removed again, and the last file (result.json) is still the previous
+  // one: its manifest, which names the companions' sizes and hashes, shows that they are gone
+  // rather than pairing it with this run's companions.
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    try {
+      core::CommitTemporary(written[i].path, written[i].target);
+    } catch (...) {
+      std::error_code ignored;
+      for (std::size_t k = 0; k < i; ++k) fs::remove(written[k].target, ignored);
+      for (std::size_t k = i + 1; k < written.size(); ++k) fs::remove(written[k].path, ignored);
+      throw;
+    }
+  }
+}
+
+void WriteResultSet(const fs::path& dir,
+                    std::vector<std::pair<std::string, std::string>> companions,
+                    const nlohmann::json& result, const std::string& name) {
+  nlohmann::json with_manifest = result;
+  AddFileManifest(&with_manifest, companions);
+  companions.emplace_back(name, JsonText(with_manifest));
+  WriteFilesTogether(dir, companions);
+}
+
+void AddFileManifest(nlohmann::json* result,
+                     const std::vector<std::pair<std::string, std::string>>& companions) {
+  nlohmann::json files = nlohmann::json::object();
+  for (const auto& [name, contents] : companions)
+    files[name] = {{"bytes", contents.size()}, {"fnv1a64", core::Fnv1a64Hex(contents)}};
+  (*result)["files"] = files;
+}
+
+nlohmann::json ResultJson(const solvers::SolveReport& report,
+                          const std::vector<std::string>& term_names,
+                          const std::vector<double>& weights, const ResultTiming& timing) {
+  nlohmann::json j;
+  j["status"] = report.status;
+  j["message"] = report.message;
+  j["objective"] = Finite(report.objective);
+  nlohmann::json w = nlohmann::json::object();
+  for (std::size_t i = 0; i < term_names.size() && i < weights.size(); ++i)
+    w[term_names[i]] = weights[i];
+  j["weights"] = w;
+  j["iterations"] = report.iterations;
+  // Which point the trajectory files show: the solver's last iterate (the solution when solved),
+  // or the initial guess when the solver returned none.
+  j["point"] = report.last_iterate ? "last_iterate" : "initial_guess";
+  j["timing"] = {{"total_s", timing.total_s},
+                 {"setup_s", timing.setup_s},
+                 {"solver_s", timing.solver_s},
+                 {"function_evaluations_s", timing.function_evaluations_s}};
+  j["nlp"] = {{"variables", report.nlp.variables},
+              {"constraints", report.nlp.constraints},
+              {"jacobian_nnz", report.nlp.jacobian_nnz},
+              {"hessian_nnz", report.nlp.hessian_nnz}};
+  j["constraint_violation"] = Finite(report.constraint_violation);
+  return j;
+}
+
+std::string JsonText(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+
+std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<std::string>& joints) {
+  const auto hand = motion.points.find("hand");
+  const auto elbow = motion.points.find("elbow");
+  std::string out = "t";
+  for (const std::string& name : joints) out += ",q_" + name;
+  if (hand != motion.points.end()) out += ",hand_x,hand_y,hand_z";
+  if (elbow != motion.points.end()) out += ",elbow_x,elbow_y,elbow_z";
+  out += '\n';
+  for (std::size_t k = 0; k < motion.t.size(); ++k) {
+    AppendNumber(&out, motion.t[k]);
+    for (double q : motion.q[k]) out += ',', AppendNumber(&out, q);
+    if (hand != motion.points.end())
+      for (double p : hand->second[k]) out += ',', AppendNumber(&out, p);
+    if (elbow != motion.points.end())
+      for (double p : elbow->second[k]) out += ',', AppendNumber(&out, p);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<double> HandSpeed(const formulation::Motion& motion) {
+  const auto it = motion.points.find("hand");
+  if (it == motion.points.end()) return {};
+  const auto& p = it->second;
+  const std::size_t n = std::min(p.size(), motion.t.size());
+  std::vector<double> v(n, 0.0);
+  if (n < 2) return v;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? k : k + 1;
+    const double dt = motion.t[hi] - motion.t[lo];
+    double s = 0.0;
+    for (int a = 0; a < 3; ++a) s += std::pow((p[hi][a] - p[lo][a]) / dt, 2);
+    v[k] = std::sqrt(s);
+  }
+  return v;
+}
+
+std::string HandFigureSvg(const std::vector<std::pair<std::string, formulation::Motion>>& motions,
+                          const std::string& title) {
+  static const char* const kAxis[] = {"x", "y", "z"};
+  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  SvgFigure fig(2);
+  fig.set_title(title);
+  for (const auto& plane : kPlanes) {
+    const std::string a = kAxis[plane[0]], b = kAxis[plane[1]];
+    LinePlot plot("hand path, " + a + "-" + b, a + " (m)", b + " (m)");
+    plot.set_equal_aspect(true);
+    for (const auto& [label, motion] : motions) {
+      const auto it = motion.points.find("hand");
+      if (it == motion.points.end()) continue;
+      PlotSeries s;
+      s.name = motions.size() > 1 ? label : "";
+      for (const auto& p : it->second) {
+        s.x.push_back(p[plane[0]]);
+        s.y.push_back(p[plane[1]]);
+      }
+      plot.AddSeries(std::move(s));
+    }
+    fig.Add(std::move(plot));
+  }
+  LinePlot speed("hand speed", "t (s)", "speed (m/s)");
+  for (const auto& [label, motion] : motions) {
+    PlotSeries s;
+    s.name = motions.size() > 1 ? label : "";
+    s.x = motion.t;
+    s.y = HandSpeed(motion);
+    speed.AddSeries(std::move(s));
+  }
+  fig.Add(std::move(speed));
+  return fig.Render();
+}
+
+std::string PathsFigureSvg(const models::Recording& recorded, const formulation::Motion& computed,
+                           const std::string& title) {
+  static const char* const kAxis[] = {"x", "y", "z"};
+  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  SvgFigure fig(3, 380, 340);
+  fig.set_title(title);
+  auto add_row = [&](const std::string& point,
+                     const std::vector<std::array<double, 3>>& data) {
+    const auto it = computed.points.find(point);
+    for (const auto& plane : kPlanes) {
+      const int a = plane[0], b = plane[1];
+      LinePlot plot(point + " path, " + kAxis[a] + "–" + kAxis[b],
+                    std::string(kAxis[a]) + " (m)", std::string(kAxis[b]) + " (m)");
+      plot.set_equal_aspect(true);
+      PlotSeries rec;
+      rec.name = "recorded";
+      rec.color = "#333333";
+      rec.dashed = true;
+      for (const auto& p : data) {
+        rec.x.push_back(p[a]);
+        rec.y.push_back(p[b]);
+      }
+      plot.AddSeries(std::move(rec));
+      if (it != computed.points.end()) {
+        PlotSeries comp;
+        comp.name = "computed";
+        comp.color = "#d62728";
+        comp.markers = true;
+        for (const auto& p : it->second) {
+          comp.x.push_back(p[a]);
+          comp.y.push_back(p[b]);
+        }
+        plot.AddSeries(std::move(comp));
+      }
+      fig.Add(std::move(plot));
+    }
+  };
+  add_row("hand", recorded.hand);
+  if (!recorded.elbow.empty() && computed.points.count("elbow")) add_row("elbow", recorded.elbow);
+  return fig.Render();
+}
+
+std::string SingleTermsSvg(const std::vector<std::string>& terms,
+                           const std::vector<double>& rmsd_mm, double identified_rmsd_mm,
+                           const std::string& title) {
+  BarChart chart("RMSD of single terms and the identified combination", "RMSD (mm)");
+  for (std::size_t i = 0; i < terms.size() && i < rmsd_mm.size(); ++i)
+    chart.AddBar(terms[i], rmsd_mm[i], "#1f77b4");
+  chart.AddBar("identified", identified_rmsd_mm, "#d62728");
+  SvgFigure fig(1, std::max(420.0, 90.0 * (terms.size() + 1) + 80.0), 380);
+  fig.set_title(title);
+  fig.Add(std::move(chart));
+  return fig.Render();
+}
+
+}  // namespace invoc::report

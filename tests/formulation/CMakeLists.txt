@@ -1,0 +1,18 @@
+invoc_test_executable(costs_tests
+  SOURCES reaching_problem_test.cc identify_problem_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# The identifiability report (formulation/identifiability.h).
+invoc_test_executable(identifiability_test
+  SOURCES identifiability_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# Synthetic weight recovery on the human arm (KKT), with and without noise.
+invoc_test_executable(identify_human_test
+  SOURCES identify_human_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# Smoothing of recordings and joint identification from several recordings (issue 6).
+invoc_test_executable(joint_identify_test
+  SOURCES recording_smoothing_test.cc joint_identify_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
