@@ -1,0 +1,2 @@
+model: &m [*m]
+costs: [hand_jerk]

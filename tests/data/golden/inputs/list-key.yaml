@@ -1,0 +1,3 @@
+model: planar-2link
+? [costs]
+: 1

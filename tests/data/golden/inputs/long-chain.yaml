@@ -1,0 +1,44 @@
+name: long-chain
+joints:
+  - { name: j0, axis: [0, 0, 1] }
+  - { name: j1, axis: [0, 0, 1], origin: [0.1, 0, 0] }
+  - { name: j2, axis: [0, 0, 1], origin: [0.1, 0, 0] }
+  - { name: j3, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j4, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j5, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j6, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j7, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j8, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j9, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j10, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j11, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j12, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j13, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j14, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j15, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j16, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j17, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j18, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j19, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j20, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j21, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j22, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j23, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j24, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j25, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j26, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j27, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j28, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j29, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j30, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j31, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j32, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j33, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j34, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j35, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j36, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j37, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j38, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+  - { name: j39, axis: [0, 0, 1], origin: [0.1, 0, 0], active: false }
+points:
+  - { name: hand, joint: j39, position: [0.1, 0, 0] }
