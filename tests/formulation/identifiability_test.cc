@@ -11,7 +11,7 @@
 #include "dsl/model_loader.h"
 #include "solvers/ipopt_solver.h"
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 Eigen::SparseMatrix<double> RowsOfIdentity(int n, const std::vector<int>& rows) {
@@ -99,7 +99,7 @@ TEST(IdentifiabilityTest, PlanarArmWeakDirectionIsHandJerkAgainstTorqueChange) {
   // B1: planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s, w = (0.5, 0.3, 0.2).
   ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
-  const auto& reg = CostRegistry::Builtin();
+  const auto& reg = costs::CostRegistry::Builtin();
   const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
   const std::vector<double> w = {0.5, 0.3, 0.2};
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -135,4 +135,4 @@ TEST(IdentifiabilityTest, PlanarArmWeakDirectionIsHandJerkAgainstTorqueChange) {
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation

@@ -16,7 +16,7 @@
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_change"};
@@ -25,7 +25,7 @@ const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_chan
 ReachingSpec HumanSpec(int n, const std::vector<double>& w) {
   ReachingSpec s;
   s.model = dsl::LoadModel("human-arm");
-  const auto& reg = CostRegistry::Builtin();
+  const auto& reg = costs::CostRegistry::Builtin();
   for (std::size_t i = 0; i < kTerms.size(); ++i)
     s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], {}});
   s.start.q = {0.1, 0.1, 0.3, 1.6, 0.0};
@@ -175,4 +175,4 @@ TEST(IdentifyHumanTest, RecoversWeightsFromANoisyHandPath) {
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation

@@ -10,14 +10,14 @@
 #include "solvers/bilevel_kkt.h"
 #include "solvers/bilevel_nested.h"
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 ReachingSpec PlanarSpec(int n, const std::vector<double>& w) {
   // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
   ReachingSpec s;
   s.model = dsl::LoadModel("planar-2link");
-  const auto& reg = CostRegistry::Builtin();
+  const auto& reg = costs::CostRegistry::Builtin();
   const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
   for (std::size_t i = 0; i < names.size(); ++i)
     s.terms.push_back({names[i], reg.Defaults(names[i]), w[i], {}});
@@ -252,4 +252,4 @@ INSTANTIATE_TEST_SUITE_P(Distances, UpperLevelTest,
                          [](const auto& info) { return std::string(DistanceName(info.param)); });
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation

@@ -11,7 +11,7 @@
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_change"};
@@ -20,7 +20,7 @@ ReachingSpec Reach(const std::vector<double>& start, const std::vector<double>& 
                    const std::vector<double>& w) {
   ReachingSpec s;
   s.model = dsl::LoadModel("human-arm");
-  const auto& reg = CostRegistry::Builtin();
+  const auto& reg = costs::CostRegistry::Builtin();
   for (std::size_t i = 0; i < kTerms.size(); ++i)
     s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], {}});
   s.start.q = start;
@@ -126,4 +126,4 @@ TEST(JointIdentify, RejectsMembersWithOtherTerms) {
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation

@@ -11,14 +11,14 @@
 #include "dsl/model_loader.h"
 #include "solvers/ipopt_solver.h"
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 ReachingSpec MinJerkSpec(int n, core::Scheme scheme, double epsilon = 1e-4) {
   ReachingSpec s;
   s.regularization = epsilon;
   s.model = dsl::LoadModel("human-arm");
-  TermChoice hand{"hand_jerk", CostRegistry::Builtin().Defaults("hand_jerk"), 1.0, {}};
+  TermChoice hand{"hand_jerk", costs::CostRegistry::Builtin().Defaults("hand_jerk"), 1.0, {}};
   s.terms = {hand};
   s.start.q = {0.3, 0.2, 0.0, 1.4, 0.0};
   s.goal.position = {0.40, -0.16, -0.05};
@@ -113,7 +113,7 @@ TEST(ReachingProblemTest, MinJerkDeviationShrinksAtTheSchemeOrder) {
 TEST(ReachingProblemTest, EveryTermHasExactDerivatives) {
   // Every registered term, on the muscle model, checked against central
   // finite differences of the NLP's own functions at the (non-trivial) reference motion.
-  const auto& registry = CostRegistry::Builtin();
+  const auto& registry = costs::CostRegistry::Builtin();
   for (const std::string& name : registry.Names()) {
     ReachingSpec s = MinJerkSpec(4, core::Scheme::kTrapezoidal);
     s.terms = {TermChoice{name, registry.Defaults(name), 1.0, {}}};
@@ -138,7 +138,7 @@ TEST(ReachingProblemTest, NormalisationDependsOnlyOnWhatARecordingFixes) {
   // A hand goal and the joint goal that the solved motion reached must give the same term
   // references, so weights identified from a recording are not rescaled.
   ReachingSpec hand_goal = MinJerkSpec(20, core::Scheme::kTrapezoidal);
-  hand_goal.terms.push_back({"joint_jerk", CostRegistry::Builtin().Defaults("joint_jerk"), 0.5, {}});
+  hand_goal.terms.push_back({"joint_jerk", costs::CostRegistry::Builtin().Defaults("joint_jerk"), 0.5, {}});
   ReachingProblem a(hand_goal);
   const auto r = Solve(a);
   ASSERT_TRUE(r.solved());
@@ -173,9 +173,9 @@ TEST(ReachingProblemTest, RejectsBadTasks) {
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 // Max distance of a path from the chord between its ends, relative to the chord's length.
@@ -203,7 +203,7 @@ TEST(ReachingProblemTest, TorqueChangeCurvesThePlanarHandPathAndHandJerkDoesNot)
   auto solve = [](const std::string& term) {
     ReachingSpec s;
     s.model = dsl::LoadModel("planar-2link");
-    s.terms = {{term, CostRegistry::Builtin().Defaults(term), 1.0, {}}};
+    s.terms = {{term, costs::CostRegistry::Builtin().Defaults(term), 1.0, {}}};
     s.start.q = {0.3, 1.9};
     s.goal.q = {0.9, 1.2};
     s.duration = 1.0;
@@ -223,4 +223,4 @@ TEST(ReachingProblemTest, TorqueChangeCurvesThePlanarHandPathAndHandJerkDoesNot)
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation

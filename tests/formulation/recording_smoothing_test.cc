@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-namespace invoc::costs {
+namespace invoc::formulation {
 namespace {
 
 /// A straight minimum-jerk reach of 0.4 m in 1 s, n samples: p(s) = p0 + d (10s³ − 15s⁴ + 6s⁵),
@@ -91,4 +91,4 @@ TEST(RecordingSmoothing, DegreeZeroIsTheIdentityAndTooFewSamplesAreRejected) {
 }
 
 }  // namespace
-}  // namespace invoc::costs
+}  // namespace invoc::formulation
