@@ -18,6 +18,7 @@ set(INVOC_APP_SOURCES
   cmd_synth.cc
   cmd_pipeline.cc
   identify_run.cc
+  progress_printer.cc
   joint_identify_run.cc
   solve_limits.cc
   cmd_model.cc
