@@ -40,7 +40,7 @@ if [[ " $STEPS " == *" tests "* ]]; then
   # Excluded: the MPI sweep. Its plugin is dlopen'd with RTLD_DEEPBIND (solvers/sweep.cc: it
   # must bind to OpenMPI while MUMPS keeps its stub MPI), which the sanitizer runtime refuses
   # (google/sanitizers#611); the main build runs it.
-  ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 -E '^SweepCli\.MpiRanks'
+  ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 -E '^app\.SweepCli\.MpiRanks'
   # The whole suite took 5 min 14 s here (2 cores shared with other builds), the slowest test
   # 100 s: nothing else needs excluding.
 fi

@@ -14,11 +14,11 @@ function(invoc_cli_test name)
 endfunction()
 
 # Smoke tests of the command line: exit statuses are part of the interface (docs/cli.md).
-add_test(NAME cli.version COMMAND invoc --version)
-add_test(NAME cli.help COMMAND invoc --help)
-add_test(NAME cli.check_zoo COMMAND invoc check --zoo --solve)
-add_test(NAME cli.unknown_option COMMAND invoc check --no-such-option)
-set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
+add_test(NAME app.cli.version COMMAND invoc --version)
+add_test(NAME app.cli.help COMMAND invoc --help)
+add_test(NAME app.cli.check_zoo COMMAND invoc check --zoo --solve)
+add_test(NAME app.cli.unknown_option COMMAND invoc check --no-such-option)
+set_tests_properties(app.cli.unknown_option PROPERTIES WILL_FAIL TRUE)
 
 # invoc solve / validate / list end to end (tests/app/solve_cli_test.cc).
 invoc_cli_test(solve_cli_test)
@@ -38,11 +38,11 @@ invoc_cli_test(transfer_cli_test LIBS invoc::dsl invoc::problems)
 
 # invoc check FILE: the derivative checker on a problem file and its KKT reformulation (the
 # checker's own correctness is tested in tests/solvers/derivative_check_test.cc).
-add_test(NAME cli_check_problem_file_and_kkt
+add_test(NAME app.cli_check_problem_file_and_kkt
          COMMAND invoc check ${INVOC_ROOT}/examples/planar-reach.yaml --kkt)
-add_test(NAME cli_check_human_arm
+add_test(NAME app.cli_check_human_arm
          COMMAND invoc check ${INVOC_ROOT}/examples/reach-mixed.yaml)
-add_test(NAME cli_check_bad_file_exits_2
+add_test(NAME app.cli_check_bad_file_exits_2
          COMMAND bash -c "\"$0\" check \"$1\"; test $? -eq 2" $<TARGET_FILE:invoc>
                  ${INVOC_ROOT}/tests/data/problems/does-not-exist.yaml)
 
@@ -51,10 +51,10 @@ invoc_cli_test(pipeline_cli_test LIBS invoc::formulation invoc::dsl invoc::probl
 
 # The one-command kitchen example: pipeline (identify per cluster) then transfer to the iCub with
 # the identified weights (examples/kitchen-transfer/run.sh).
-add_test(NAME example_kitchen_identify_and_transfer
+add_test(NAME app.example_kitchen_identify_and_transfer
          COMMAND sh ${INVOC_ROOT}/examples/kitchen-transfer/run.sh $<TARGET_FILE:invoc>
                  ${CMAKE_CURRENT_BINARY_DIR}/kitchen-transfer)
-set_tests_properties(example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 300)
+set_tests_properties(app.example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 300)
 
 # Solver failures and atomic results end to end (issue 9): limits, infeasible and NaN problems,
 # unwritable outputs, nested evaluation limits (failure_cli_test.cc); SIGKILL at random moments
@@ -62,3 +62,8 @@ set_tests_properties(example_kitchen_identify_and_transfer PROPERTIES TIMEOUT 30
 invoc_cli_test(failure_cli_test)
 
 invoc_cli_test(atomic_write_cli_test)
+
+# The CLI's outputs on every example, solver failures and the hostile catalogue against their
+# capture from the binary before the re-cut of issue 14 (tests/data/golden/, captured by
+# scripts/capture-golden.sh; tolerances in golden_cli_test.cc).
+invoc_cli_test(golden_cli_test)

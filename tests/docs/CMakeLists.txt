@@ -3,3 +3,8 @@
 # key, and no file points outside the project. Reads the source tree only: no library.
 invoc_test_executable(docs_links_test
   SOURCES docs_links_test.cc)
+
+# The include graph follows the layer order (tests/docs/include_graph_test.cc): reads the
+# source tree only.
+invoc_test_executable(include_graph_test
+  SOURCES include_graph_test.cc)

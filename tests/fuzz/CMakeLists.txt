@@ -21,7 +21,7 @@ foreach(target ${INVOC_FUZZ_TARGETS})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
   endif()
   # -runs=0: execute the inputs once and exit (libFuzzer); replay_main ignores the flags.
-  add_test(NAME fuzz_replay.${target}
+  add_test(NAME fuzz.replay.${target}
            COMMAND ${target} -runs=0 -rss_limit_mb=2048 -timeout=30 ${inputs})
-  set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS fuzz TIMEOUT 600)
+  set_tests_properties(fuzz.replay.${target} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()
