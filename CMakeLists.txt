@@ -64,6 +64,12 @@ if(INVOC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The C++ examples (examples/identify_weights.cc: the in-process API), after the tests so that
+# their check registers with CTest.
+option(INVOC_BUILD_EXAMPLES "Build the C++ programs of examples/" ON)
+if(INVOC_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
 if(INVOC_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

@@ -1,11 +1,8 @@
 // One identification run on a loaded identify input, shared by `invoc identify` (the file's own
-// recording) and `invoc pipeline` (each cluster's representative): solves the inverse problem
-// with the input's method (kkt, nested, nested-gradient), computes the RMSD, the identifiability
-// report and each single term's optimum, and writes into a folder
-//   result.json       the contract keys plus weights, rmsd_mm, single-term RMSDs, ...
-//   trajectory.csv    the identified motion
-//   paths.svg         recorded vs computed paths (Fig. 6)
-//   single_terms.svg  single-term RMSDs next to the identified one (Fig. 7)
+// recording) and `invoc pipeline` (each cluster's representative): pipeline::Identify with the
+// terminal's progress lines (app/progress_printer.h) unless quiet, the four files
+// (report/identify_result.h: result.json, trajectory.csv, paths.svg, single_terms.svg), and the
+// summary lines.
 #ifndef INVOC_APP_IDENTIFY_RUN_H_
 #define INVOC_APP_IDENTIFY_RUN_H_
 
@@ -17,7 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/identify_input.h"
-#include "formulation/identifiability.h"
 
 namespace invoc::app {
 
@@ -42,21 +38,10 @@ struct IdentifyRunSummary {
   nlohmann::json result;
 };
 
-/// term → value (null where not finite), for result.json.
-nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v);
-/// The identifiability report as result.json writes it.
-nlohmann::json IdentifiabilityJson(const formulation::IdentifiabilityReport& report);
-/// formulation::AnalyzeIdentifiability at the solution, never throwing: a failed analysis gives an
-/// empty report with the reason as a warning and *ok = false, so that the results already
-/// computed are still written (result.json then says identifiability.status "failed").
-formulation::IdentifiabilityReport IdentifiabilityOrWarning(core::BlockNlp& llp, const std::vector<double>& x,
-                                                      const std::vector<double>& weights,
-                                                      const std::vector<std::string>& terms,
-                                                      bool* ok);
-
 /// Runs the identification and writes the four files. Throws dsl::InputError for input the
 /// problem rejects (FILE:LINE:COL) and std::runtime_error when a file cannot be written.
-IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input, const IdentifyRunOptions& options);
+IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
+                                     const IdentifyRunOptions& options);
 
 }  // namespace invoc::app
 

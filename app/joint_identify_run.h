@@ -1,13 +1,6 @@
-// One weight vector from several recordings at once (formulation/joint_identify_problem.h): `invoc
-// pipeline` with `identify_from: members` identifies each cluster from all its members jointly,
-// one KKT lower-level block per member (each with its own duration, start and goal from its own
-// smoothed recording), instead of from the medoid alone. Writes into a folder
-//   result.json       the contract keys plus weights, rmsd_mm (RMS over the members), members[]
-//                     (name, samples, rmsd_mm, start/goal, smoothing), the identifiability report
-//                     of the joint problem, single-term RMSDs
-//   trajectory.csv    the identified motion of the representative member
-//   paths.svg         its recorded vs computed paths
-//   single_terms.svg  single-term RMSDs (RMS over the members) next to the identified one
+// `invoc pipeline` with `identify_from: members`: pipeline::JointIdentify (one weight vector from
+// all of a cluster's members, pipeline/joint_identify.h) and its four files
+// (report::WriteJointIdentifyResult). Prints nothing.
 #ifndef INVOC_APP_JOINT_IDENTIFY_RUN_H_
 #define INVOC_APP_JOINT_IDENTIFY_RUN_H_
 
@@ -18,7 +11,7 @@
 
 namespace invoc::app {
 
-/// `inputs` from pipeline::MakeIdentifyInput, one per member (method kkt), `names` their recordings'
+/// `inputs` from MakeIdentifyInput, one per member (method kkt), `names` their recordings'
 /// names, `representative` the index of the member whose motion is written and drawn. Throws
 /// dsl::InputError for input the problem rejects and std::runtime_error when a file cannot be
 /// written.

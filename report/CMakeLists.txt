@@ -10,3 +10,6 @@ add_library(invoc::report ALIAS invoc_report)
 target_include_directories(invoc_report PUBLIC ${INVOC_ROOT})
 target_link_libraries(invoc_report PUBLIC invoc::pipeline invoc::formulation invoc::solvers invoc::core
                                           nlohmann_json::nlohmann_json)
+
+# The files of identify and the joint identification.
+target_sources(invoc_report PRIVATE identify_result.cc)

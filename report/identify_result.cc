@@ -1,0 +1,208 @@
+// result.json and the figures of an identification (see identify_result.h).
+#include "report/identify_result.h"
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "report/result_files.h"
+
+namespace invoc::report {
+
+namespace fs = std::filesystem;
+
+nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size() && i < v.size(); ++i)
+    j[names[i]] = std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr);
+  return j;
+}
+
+nlohmann::json IdentifiabilityJson(const formulation::IdentifiabilityReport& r) {
+  nlohmann::json j;
+  j["terms"] = r.terms;
+  j["variables"] = r.variables;
+  j["constraints"] = r.constraints;
+  j["constraint_rank"] = r.constraint_rank;
+  j["gradient_norms"] = TermMap(r.terms, r.gradient_norms);
+  j["projected_gradient_norms"] = TermMap(r.terms, r.projected_norms);
+  j["singular_values"] = r.singular_values;
+  j["simplex_singular_values"] = r.simplex_singular_values;
+  j["condition_number"] =
+      std::isfinite(r.condition_number) ? nlohmann::json(r.condition_number) : nlohmann::json(nullptr);
+  j["weak_direction"] = TermMap(r.terms, r.weak_direction);
+  j["cosines"] = r.cosines;
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : r.indistinguishable)
+    pairs.push_back({{"terms", {r.terms[p.a], r.terms[p.b]}}, {"cos", p.cos}, {"reason", p.reason}});
+  j["indistinguishable"] = pairs;
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+void AddMethodFigures(const pipeline::MethodFigures& figures, nlohmann::json* j) {
+  using Kind = pipeline::MethodFigure::Kind;
+  for (const pipeline::MethodFigure& f : figures.list()) {
+    nlohmann::json value;
+    switch (f.kind) {
+      case Kind::kNumber: value = f.number; break;
+      case Kind::kInteger: value = f.integer; break;
+      case Kind::kText: value = f.text; break;
+      case Kind::kNull: value = nullptr; break;
+    }
+    nlohmann::json* at = j;
+    std::size_t begin = 0, dot;
+    while ((dot = f.name.find('.', begin)) != std::string::npos) {
+      at = &(*at)[f.name.substr(begin, dot - begin)];
+      begin = dot + 1;
+    }
+    (*at)[f.name.substr(begin)] = value;
+  }
+}
+
+nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
+                                  const pipeline::IdentifyResult& r) {
+  const dsl::IdentifySpec& id = in.identify;
+  const formulation::IdentifySpec& ispec = in.problem;
+  const models::Recording& recording = in.recording;
+  const std::vector<std::string>& names = r.terms;
+  ResultTiming timing;
+  timing.setup_s = r.timing.setup_s;
+  timing.solver_s = r.timing.solver_s;
+  timing.function_evaluations_s = r.timing.function_evaluations_s;
+  timing.total_s = r.timing.total_s;
+
+  nlohmann::json result = ResultJson(r.report, names, r.weights, timing);
+  result["timing"]["identifiability_s"] = r.timing.identifiability_s;
+  result["timing"]["single_terms_s"] = r.timing.single_terms_s;
+  result["command"] = "identify";
+  result["file"] = r.file;
+  result["method"] = r.method;
+  result["distance"] = id.distance;
+  result["match_elbow"] = id.match_elbow;
+  result["rmsd_mm"] = r.rmsd_mm;
+  result["initial_weights"] = TermMap(names, r.initial_weights);
+  result["fit_residual_mm"] = r.fit_residual_mm;
+  result["smoothing"] = {{"degree", in.smoothing.degree},
+                         {"rest_ends", id.smoothing_rest_ends},
+                         {"residual_mm", in.smoothing.residual_mm}};
+  result["single_term_rmsd_mm"] = TermMap(names, r.single_term_rmsd_mm);
+  nlohmann::json single_status = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size() && i < r.single_term_status.size(); ++i)
+    single_status[names[i]] = r.single_term_status[i];
+  result["single_term_status"] = single_status;
+  result["term_values"] = TermMap(names, r.term_values);
+  result["references"] = TermMap(names, r.references);
+  AddMethodFigures(r.method_figures, &result);
+  result["lower_nlp"] = {{"variables", r.lower_nlp.variables},
+                         {"constraints", r.lower_nlp.constraints},
+                         {"jacobian_nnz", r.lower_nlp.jacobian_nnz},
+                         {"hessian_nnz", r.lower_nlp.hessian_nnz}};
+  // A method that iterates on the lower level itself: its NLP is the lower level.
+  if (r.solves_lower_level) result["nlp"] = result["lower_nlp"];
+  result["range_check"] = {{"ok", r.range_warnings.empty()}, {"warnings", r.range_warnings}};
+  result["identifiability"] = IdentifiabilityJson(r.identifiability);
+  if (!r.identifiability_ok) result["identifiability"]["status"] = "failed";
+  result["warnings"] = r.warnings;
+  result["model"] = in.model.name;
+  result["scheme"] = core::SchemeName(ispec.llp.scheme);
+  result["intervals"] = ispec.llp.intervals;
+  result["duration"] = ispec.llp.duration;
+  result["regularization"] = ispec.llp.regularization;
+  result["joint_names"] = in.model.ActiveJointNames();
+  result["start_q"] = r.start_q;
+  result["goal_q"] = r.goal_q;
+  result["endpoints_from"] = in.endpoints.from;
+  result["recording"] = {{"file", r.recording_name},
+                         {"samples", recording.t.size()},
+                         {"elbow", !recording.elbow.empty()},
+                         {"duration", recording.t.back() - recording.t.front()}};
+  return result;
+}
+
+void WriteIdentifyResult(const fs::path& out, const pipeline::IdentifyInput& in,
+                         const pipeline::IdentifyResult& r) {
+  const std::string label = fs::path(r.file).filename().string();
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: recorded and identified paths (RMSD %.3g mm, %s)",
+                label.c_str(), r.rmsd_mm, r.report.status.c_str());
+  // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"trajectory.csv", TrajectoryCsv(r.motion, in.model.ActiveJointNames())},
+      {"paths.svg", PathsFigureSvg(in.recording, r.motion, title)},
+      {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label)}};
+  WriteResultSet(out, std::move(files), IdentifyResultJson(in, r));
+}
+
+nlohmann::json JointIdentifyResultJson(const std::vector<pipeline::IdentifyInput>& inputs,
+                                       const pipeline::JointIdentifyResult& r) {
+  const pipeline::IdentifyInput& first = inputs.at(0);
+  ResultTiming timing;
+  timing.setup_s = r.setup_s;
+  timing.solver_s = r.solver_s;
+  timing.function_evaluations_s = r.function_evaluations_s;
+  timing.total_s = r.total_s;
+  const std::vector<std::string>& terms = r.terms;
+  nlohmann::json j = ResultJson(r.report, terms, r.weights, timing);
+  j["command"] = "identify";
+  j["file"] = r.file;
+  j["method"] = "kkt";
+  j["joint"] = true;
+  j["distance"] = first.identify.distance;
+  j["match_elbow"] = first.identify.match_elbow;
+  j["rmsd_mm"] = r.rmsd_mm;
+  j["initial_weights"] = TermMap(terms, r.initial_weights);
+  j["single_term_rmsd_mm"] = TermMap(terms, r.single_term_rmsd_mm);
+  j["stationarity_residual"] = std::isfinite(r.stationarity_residual)
+                                   ? nlohmann::json(r.stationarity_residual)
+                                   : nlohmann::json(nullptr);
+  j["lower_level"] = {{"status", r.lower_status},
+                      {"iterations", r.lower_iterations},
+                      {"total_s", r.lower_total_s}};
+  j["kkt_setup_s"] = r.kkt_setup_s;
+  j["identifiability"] = IdentifiabilityJson(r.identifiability);
+  if (!r.identifiability_ok) j["identifiability"]["status"] = "failed";
+  j["warnings"] = r.warnings;
+  j["model"] = first.model.name;
+  j["intervals"] = first.problem.llp.intervals;
+  j["representative"] = r.names.at(r.representative);
+  nlohmann::json members = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.members.size(); ++k) {
+    const pipeline::IdentifyInput& in = inputs.at(k);
+    const pipeline::JointMember& member = r.members[k];
+    members.push_back({{"name", member.name},
+                       {"samples", in.recording.t.size()},
+                       {"duration", in.problem.llp.duration},
+                       {"rmsd_mm", member.rmsd_mm},
+                       {"start_q", member.start_q},
+                       {"goal_q", member.goal_q},
+                       {"endpoints_from", in.endpoints.from},
+                       {"ik_error_mm", in.endpoints.ik_error_mm},
+                       {"smoothing",
+                        {{"degree", in.smoothing.degree},
+                         {"residual_mm", in.smoothing.residual_mm}}}});
+  }
+  j["members"] = members;
+  return j;
+}
+
+void WriteJointIdentifyResult(const fs::path& out,
+                              const std::vector<pipeline::IdentifyInput>& inputs,
+                              const pipeline::JointIdentifyResult& r) {
+  const int rep = r.representative;
+  const pipeline::IdentifyInput& in = inputs.at(rep);
+  const pipeline::JointMember& member = r.members.at(rep);
+  char title[200];
+  std::snprintf(title, sizeof title,
+                "%s: %s, recorded and identified paths (joint over %d, RMSD %.3g mm, %s)",
+                r.file.c_str(), member.name.c_str(), static_cast<int>(r.members.size()),
+                member.rmsd_mm, r.report.status.c_str());
+  // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"trajectory.csv", TrajectoryCsv(member.motion, in.model.ActiveJointNames())},
+      {"paths.svg", PathsFigureSvg(in.recording, member.motion, title)},
+      {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, r.file)}};
+  WriteResultSet(out, std::move(files), JointIdentifyResultJson(inputs, r));
+}
+
+}  // namespace invoc::report
