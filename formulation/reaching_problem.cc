@@ -153,9 +153,9 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   const std::vector<int> active = spec_.model.ActiveJoints();
   for (int i = 0; i < n; ++i) {
     const models::Joint& j = spec_.model.joints[active[i]];
-    if (spec_.joint_bounds && j.lower > -1e19) ocp.lower[i] = j.lower;
-    if (spec_.joint_bounds && j.upper < 1e19) ocp.upper[i] = j.upper;
-    if (spec_.velocity_bounds && j.velocity_limit < 1e19) {
+    if (spec_.joint_bounds && std::isfinite(j.lower)) ocp.lower[i] = j.lower;
+    if (spec_.joint_bounds && std::isfinite(j.upper)) ocp.upper[i] = j.upper;
+    if (spec_.velocity_bounds && std::isfinite(j.velocity_limit)) {
       ocp.lower[n + i] = -j.velocity_limit;
       ocp.upper[n + i] = j.velocity_limit;
     }

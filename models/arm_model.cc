@@ -22,7 +22,7 @@ bool IsRotation(const Eigen::Matrix3d& r) {
 }
 
 std::string Limit(double v, double scale) {
-  if (std::abs(v) >= 1e19) return "-";
+  if (!std::isfinite(v)) return "-";  // no limit
   std::ostringstream os;
   os << std::setprecision(6) << v * scale;
   return os.str();

@@ -15,6 +15,7 @@
 #ifndef INVOC_MODELS_ARM_MODEL_H_
 #define INVOC_MODELS_ARM_MODEL_H_
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ inline constexpr int kMaxModelJoints = 32;
 inline constexpr int kMaxActiveJoints = 12;
 
 /// A revolute joint. An inactive joint is held at `fixed_value` (rad) and has no coordinate.
+/// The value of an absent joint limit: infinity, the core's (core::kInf) — not Ipopt's 1e19.
+inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
 struct Joint {
   std::string name;
   RigidTransform pre;                                  ///< T_pre: joint origin in F_{i-1}
@@ -54,9 +58,11 @@ struct Joint {
   double offset = 0.0;                                 ///< θ = q + offset (rad)
   bool active = true;
   double fixed_value = 0.0;                            ///< q of an inactive joint (rad)
-  double lower = -1e20, upper = 1e20;                  ///< range of q (rad)
-  double velocity_limit = 1e20;                        ///< |q̇| bound (rad/s)
-  double torque_limit = 1e20;                          ///< |τ| bound (N m)
+  // No limit is ±infinity (kNoLimit, as every bound in the core); only solvers/ translates it
+  // to Ipopt's ±1e19 convention.
+  double lower = -kNoLimit, upper = kNoLimit;          ///< range of q (rad)
+  double velocity_limit = kNoLimit;                    ///< |q̇| bound (rad/s)
+  double torque_limit = kNoLimit;                      ///< |τ| bound (N m)
   /// True when the row came from DH parameters (for the summary only).
   bool from_dh = false;
 };

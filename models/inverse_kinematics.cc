@@ -32,7 +32,7 @@ IkResult InverseKinematics::Solve(const std::vector<Eigen::Vector3d>& targets,
     throw std::invalid_argument("inverse kinematics: expected " + std::to_string(k) +
                                 " targets, got " + std::to_string(targets.size()));
   const std::vector<double> lo = model_.LowerLimits(), hi = model_.UpperLimits();
-  auto finite = [](double v) { return std::abs(v) < 1e19; };
+  auto finite = [](double v) { return std::isfinite(v); };  // ±kNoLimit: no limit
   Eigen::VectorXd q_ref(n);
   for (int i = 0; i < n; ++i) {
     if (!opt.initial_guess.empty()) {

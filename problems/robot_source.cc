@@ -263,7 +263,7 @@ RobotTask ResolveRobotTask(const models::ArmModel& model, const RobotSourceOptio
 models::ArmModel ShrinkJointRanges(const models::ArmModel& model, double margin) {
   models::ArmModel out = model;
   for (models::Joint& j : out.joints) {
-    if (!j.active || j.lower < -1e19 || j.upper > 1e19) continue;
+    if (!j.active || !std::isfinite(j.lower) || !std::isfinite(j.upper)) continue;
     if (j.upper - j.lower <= 2 * margin) continue;
     j.lower += margin;
     j.upper -= margin;

@@ -58,7 +58,8 @@ class NlpAdapter : public Ipopt::TNLP {
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
                        Ipopt::Number* g_l, Ipopt::Number* g_u) override {
     nlp_->Bounds(x_l, x_u, g_l, g_u);
-    // Ipopt reads ±1e19 (nlp_lower/upper_bound_inf) as infinite.
+    // The one translation of the core's infinite bounds (core::kInf, models::kNoLimit) to
+    // Ipopt's convention: Ipopt reads ±1e19 and beyond (nlp_lower/upper_bound_inf) as none.
     auto clip = [](double* v, long k) {
       for (long i = 0; i < k; ++i) v[i] = std::clamp(v[i], -1e20, 1e20);
     };
