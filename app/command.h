@@ -29,7 +29,7 @@ namespace invoc::app {
 /// Exit statuses of every command (docs/cli.md, "Exit statuses").
 inline constexpr int kExitSuccess = 0;       ///< success
 inline constexpr int kExitNotConverged = 1;  ///< the solver did not converge (results written)
-inline constexpr int kExitBadInput = 2;      ///< bad input: file, option, or unavailable command
+inline constexpr int kExitBadInput = 2;      ///< bad input: a file or an option
 
 /// The subcommands of one `invoc` invocation and the function that runs each.
 class CommandRegistry {
@@ -47,11 +47,6 @@ class CommandRegistry {
   /// Adds subcommand `name`; `run` is called after parsing when this subcommand was chosen.
   /// Returns the subcommand, for adding its options.
   CLI::App* Add(const std::string& name, const std::string& description, RunFunction run);
-
-  /// Adds a subcommand that parses its arguments (so that `--help` describes them) and then
-  /// prints "invoc <name>: not yet available in this version" to stderr and exits with
-  /// kExitBadInput.
-  CLI::App* AddNotYetAvailable(const std::string& name, const std::string& description);
 
   /// A default-constructed T owned by the registry, for a command's option values.
   template <typename T>
@@ -74,9 +69,6 @@ class CommandRegistry {
   std::vector<Entry> entries_;
   std::vector<std::shared_ptr<void>> storage_;
 };
-
-/// The message and status of a command that is not yet implemented.
-int NotYetAvailable(const std::string& name);
 
 // One registration function per subcommand file (app/cmd_<name>.cc).
 void RegisterSolveCommand(CommandRegistry& registry);

@@ -11,20 +11,10 @@ CLI::App* CommandRegistry::Add(const std::string& name, const std::string& descr
   return command;
 }
 
-CLI::App* CommandRegistry::AddNotYetAvailable(const std::string& name,
-                                              const std::string& description) {
-  return Add(name, description + " [not yet available]", [name] { return NotYetAvailable(name); });
-}
-
 int CommandRegistry::RunParsed() const {
   for (const Entry& e : entries_)
     if (e.command->parsed()) return e.run();
   std::cerr << app_->help();
-  return kExitBadInput;
-}
-
-int NotYetAvailable(const std::string& name) {
-  std::cerr << "invoc " << name << ": not yet available in this version\n";
   return kExitBadInput;
 }
 
