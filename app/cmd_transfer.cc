@@ -15,6 +15,7 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
+#include "app/progress_printer.h"
 #include "app/solve_limits.h"
 #include "dsl/problem_loader.h"
 #include "pipeline/transfer.h"
@@ -33,37 +34,23 @@ struct TransferOptions {
   SolveLimits limits;
 };
 
-/// The terminal table of the duration search: the header when the search starts, a row per
-/// round (the pipeline's RunEvent detail). Prints nothing with --quiet.
-class TransferPrinter : public pipeline::Observer {
+/// The terminal lines of the duration search: the header (prefixed with the command and file)
+/// and a row per round, through the CLI's printer (app/progress_printer.h). No Ipopt iteration
+/// lines — a transfer has always shown its rounds only — and no warnings: the status line after
+/// the search says the same.
+class TransferPrinter : public ProgressPrinter {
  public:
-  TransferPrinter(const TransferOptions& opts, const pipeline::TransferInput& input)
-      : opts_(opts), input_(input) {}
-
-  void OnStage(const std::string& stage, const std::string&) override {
-    if (opts_.quiet || stage != "transfer") return;
-    const dsl::ProblemSpec& spec = input_.spec;
-    const problems::RobotTask& task = input_.task.task;
-    std::printf("invoc transfer %s: robot %s, %d intervals (%s), start T = %g s, terms:",
-                opts_.file.c_str(), input_.task.robot.name.c_str(), spec.intervals,
-                core::SchemeName(spec.scheme), input_.task.initial_duration);
-    const auto w = spec.Weights();
-    for (std::size_t i = 0; i < spec.costs.size(); ++i)
-      std::printf(" %s %g", spec.costs[i].name.c_str(), w[i]);
-    std::printf("\n  goal (%.4f, %.4f, %.4f) m%s\n", task.goal.x(), task.goal.y(), task.goal.z(),
-                task.mapped ? " (mapped from the human reach)" : "");
-    std::printf("  round  duration (s)  status      iter  peak |dq/dt|/limit\n");
+  explicit TransferPrinter(const std::string& file)
+      : ProgressPrinter(Options{stdout, 1, false}), file_(file) {}
+  void OnStage(const std::string& stage, const std::string& detail) override {
+    ProgressPrinter::OnStage(stage, stage == "transfer"
+                                        ? "invoc transfer " + file_ + ": " + detail
+                                        : detail);
   }
-  void OnRun(const pipeline::RunEvent& run) override {
-    if (opts_.quiet) return;
-    std::printf("%s\n", run.detail.c_str());
-    std::fflush(stdout);
-  }
-  // Warnings: the status line says the same (PrintSummary).
+  bool OnIteration(const solvers::IterationInfo&) override { return true; }
 
  private:
-  const TransferOptions& opts_;
-  const pipeline::TransferInput& input_;
+  std::string file_;
 };
 
 void PrintSummary(const pipeline::TransferResult& r, const std::filesystem::path& out,
@@ -107,10 +94,11 @@ int RunTransfer(const TransferOptions& opts) {
       "transfer", out, inputs, {"result.json", "trajectory.csv", "execution.csv", "transfer.svg"});
   if (!folder) return kExitBadInput;
 
-  TransferPrinter printer(opts, input);
+  TransferPrinter printer(opts.file);
   pipeline::TransferResult result;
   try {
-    result = pipeline::Transfer(input, pipeline::TransferOptions{}, printer);
+    result = pipeline::Transfer(input, pipeline::TransferOptions{},
+                                opts.quiet ? pipeline::SilentObserver() : printer);
   } catch (const dsl::InputError& e) {  // the problem cannot be built (before any solve)
     std::cerr << e.what() << "\n";
     return kExitBadInput;

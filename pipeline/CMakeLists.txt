@@ -12,7 +12,7 @@ target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc metho
                                       methods/nested_method.cc identify.cc joint_identify.cc)
 
 # Sweeps and transfer.
-target_sources(invoc_pipeline PRIVATE transfer.cc)
+target_sources(invoc_pipeline PRIVATE transfer.cc sweep.cc)
 
 # Clustering, the kitchen pipeline, solve, sparsity, synthesize.
 # target_sources(invoc_pipeline PRIVATE ...)

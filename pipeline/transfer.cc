@@ -26,6 +26,28 @@ std::string RoundRow(int number, const solvers::DurationRound& r) {
   return row;
 }
 
+/// The duration search's header for a terminal: robot, grid, start duration and weights, the
+/// goal, and the head of the table whose rows are the rounds' RunEvent details.
+std::string SearchHeader(const TransferInput& input) {
+  const dsl::ProblemSpec& spec = input.spec;
+  const problems::RobotTask& task = input.task.task;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "robot %s, %d intervals (%s), start T = %g s, terms:",
+                input.task.robot.name.c_str(), spec.intervals, core::SchemeName(spec.scheme),
+                input.task.initial_duration);
+  std::string text = buf;
+  const auto w = spec.Weights();
+  for (std::size_t i = 0; i < spec.costs.size(); ++i) {
+    std::snprintf(buf, sizeof buf, " %s %g", spec.costs[i].name.c_str(), w[i]);
+    text += buf;
+  }
+  std::snprintf(buf, sizeof buf, "\n  goal (%.4f, %.4f, %.4f) m%s\n", task.goal.x(), task.goal.y(),
+                task.goal.z(), task.mapped ? " (mapped from the human reach)" : "");
+  text += buf;
+  text += "  round  duration (s)  status      iter  peak |dq/dt|/limit";
+  return text;
+}
+
 /// The duration search's problems: one ReachingProblem per duration, its set-up time summed.
 class TransferProblems {
  public:
@@ -136,8 +158,7 @@ TransferResult Transfer(const TransferInput& input, const TransferOptions&, Obse
   search.factor = r.transfer.duration_factor;
   search.max_duration = std::max(r.transfer.max_duration, initial_duration);
   search.margin = r.transfer.velocity_margin;
-  observer.OnStage("transfer", "robot " + robot.name + ", duration search from " +
-                                   std::to_string(initial_duration) + " s");
+  observer.OnStage("transfer", SearchHeader(input));
   bool first = true;
   auto build_once = [&](double T) -> core::Nlp& {
     if (first) {  // built above for the initial duration

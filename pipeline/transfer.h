@@ -91,7 +91,9 @@ struct TransferResult {
   std::vector<std::string> warnings;  ///< also sent to Observer::OnWarning
 };
 
-/// Runs the transfer. Progress: OnStage("transfer", …) once the first round's problem is built,
+/// Runs the transfer. Progress: OnStage("transfer", header) once the first round's problem is
+/// built (header: "robot R, N intervals (scheme), start T = … s, terms: …", the goal, and the
+/// head of the rounds' table, as lines),
 /// OnIteration for every Ipopt iteration (false stops the round with "user_stop"), OnRun after
 /// every round of the duration search (index = round − 1, total 0: unknown in advance; detail
 /// the round's terminal row), OnWarning when the limits are not met. A failed solve is a status.

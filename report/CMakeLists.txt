@@ -5,6 +5,7 @@ add_library(invoc_report
   svg_plot.cc
   spy_plot.cc
   transfer_result.cc
+  sweep_result.cc
 )
 add_library(invoc::report ALIAS invoc_report)
 target_include_directories(invoc_report PUBLIC ${INVOC_ROOT})

@@ -398,17 +398,13 @@ std::string IdentityDifferences(const std::string& recorded, const std::string& 
 
 }  // namespace
 
-namespace internal {
-
-SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
-                         const SweepOptions& options, int parallel)
-    : options_(options),
-      total_(static_cast<int>(starts.size())),
-      parallel_(std::max(1, parallel)),
-      begin_(Clock::now()) {
+SweepJournalWriter::SweepJournalWriter(const std::string& path,
+                                       const std::vector<std::vector<double>>& starts,
+                                       const SweepOptions& options)
+    : path_(path) {
+  const int total = static_cast<int>(starts.size());
   const int weights = starts.empty() ? 0 : static_cast<int>(starts.front().size());
-  const std::string& path = options.results_path;
-  if (!path.empty() && !options.resume) {
+  if (!options.resume) {
     // Refuse to delete finished runs by accident; the file is read leniently here (counting
     // lines), since it is going to be replaced anyway with --overwrite.
     std::FILE* f = std::fopen(path.c_str(), "rbe");
@@ -430,17 +426,17 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
             "runs (nothing was changed)");
     }
   }
-  if (options.resume && !path.empty()) {
-    const long max_lines = static_cast<long>(total_) * std::max(1, options.max_attempts);
-    SweepJournal journal = ReadSweepJournal(path, total_, weights, max_lines);
+  if (options.resume) {
+    const long max_lines = static_cast<long>(total) * std::max(1, options.max_attempts);
+    SweepJournal journal = ReadSweepJournal(path, total, weights, max_lines);
     for (const std::string& n : journal.notes)
       if (options.note) options.note(n);
     if (journal.exists && journal.has_header) {
-      if (journal.header_runs != total_ || journal.header_weights != weights)
+      if (journal.header_runs != total || journal.header_weights != weights)
         throw std::runtime_error(path + ": the journal is of a sweep of " +
                                  std::to_string(journal.header_runs) + " runs over " +
                                  std::to_string(journal.header_weights) + " weights, this one " +
-                                 std::to_string(total_) + " over " + std::to_string(weights) +
+                                 std::to_string(total) + " over " + std::to_string(weights) +
                                  " (another --inits or --init, or another problem?)");
       const std::string differ = IdentityDifferences(journal.identity, options.identity);
       if (!differ.empty())
@@ -450,16 +446,91 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
     } else if (journal.exists && !journal.runs.empty()) {
       throw std::runtime_error(path + ": no journal header");
     }
-    int retried = 0;
-    for (SweepRun& r : journal.runs) {
-      const auto& w = starts[r.index];
-      bool same = r.initial_weights.size() == w.size();
-      for (std::size_t j = 0; same && j < w.size(); ++j)
-        same = std::abs(r.initial_weights[j] - w[j]) <= 1e-12;
-      if (!same)
+    for (const SweepRun& r : journal.runs) {
+      if (!internal::SameStart(r, starts))
         throw std::runtime_error(path + ": run " + std::to_string(r.index) +
                                  " started from other weights than this sweep's (another "
                                  "sweep's results, or another --seed or --init?)");
+      // Saved: those that will not run again (SweepLedger's partition).
+      if (!(r.status == status::kWorkerCrashed && r.attempts < options.max_attempts)) ++saved_;
+    }
+    runs_ = std::move(journal.runs);
+  }
+  // Rewrite the header and the kept lines (drops a torn tail), then append.
+  std::string text = JournalHeader(total, weights, options.identity) + "\n";
+  for (const SweepRun& r : runs_) text += SweepRunJson(r) + "\n";
+  core::ReplaceFileAtomically(path, text);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (fd_ < 0)
+    throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+  size_ = static_cast<long long>(text.size());
+}
+
+SweepJournalWriter::~SweepJournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void SweepJournalWriter::Append(const SweepRun& run) {
+  if (!write_error_.empty()) throw std::runtime_error(write_error_);
+  const std::string line = SweepRunJson(run) + "\n";
+  // One write of the whole line (O_APPEND), then fdatasync: the line is on disk before the run
+  // counts as saved. A short or failed write (a full disk, a file-size limit) is cut off again,
+  // so that the file ends in a complete line and resume finds every saved run.
+  int error = core::WriteFully(fd_, line);
+  if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
+  if (error != 0) {
+    const int cut = ::ftruncate(fd_, static_cast<off_t>(size_));
+    write_error_ = "cannot write " + path_ + ": " + std::strerror(error) +
+                   "; the sweep stopped. The journal keeps the " + std::to_string(saved_) +
+                   " runs saved before" +
+                   (cut == 0 ? "" : " (and a cut-off line, which --resume drops)") +
+                   "; make room and continue with --resume";
+    throw std::runtime_error(write_error_);
+  }
+  size_ += static_cast<long long>(line.size());
+  ++saved_;
+}
+
+namespace internal {
+
+bool SameStart(const SweepRun& r, const std::vector<std::vector<double>>& starts) {
+  if (r.index < 0 || r.index >= static_cast<int>(starts.size())) return false;
+  const auto& w = starts[r.index];
+  bool same = r.initial_weights.size() == w.size();
+  for (std::size_t j = 0; same && j < w.size(); ++j)
+    same = std::abs(r.initial_weights[j] - w[j]) <= 1e-12;
+  return same;
+}
+
+SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
+                         const SweepOptions& options, int parallel)
+    : options_(options),
+      total_(static_cast<int>(starts.size())),
+      parallel_(std::max(1, parallel)),
+      begin_(Clock::now()) {
+  // The runs finished earlier: from the results file (resume), or given by a caller that keeps
+  // the journal itself (SweepOptions::finished).
+  std::vector<SweepRun> previous;
+  if (!options.results_path.empty()) {
+    journal_ = std::make_unique<SweepJournalWriter>(options.results_path, starts, options);
+    previous = journal_->runs();
+  } else {
+    previous = options.finished;
+    std::sort(previous.begin(), previous.end(),
+              [](const SweepRun& a, const SweepRun& b) { return a.index < b.index; });
+    for (std::size_t k = 0; k < previous.size(); ++k) {
+      if (!SameStart(previous[k], starts))
+        throw std::runtime_error("finished run " + std::to_string(previous[k].index) +
+                                 " is not of this sweep (another start, or an index outside "
+                                 "its runs)");
+      if (k > 0 && previous[k].index == previous[k - 1].index)
+        throw std::runtime_error("finished run " + std::to_string(previous[k].index) +
+                                 " given twice");
+    }
+  }
+  if (options.resume || options.results_path.empty()) {
+    int retried = 0;
+    for (SweepRun& r : previous) {
       if (r.status == status::kWorkerCrashed && r.attempts < options.max_attempts) {
         attempts_[r.index] = r.attempts + 1;
         retry_[r.index] = std::move(r);
@@ -475,19 +546,6 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
                    (retried == 1 ? "" : "s") + " whose worker crashed (" +
                    std::to_string(options.max_attempts) + " attempts per run)");
   }
-  if (!path.empty()) {
-    // Rewrite the header and the kept lines (drops a torn tail), then append.
-    std::string text = JournalHeader(total_, weights, options.identity) + "\n";
-    std::map<int, const SweepRun*> kept;
-    for (const auto& [i, r] : runs_) kept[i] = &r;
-    for (const auto& [i, r] : retry_) kept[i] = &r;
-    for (const auto& [i, r] : kept) text += SweepRunJson(*r) + "\n";
-    core::ReplaceFileAtomically(path, text);
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
-    if (fd_ < 0)
-      throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
-    size_ = static_cast<long long>(text.size());
-  }
   for (int i = 0; i < total_; ++i)
     if (!runs_.count(i)) pending_.push_back(i);
   if (options.stop_after >= 0 && options.stop_after < static_cast<int>(pending_.size())) {
@@ -496,38 +554,18 @@ SweepLedger::SweepLedger(const std::vector<std::vector<double>>& starts,
   }
 }
 
-SweepLedger::~SweepLedger() {
-  if (fd_ >= 0) ::close(fd_);
-}
+SweepLedger::~SweepLedger() = default;
 
 void SweepLedger::Started() { ++running_; }
 
 void SweepLedger::Abandoned() { --running_; }
 
-void SweepLedger::Append(const std::string& line) {
-  if (!write_error_.empty()) throw std::runtime_error(write_error_);
-  // One write of the whole line (O_APPEND), then fdatasync: the line is on disk before the run
-  // counts as saved. A short or failed write (a full disk, a file-size limit) is cut off again,
-  // so that the file ends in a complete line and resume finds every saved run.
-  int error = core::WriteFully(fd_, line);
-  if (error == 0 && ::fdatasync(fd_) != 0) error = errno;
-  if (error != 0) {
-    const int cut = ::ftruncate(fd_, static_cast<off_t>(size_));
-    write_error_ = "cannot write " + options_.results_path + ": " + std::strerror(error) +
-                   "; the sweep stopped. The journal keeps the " +
-                   std::to_string(runs_.size()) + " runs saved before" +
-                   (cut == 0 ? "" : " (and a cut-off line, which --resume drops)") +
-                   "; make room and continue with --resume";
-    throw std::runtime_error(write_error_);
-  }
-  size_ += static_cast<long long>(line.size());
-}
-
 void SweepLedger::Finished(const SweepRun& given) {
   SweepRun run = given;
   const auto at = attempts_.find(run.index);
   run.attempts = at == attempts_.end() ? 1 : at->second;
-  if (fd_ >= 0) Append(SweepRunJson(run) + "\n");
+  if (journal_) journal_->Append(run);
+  if (options_.on_finished) options_.on_finished(run);
   --running_;
   ++completed_;
   // A crashed run's time is how long it ran until it died: not a time per run.

@@ -125,6 +125,16 @@ struct SweepOptions {
   /// Attempts per run: a worker_crashed run with fewer is run again on resume.
   int max_attempts = 2;
   int stop_after = -1;       ///< ≥ 0: start at most this many new runs (to test resume)
+  /// Without results_path: the runs finished earlier (a caller that keeps the journal itself,
+  /// pipeline/sweep.h): skipped, except worker_crashed ones with fewer than max_attempts
+  /// attempts, which run again. Each must be of this sweep (its index's start); else
+  /// std::runtime_error.
+  std::vector<SweepRun> finished;
+  /// Called with every finished run's record (its attempt number set) when it is recorded, by
+  /// the writer only (one call at a time: in the process and MPI sweeps, on the calling thread).
+  /// An exception stops the sweep as a failed write of the results file does: no further runs,
+  /// the running ones killed, and RunSweep rethrows it.
+  std::function<void(const SweepRun&)> on_finished;
   /// Notes for the user (a torn last line dropped, crashed runs retried); may be empty.
   std::function<void(const std::string&)> note;
   /// Called after every finished run (and once at the start), from one thread at a time.
@@ -143,6 +153,38 @@ struct SweepOutcome {
   bool root = true;            ///< false on MPI ranks other than 0 (they write nothing)
   int workers = 1;
   double wall_s = 0.0;
+};
+
+/// A sweep's journal (results.jsonl): the writer's side of the format above. Used by RunSweep
+/// itself when SweepOptions::results_path is set, and by callers that keep the journal
+/// themselves (app/cmd_sweep.cc, around pipeline::Sweep).
+class SweepJournalWriter {
+ public:
+  /// Opens the journal at `path` for a sweep over `starts`, with options.resume, overwrite,
+  /// identity, max_attempts and note: with `resume`, reads and validates it (ReadSweepJournal),
+  /// checks that it belongs to this sweep (header, identity, starts) and rewrites it without a
+  /// torn tail; without, refuses a file with runs unless `overwrite`, then starts a new one.
+  /// Throws std::runtime_error (nothing changed when refused).
+  SweepJournalWriter(const std::string& path, const std::vector<std::vector<double>>& starts,
+                     const SweepOptions& options);
+  ~SweepJournalWriter();
+  SweepJournalWriter(const SweepJournalWriter&) = delete;
+  SweepJournalWriter& operator=(const SweepJournalWriter&) = delete;
+
+  /// The runs read back (resume): the last line of each index, ascending; empty otherwise.
+  const std::vector<SweepRun>& runs() const { return runs_; }
+  /// Appends the run's line: one checked write, fdatasync'd. On a failed write the file is cut
+  /// back to its last complete line and std::runtime_error is thrown ("cannot write PATH: …;
+  /// the sweep stopped …"); every later call throws too.
+  void Append(const SweepRun& run);
+
+ private:
+  std::string path_;
+  std::vector<SweepRun> runs_;
+  int fd_ = -1;
+  long long size_ = 0;        ///< bytes of complete lines in the file
+  long saved_ = 0;            ///< runs saved that will not run again
+  std::string write_error_;   ///< set by the first failed write
 };
 
 /// The sweep on this machine (J processes or threads; J = 1 runs in this process). Throws

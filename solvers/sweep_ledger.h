@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,10 @@ namespace invoc::solvers::internal {
 
 class SweepLedger {
  public:
-  /// Opens the results file: with `resume`, reads and validates it (ReadSweepJournal), checks
-  /// that it belongs to this sweep (header, identity, starts) and rewrites it without a torn
-  /// tail; without, refuses a file with runs unless `overwrite`, then starts a new one. Runs
-  /// whose worker crashed, with attempts left, are pending again. Throws std::runtime_error.
+  /// With a results file: opens it (SweepJournalWriter: with `resume`, reads and validates it;
+  /// without, refuses a file with runs unless `overwrite`). Without one: takes the runs of
+  /// options.finished, checked against the starts. Runs whose worker crashed, with attempts
+  /// left, are pending again. Throws std::runtime_error.
   SweepLedger(const std::vector<std::vector<double>>& starts, const SweepOptions& options,
               int parallel);
   ~SweepLedger();
@@ -32,30 +33,29 @@ class SweepLedger {
   void Started();
   /// A run that was started but will not be recorded (interrupted, or the sweep stopped).
   void Abandoned();
-  /// Appends the run's line (one checked write, fdatasync'd) and reports progress. On a failed
-  /// write the file is cut back to its last complete line and std::runtime_error is thrown;
-  /// every later call throws too (the sweep stops at the first failed write).
+  /// Appends the run's line to the results file (SweepJournalWriter::Append), hands the run to
+  /// options.on_finished, and reports progress. A failed write or an exception of on_finished
+  /// propagates (the sweep stops: every caller stops handing out runs).
   void Finished(const SweepRun& run);
   void Report();
   SweepOutcome Outcome(int workers) const;
 
  private:
-  void Append(const std::string& line);
-
   std::map<int, SweepRun> runs_;
   std::map<int, SweepRun> retry_;  ///< crashed runs given another attempt, until it finishes
   std::map<int, int> attempts_;    ///< index → attempt number of its next run
   std::vector<int> pending_;
   const SweepOptions& options_;
-  int fd_ = -1;
-  long long size_ = 0;             ///< bytes of complete lines in the file
-  std::string write_error_;        ///< set by the first failed write
+  std::unique_ptr<SweepJournalWriter> journal_;  ///< when options.results_path is set
   int total_, resumed_ = 0, completed_ = 0, running_ = 0, failed_ = 0, parallel_;
   int timed_ = 0;                  ///< completed runs that count for the time estimate
   double run_seconds_ = 0.0;
   bool stopped_ = false;
   std::chrono::steady_clock::time_point begin_;
 };
+
+/// True when `run`'s index is one of `starts` and its initial weights are that start's (1e-12).
+bool SameStart(const SweepRun& run, const std::vector<std::vector<double>>& starts);
 
 }  // namespace invoc::solvers::internal
 

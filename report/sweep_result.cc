@@ -1,0 +1,113 @@
+#include "report/sweep_result.h"
+
+#include <algorithm>
+
+#include "report/result_files.h"
+#include "report/svg_plot.h"
+
+namespace invoc::report {
+namespace {
+
+nlohmann::json Stats(const pipeline::TimeStats& s) {
+  if (s.count == 0) return nullptr;
+  return {{"mean", s.mean}, {"median", s.median}, {"min", s.min}, {"max", s.max}};
+}
+
+nlohmann::json TermMap(const std::vector<std::string>& names, const std::vector<double>& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size() && i < v.size(); ++i) j[names[i]] = v[i];
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json SweepResultJson(const pipeline::IdentifyInput& input,
+                               const pipeline::SweepResult& r, const SweepReportInfo& info) {
+  const std::vector<std::string>& names = r.terms;
+  nlohmann::json result;
+  result["status"] = r.status;
+  result["message"] = r.message;
+  if (!r.solutions.empty()) {
+    result["objective"] = r.solutions.front().objective;
+    result["weights"] = TermMap(names, r.solutions.front().weights);
+    result["rmsd_mm"] = r.solutions.front().rmsd_mm;
+  } else {
+    result["objective"] = nullptr;
+    result["weights"] = nlohmann::json::object();
+  }
+  result["iterations"] = r.iterations;
+  result["timing"] = {{"total_s", info.total_s},
+                      {"setup_s", r.timing.setup_s},
+                      {"solver_s", r.timing.solver_s},
+                      {"wall_s", r.timing.wall_s},
+                      {"per_run_s", Stats(r.timing.per_run)},
+                      {"per_solved_run_s", Stats(r.timing.per_solved_run)}};
+  nlohmann::json nlp;  // null when unknown
+  if (r.has_nlp)
+    nlp = {{"variables", r.nlp.variables},
+           {"constraints", r.nlp.constraints},
+           {"jacobian_nnz", r.nlp.jacobian_nnz},
+           {"hessian_nnz", r.nlp.hessian_nnz}};
+  result["nlp"] = nlp;
+  result["command"] = "sweep";
+  result["file"] = info.file;
+  result["method"] = input.identify.method;
+  result["distance"] = input.identify.distance;
+  result["terms"] = names;
+  result["init"] = info.init;
+  result["seed"] = info.seed;
+  result["runs"] = r.total;
+  result["runs_done"] = r.done;
+  result["complete"] = r.complete();
+  result["resumed"] = r.resumed;
+  result["succeeded"] = r.succeeded;
+  result["failed"] = r.failed();
+  result["crashed"] = r.crashed;
+  result["interrupted"] = r.interrupted();
+  result["success_rate"] = r.done > 0 ? static_cast<double>(r.succeeded) / r.done : 0.0;
+  result["parallel"] = {{"mode", r.mode}, {"workers", r.workers}};
+  result["cluster_tolerance"] = info.cluster_tolerance;
+  nlohmann::json jsol = nlohmann::json::array();
+  for (const auto& s : r.solutions)
+    jsol.push_back({{"weights", TermMap(names, s.weights)},
+                    {"spread", TermMap(names, s.spread)},
+                    {"objective", s.objective},
+                    {"rmsd_mm", s.rmsd_mm},
+                    {"count", s.runs.size()},
+                    {"runs", s.runs}});
+  result["solutions"] = jsol;
+  return result;
+}
+
+std::string SweepWeightsSvg(const std::vector<solvers::SweepRun>& runs,
+                            const std::vector<std::string>& names, const std::string& title) {
+  SvgFigure fig(std::min<int>(3, std::max<std::size_t>(1, names.size())), 360, 320);
+  fig.set_title(title);
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    LinePlot plot(names[j], "initial weight", "final weight");
+    PlotSeries diag{"final = initial", {0.0, 1.0}, {0.0, 1.0}, "#999999", true, false};
+    plot.AddSeries(diag);
+    for (const solvers::SweepRun& r : runs) {
+      if (r.final_weights.size() <= j || r.initial_weights.size() <= j) continue;
+      PlotSeries p{"", {r.initial_weights[j]}, {r.final_weights[j]},
+                   r.success ? "#1f77b4" : "#d62728", false, true};
+      plot.AddSeries(p);
+    }
+    fig.Add(plot);
+  }
+  return fig.Render();
+}
+
+void WriteSweepResult(const std::filesystem::path& dir, const pipeline::IdentifyInput& input,
+                      const pipeline::SweepResult& r, const SweepReportInfo& info) {
+  const nlohmann::json result = SweepResultJson(input, r, info);
+  const std::string label = std::filesystem::path(info.file).filename().string();
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"weights.svg", SweepWeightsSvg(r.runs, r.terms,
+                                      label + ": final against initial weights (" +
+                                          std::to_string(r.succeeded) + "/" +
+                                          std::to_string(r.done) + " solved; red: not solved)")}};
+  WriteResultSet(dir, std::move(files), result);
+}
+
+}  // namespace invoc::report
