@@ -12,21 +12,16 @@
 
 #include "app/command.h"
 #include "app/output_folder.h"
-#include "report/result_files.h"
+#include "app/progress_printer.h"
 #include "app/solve_limits.h"
-#include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
+#include "pipeline/solve.h"
+#include "report/solve_result.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/solve_status.h"
 
 namespace invoc::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
 
 struct SolveOptions {
   std::string file;
@@ -35,32 +30,38 @@ struct SolveOptions {
   SolveLimits limits;
 };
 
-/// Progress lines are printed for every kEvery-th Ipopt iteration (and the last one).
-constexpr int kEvery = 5;
+/// The terminal lines of a solve (app/progress_printer.h): the header once the problem is built,
+/// then every 5th Ipopt iteration and the last one (Flush).
+class SolvePrinter : public ProgressPrinter {
+ public:
+  explicit SolvePrinter(std::string file) : file_(std::move(file)) {}
+  void OnStage(const std::string& stage, const std::string& detail) override {
+    ProgressPrinter::OnStage(stage, "invoc solve " + file_ + ": " + detail +
+                                        "\n  iter       objective      inf_pr      inf_du");
+  }
 
-/// ReachingProblem reports what it finds while building (an unreachable goal, options that do
-/// not fit the model) as std::invalid_argument; place the message at the part of the file it
-/// concerns.
-dsl::InputError LocateBuildError(const dsl::ProblemSpec& spec, const std::string& what) {
-  auto starts = [&](const std::string& p) { return what.compare(0, p.size(), p) == 0; };
-  if (starts("task.goal") && spec.goal) return spec.ErrorAt(spec.goal->where, what);
-  if (starts("task.start") && spec.start) return spec.ErrorAt(spec.start->where, what);
-  for (const dsl::CostSpec& c : spec.costs)
-    if (what.find(c.name) != std::string::npos) return spec.ErrorAt(c.where, what);
-  return spec.ErrorAt(spec.root_where, what);
+ private:
+  std::string file_;
+};
+
+void PrintSummary(const pipeline::SolveResult& r, const std::filesystem::path& out) {
+  const solvers::SolveReport& report = r.report;
+  std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
+              report.message.c_str());
+  std::printf("iterations: %d   objective: %.10g   constraint violation: %.2e\n",
+              report.iterations, report.objective, report.constraint_violation);
+  std::printf("time: total %.4f s (setup %.4f s, solver %.4f s, function evaluations %.4f s)\n",
+              r.timing.total_s, r.timing.setup_s, r.timing.solver_s,
+              r.timing.function_evaluations_s);
+  std::printf("nlp: %d variables, %d constraints, Jacobian nnz %ld, Hessian nnz %ld\n",
+              report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
+              report.nlp.hessian_nnz);
+  std::printf("wrote %s/{result.json, trajectory.csv, hand.svg}\n", out.string().c_str());
 }
-
-void PrintIteration(const solvers::IterationInfo& it) {
-  std::printf("%6d%c %15.8e %11.3e %11.3e\n", it.iteration, it.restoration ? 'r' : ' ',
-              it.objective, it.inf_pr, it.inf_du);
-  std::fflush(stdout);
-}
-
-nlohmann::json Array(const std::vector<double>& v) { return nlohmann::json(v); }
 
 int RunSolve(const SolveOptions& opts) {
   namespace fs = std::filesystem;
-  const Clock::time_point t_begin = Clock::now();
+  pipeline::SolveOptions solve_options;  // its clock starts here: total_s includes loading
   // First thing: Ctrl-C stops the solve at the next iteration and the last iterate is written
   // (status interrupted) — also when it comes during loading or set-up, which must not take the
   // default action.
@@ -83,108 +84,30 @@ int RunSolve(const SolveOptions& opts) {
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(
       "solve", out, InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg"});
   if (!folder) return kExitBadInput;
-  // Set-up: the symbols, the transcription and the compiled node functions.
-  const Clock::time_point t_setup = Clock::now();
-  std::unique_ptr<formulation::ReachingProblem> problem;
+
+  SolvePrinter printer(opts.file);
+  pipeline::SolveResult result;
   try {
-    problem = std::make_unique<formulation::ReachingProblem>(reaching);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << LocateBuildError(spec, e.what()).what() << "\n";
+    result = pipeline::Solve(spec, reaching, solve_options,
+                             opts.quiet ? pipeline::SilentObserver() : printer);
+  } catch (const dsl::InputError& e) {  // the problem cannot be built from the file
+    std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
-  const double setup_s = Seconds(t_setup, Clock::now());
-
-  solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(spec);
-  solvers::IterationInfo last;
-  bool last_printed = false;
-  if (!opts.quiet) {
-    std::printf("invoc solve %s: model %s, %d intervals (%s), T = %g s, terms:",
-                opts.file.c_str(), reaching.model.name.c_str(), reaching.intervals,
-                core::SchemeName(reaching.scheme), reaching.duration);
-    const auto w = spec.Weights();
-    for (std::size_t i = 0; i < spec.costs.size(); ++i)
-      std::printf(" %s %g", spec.costs[i].name.c_str(), w[i]);
-    std::printf("\n  iter       objective      inf_pr      inf_du\n");
-    solver_options.progress = [&last, &last_printed](const solvers::IterationInfo& it) {
-      last = it;
-      last_printed = it.iteration % kEvery == 0;
-      if (last_printed) PrintIteration(it);
-      return true;
-    };
-  }
-  const solvers::IpoptSolver solver(solver_options);
-  const solvers::SolveReport report = solver.Solve(problem->transcription().nlp());
-  if (!opts.quiet && !last_printed && report.iterations > 0) PrintIteration(last);
-
-  report::ResultTiming timing;
-  timing.setup_s = setup_s;
-  timing.solver_s = report.timing.solver_s;
-  timing.function_evaluations_s = report.timing.function_evaluations_s;
-  timing.total_s = Seconds(t_begin, Clock::now());
-
-  const std::vector<std::string> names = problem->term_names();
-  nlohmann::json result = report::ResultJson(report, names, spec.Weights(), timing);
-  result["command"] = "solve";
-  result["file"] = opts.file;
-  result["model"] = reaching.model.name;
-  result["scheme"] = core::SchemeName(reaching.scheme);
-  result["intervals"] = reaching.intervals;
-  result["duration"] = reaching.duration;
-  result["regularization"] = reaching.regularization;
-  result["joint_names"] = reaching.model.ActiveJointNames();
-  result["start_q"] = Array(problem->start_q());
-  result["goal_q"] = Array(problem->goal_q());
-  nlohmann::json term_values = nlohmann::json::object(), references = nlohmann::json::object();
-  // The solver's last iterate; the initial guess where it returned none (report.last_iterate).
-  std::vector<double> x = report.x;
-  if (x.empty()) {
-    core::Nlp& nlp = problem->transcription().nlp();
-    x.resize(nlp.num_variables());
-    nlp.InitialGuess(x.data());
-  }
-  const formulation::Motion motion = problem->Extract(x.data());
-  {
-    const auto values = problem->NormalizedTermValues(x.data());
-    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
-      term_values[names[i]] = values[i];
-  }
-  for (std::size_t i = 0; i < names.size() && i < problem->references().size(); ++i)
-    references[names[i]] = problem->references()[i];
-  result["term_values"] = term_values;
-  result["references"] = references;
-
+  if (!opts.quiet) printer.Flush();  // the last iteration, if not yet printed
   try {
-    // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
-    std::vector<std::pair<std::string, std::string>> files = {
-        {"trajectory.csv", report::TrajectoryCsv(motion, reaching.model.ActiveJointNames())},
-        {"hand.svg", report::HandFigureSvg({{"computed", motion}},
-                                   fs::path(opts.file).filename().string() + " (" +
-                                       report.status + ")")}};
-    report::WriteResultSet(out, std::move(files), result);
+    report::WriteSolveResult(out, result, opts.file);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;
   }
-
-  if (!opts.quiet) {
-    std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
-                report.message.c_str());
-    std::printf("iterations: %d   objective: %.10g   constraint violation: %.2e\n",
-                report.iterations, report.objective, report.constraint_violation);
-    std::printf(
-        "time: total %.4f s (setup %.4f s, solver %.4f s, function evaluations %.4f s)\n",
-        timing.total_s, timing.setup_s, timing.solver_s, timing.function_evaluations_s);
-    std::printf("nlp: %d variables, %d constraints, Jacobian nnz %ld, Hessian nnz %ld\n",
-                report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
-                report.nlp.hessian_nnz);
-    std::printf("wrote %s/{result.json, trajectory.csv, hand.svg}\n", out.string().c_str());
-  }
-  if (report.status == solvers::status::kInterrupted) {
-    std::fprintf(stderr, "invoc solve: %s; the last iterate is in %s\n", report.message.c_str(),
+  if (!opts.quiet) PrintSummary(result, out);
+  if (result.status == solvers::status::kInterrupted) {
+    std::fprintf(stderr, "invoc solve: %s; the last iterate is in %s\n", result.message.c_str(),
                  out.string().c_str());
     return 128 + solvers::InterruptSignal();
   }
-  return report.solved() ? kExitSuccess : kExitNotConverged;
+  return result.solved() ? kExitSuccess : kExitNotConverged;
 }
 
 }  // namespace

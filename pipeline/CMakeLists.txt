@@ -15,4 +15,4 @@ target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc metho
 target_sources(invoc_pipeline PRIVATE transfer.cc sweep.cc)
 
 # Clustering, the kitchen pipeline, solve, sparsity, synthesize.
-# target_sources(invoc_pipeline PRIVATE ...)
+target_sources(invoc_pipeline PRIVATE solve.cc cluster.cc synthesize.cc sparsity.cc)
