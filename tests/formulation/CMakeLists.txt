@@ -16,3 +16,14 @@ invoc_test_executable(identify_human_test
 invoc_test_executable(joint_identify_test
   SOURCES recording_smoothing_test.cc joint_identify_test.cc
   LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# The zoo: every registered cost term × every shipped model × every scheme, derivatives against
+# central differences and a converging forward solve (parametrised from the registries).
+invoc_test_executable(reaching_zoo_test
+  SOURCES reaching_zoo_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# Reach postures (formulation/reaching_ik.h).
+invoc_test_executable(reaching_ik_test
+  SOURCES reaching_ik_test.cc
+  LIBS invoc::formulation invoc::dsl)
