@@ -9,6 +9,7 @@ option(INVOC_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON
 option(INVOC_WITH_MPI "Build MPI sweeps when MPI is found" ON)
 option(INVOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(INVOC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/robustness.md)" OFF)
+option(INVOC_WERROR "Warnings are errors (-Werror with -Wall -Wextra): on in CI (.ci/run, scripts/ci-sanitize.sh), off for users, whose newer compilers may warn anew" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Numerical tests run many times slower unoptimised.
@@ -20,6 +21,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+if(INVOC_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(INVOC_SANITIZE)
   # -fno-sanitize-recover: a UBSan finding aborts the test instead of printing and passing.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all

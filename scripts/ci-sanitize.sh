@@ -28,7 +28,7 @@ TARGETS=(problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_fuzz pipeline_
 
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DINVOC_SANITIZE=ON -DINVOC_FUZZ=ON \
-  -DINVOC_BUILD_BENCHMARKS=OFF
+  -DINVOC_BUILD_BENCHMARKS=OFF -DINVOC_WERROR=ON
 cmake --build "$BUILD"
 
 # Leaks are findings too (LeakSanitizer; the suite needs no suppressions).

@@ -270,8 +270,9 @@ TEST(SecurityHostile, FifoInputsAreRefusedWithoutBlocking) {
     EXPECT_LT(seconds, 15.0);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(std::regex_search(r.err, std::regex(c.message))) << r.err;
-    if (!c.file.empty())
+    if (!c.file.empty()) {  // braces: EXPECT_* is an if/else (gcc's -Wdangling-else)
       EXPECT_TRUE(std::regex_search(r.err, std::regex(":[0-9]+:[0-9]+: "))) << r.err;
+    }
   }
 }
 

@@ -17,8 +17,6 @@
 namespace invoc::problems {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Eigen::Vector3d Hand(const models::ArmModel& m, const std::vector<double>& q) {
   const auto p = models::ArmFunctions(m).PointPosition("hand", q);
   return {p[0], p[1], p[2]};
