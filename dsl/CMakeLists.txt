@@ -12,11 +12,13 @@ target_link_libraries(invoc_dsl PUBLIC invoc::models invoc::core yaml-cpp)
 target_compile_definitions(invoc_dsl PRIVATE INVOC_MODEL_DIR="${INVOC_MODEL_DIR}")
 
 # Problem files: schema table, parser and validation, spec -> costs::ReachingSpec + solver options.
-target_sources(invoc_dsl PRIVATE problem_schema.cc problem_loader.cc model_catalog.cc)
+target_sources(invoc_dsl PRIVATE problem_spec.cc problem_schema.cc problem_loader.cc model_catalog.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::formulation invoc::solvers)
 # Transfer files: the robot source block, URDF robots, identify result.json weights.
-target_sources(invoc_dsl PRIVATE robot_source_loader.cc)
+target_sources(invoc_dsl PRIVATE robot_source_parser.cc robot_source_loader.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)
 # Problem-source files (cluster and synthetic-set YAML): dsl/source_loader.h.
 target_sources(invoc_dsl PRIVATE source_loader.cc pipeline_loader.cc)
+# Problem sources by name and the one path from a problem file's source to its recording.
+target_sources(invoc_dsl PRIVATE source_registry.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)

@@ -27,7 +27,8 @@ using models::ArmModel;
 // Schema: allowed keys per map.
 const std::vector<std::string> kTopKeys = {"name",   "description", "parameters", "gravity",
                                            "base",   "joints",      "bodies",     "points",
-                                           "muscles"};
+                                           "muscles",   "transfer"};
+const std::vector<std::string> kTransferKeys = {"start_q", "human_rotation"};
 const std::vector<std::string> kBaseKeys = {"position", "rotation", "rpy"};
 const std::vector<std::string> kJointKeys = {"name",  "dh",    "axis",     "origin",
                                              "rpy",   "offset", "active",  "value",
@@ -88,6 +89,7 @@ class ModelParser {
       }
     }
     if (const YAML::Node muscles = root["muscles"]) ParseMuscles(muscles, &m);
+    if (const YAML::Node t = root["transfer"]) ParseTransfer(t, &m);
     try {
       m.Validate();  // invariants not tied to one node (should not fire after the checks above)
     } catch (const std::invalid_argument& e) {
@@ -158,6 +160,30 @@ class ModelParser {
       if (!vars_.count(name))
         throw ErrorAt(file_, p, "unknown parameter '" + name + "' (override) for this model" +
                                     DidYouMean(name, names));
+    }
+  }
+
+  /// The robot-side defaults of a transfer onto this arm (models::ArmModel::TransferDefaults).
+  void ParseTransfer(const YAML::Node& t, ArmModel* m) {
+    CheckMapKeys(file_, t, "transfer", kTransferKeys);
+    if (const YAML::Node q = t["start_q"]) {
+      // One angle per active joint; whether it lies in the ranges the transfer checks
+      // (problems::ResolveRobotTask, at source.robot.start_q), as for a posture the file gives.
+      m->transfer.start_q = List(q, "transfer.start_q", static_cast<std::size_t>(m->dof()));
+    }
+    if (const YAML::Node r = t["human_rotation"]) {
+      if (!r.IsSequence() || r.size() != 3)
+        throw ErrorAt(file_, r, "transfer.human_rotation: expected 3 rows of 3 numbers");
+      Eigen::Matrix3d R;
+      for (int i = 0; i < 3; ++i) {
+        const auto row = List(r[i], "transfer.human_rotation[" + std::to_string(i) + "]", 3);
+        for (int j = 0; j < 3; ++j) R(i, j) = row[j];
+      }
+      if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0)
+        throw ErrorAt(file_, r, "transfer.human_rotation: not a rotation matrix (orthonormal, "
+                                "det +1)");
+      m->transfer.has_human_rotation = true;
+      m->transfer.human_rotation = R;
     }
   }
 

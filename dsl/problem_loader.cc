@@ -12,7 +12,9 @@
 
 #include "costs/arm_symbols.h"
 #include "dsl/problem_schema.h"
-#include "dsl/robot_source_loader.h"
+#include "dsl/robot_source_parser.h"
+#include "dsl/source_registry.h"
+#include "dsl/yaml_reader.h"
 #include "solvers/bilevel_nested.h"
 #include "problems/path_checks.h"
 
@@ -395,15 +397,7 @@ class ProblemParser {
       throw Error(f, "source.tracking.file: " + (why == "no such file"
                                                      ? "no such file '" + src.file + "'"
                                                      : "'" + src.file + "' " + why));
-    if (t["format"]) {
-      src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
-      // Checked here, not first by identify, so that what validate accepts identify reads.
-      if (src.format != "csv")
-        throw Error(t["format"], "source.tracking.format: " + src.format +
-                                     " recordings are read by cluster and pipeline files "
-                                     "(invoc cluster, invoc pipeline; docs/sources.md); a "
-                                     "problem file's source reads csv");
-    }
+    if (t["format"]) src.format = Enum(t["format"], "source.tracking.format", TrackingFormats());
     if (const YAML::Node c = t["columns"]) {
       Section(c, "source.tracking.columns");
       ColumnMapSpec map;
@@ -416,6 +410,22 @@ class ProblemParser {
         throw Error(c, "source.tracking.columns: a column map goes with format csv");
       src.columns = map;
     }
+    if (src.format == "tum-kitchen") {
+      // The TUM keys as a cluster file's (dsl/source_registry.h: one parser); the recording
+      // is read by the source registry's loader (dsl::LoadSourceRecording).
+      NodeReader reader(file_, directory_);
+      ParseTumKitchenKeys(reader, t, "source.tracking", &src.tum);
+      if (const YAML::Node g = t["segment"]) {
+        src.segment = String(g, "source.tracking.segment");
+        src.segment_where = LocationOf(g);
+      }
+      spec->source = src;
+      return;
+    }
+    for (const char* k : {"segment", "joints", "heading", "segmentation", "label", "label_column",
+                          "speed", "min_duration", "shoulder_origin", "rest_window"})
+      if (t[k])
+        throw Error(t[k], std::string("source.tracking.") + k + ": only with format tum-kitchen");
     if (t["length_unit"])
       src.length_unit = Enum(t["length_unit"], "source.tracking.length_unit", LengthUnits());
     if (t["time_unit"])
@@ -520,16 +530,6 @@ void CheckEndpoint(const ProblemSpec& spec, const EndpointSpec& e, const std::st
 }
 
 }  // namespace
-
-std::vector<double> ProblemSpec::Weights() const {
-  std::vector<double> w;
-  for (const CostSpec& c : costs) w.push_back(c.weight ? *c.weight : 1.0 / costs.size());
-  return w;
-}
-
-InputError ProblemSpec::ErrorAt(const Location& where, const std::string& message) const {
-  return InputError(file, where.line, where.column, message);
-}
 
 ProblemSpec ParseProblem(const std::string& yaml_text, const std::string& file_label,
                          const std::string& directory, const costs::CostRegistry& registry) {

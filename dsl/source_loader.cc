@@ -12,6 +12,8 @@
 #include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
 #include "dsl/yaml_guard.h"
+#include "dsl/source_registry.h"
+#include "dsl/yaml_reader.h"
 #include "core/work_budget.h"
 #include "problems/path_checks.h"
 
@@ -27,140 +29,7 @@ constexpr int kMaxClusters = 1000;
 constexpr int kMaxWindow = 1000000;
 constexpr int kMaxThreads = 256;
 
-/// Typed scalar access with errors at the node.
-class Reader {
- public:
-  Reader(std::string file, std::string directory)
-      : file_(std::move(file)), dir_(std::move(directory)) {}
-
-  const std::string& file() const { return file_; }
-
-  void Keys(const YAML::Node& n, const std::string& where, const std::vector<std::string>& ok) {
-    CheckMapKeys(file_, n, where, ok);
-  }
-  double Number(const YAML::Node& n, const std::string& where) const {
-    if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a number");
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw ErrorAt(file_, n, where + ": expected a number, got '" + n.Scalar() + "'");
-    }
-    // yaml-cpp reads .inf and .nan; no option of these files means either.
-    if (!std::isfinite(v))
-      throw ErrorAt(file_, n, where + ": expected a finite number, got '" + n.Scalar() + "'");
-    return v;
-  }
-  double Positive(const YAML::Node& n, const std::string& where) const {
-    const double v = Number(n, where);
-    if (!(v > 0)) throw ErrorAt(file_, n, where + ": must be > 0");
-    return v;
-  }
-  double NonNegative(const YAML::Node& n, const std::string& where) const {
-    const double v = Number(n, where);
-    if (!(v >= 0)) throw ErrorAt(file_, n, where + ": must be >= 0");
-    return v;
-  }
-  int Integer(const YAML::Node& n, const std::string& where) const {
-    const double v = Number(n, where);
-    // Range first: casting a double outside int's range is undefined behaviour.
-    if (!(std::fabs(v) <= 1e9) || v != std::floor(v))
-      throw ErrorAt(file_, n,
-                    where + ": expected an integer (|n| <= 1e9), got '" + n.Scalar() + "'");
-    return static_cast<int>(v);
-  }
-  /// An integer in [lo, hi] (docs/sources.md lists each key's range).
-  int IntegerIn(const YAML::Node& n, const std::string& where, int lo, int hi) const {
-    const int v = Integer(n, where);
-    if (v < lo || v > hi)
-      throw ErrorAt(file_, n, where + ": must be in " + std::to_string(lo) + ".." +
-                                  std::to_string(hi) + ", got " + n.Scalar());
-    return v;
-  }
-  /// A number in (0, hi] or [0, hi] (rates, durations).
-  double PositiveUpTo(const YAML::Node& n, const std::string& where, double hi,
-                      const std::string& unit) const {
-    return AtMost(Positive(n, where), n, where, hi, unit);
-  }
-  double NonNegativeUpTo(const YAML::Node& n, const std::string& where, double hi,
-                         const std::string& unit) const {
-    return AtMost(NonNegative(n, where), n, where, hi, unit);
-  }
-  double AtMost(double v, const YAML::Node& n, const std::string& where, double hi,
-                const std::string& unit) const {
-    if (v > hi)
-      throw ErrorAt(file_, n, where + ": at most " + Short(hi) + " " + unit + ", got " + n.Scalar());
-    return v;
-  }
-  static std::string Short(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-  }
-  /// A random seed: an integer in 0..2^53 (every such double is exact).
-  std::uint64_t Seed(const YAML::Node& n, const std::string& where) const {
-    const double v = NonNegative(n, where);
-    if (v > 9007199254740992.0 || v != std::floor(v))
-      throw ErrorAt(file_, n,
-                    where + ": expected an integer in 0..2^53, got '" + n.Scalar() + "'");
-    return static_cast<std::uint64_t>(v);
-  }
-  bool Bool(const YAML::Node& n, const std::string& where) const {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      throw ErrorAt(file_, n, where + ": expected true or false");
-    }
-  }
-  std::string String(const YAML::Node& n, const std::string& where) const {
-    if (!n.IsScalar()) throw ErrorAt(file_, n, where + ": expected a string");
-    return n.Scalar();
-  }
-  std::string Enum(const YAML::Node& n, const std::string& where,
-                   const std::vector<std::string>& allowed) const {
-    const std::string v = String(n, where);
-    if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
-    std::string list;
-    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw ErrorAt(file_, n, where + ": unknown value '" + v + "' (allowed: " + list + ")" +
-                                DidYouMean(v, allowed));
-  }
-  std::vector<double> Numbers(const YAML::Node& n, const std::string& where,
-                              std::size_t size = 0) const {
-    if (!n.IsSequence()) throw ErrorAt(file_, n, where + ": expected a list of numbers");
-    if (size && n.size() != size)
-      throw ErrorAt(file_, n, where + ": expected " + std::to_string(size) + " numbers, got " +
-                                  std::to_string(n.size()));
-    std::vector<double> v;
-    for (std::size_t i = 0; i < n.size(); ++i)
-      v.push_back(Number(n[i], where + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  problems::Point3 Point(const YAML::Node& n, const std::string& where) const {
-    const auto v = Numbers(n, where, 3);
-    return {v[0], v[1], v[2]};
-  }
-  /// A path relative to the file's folder that must name a regular file (`folder` false) or a
-  /// folder: a FIFO or device there would block or never end a read.
-  std::string Path(const YAML::Node& n, const std::string& where, bool folder) const {
-    const std::string s = String(n, where);
-    const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(dir_) / s;
-    if (folder) {
-      std::error_code ec;
-      if (problems::HasNulByte(p) || !fs::is_directory(p, ec) || ec)
-        throw ErrorAt(file_, n, where + ": no such folder '" + s + "'");
-    } else if (const std::string why = problems::NotRegularFileReason(p); !why.empty()) {
-      throw ErrorAt(file_, n, where + (why == "no such file" ? ": no such file '" + s + "'"
-                                                             : ": '" + s + "' " + why));
-    }
-    return p.lexically_normal().string();
-  }
-
- private:
-  std::string file_, dir_;
-};
-
-void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& where,
+void ParseClusterOptions(NodeReader& r, const YAML::Node& c, const std::string& where,
                          problems::ClusterOptions* o, double* rate, bool allow_tracking) {
   std::vector<std::string> keys = {"k",      "k_range",        "method",   "window",
                                    "seed",   "normalize_start", "restarts", "max_iterations",
@@ -210,7 +79,7 @@ void ParseClusterOptions(Reader& r, const YAML::Node& c, const std::string& wher
 problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
                                                     const std::string& directory,
                                                     const YAML::Node& t) {
-  Reader r(file, directory);
+  NodeReader r(file, directory);
   const std::string w = "source.tracking";
   r.Keys(t, w,
          {"format", "file", "files", "folder", "columns", "length_unit", "time_unit", "rate",
@@ -243,40 +112,7 @@ problems::TrackingSourceOptions ParseTrackingSource(const std::string& file,
       if (!problems::IsRegularFile(fs::path(o.folder) / "poses.csv"))
         throw ErrorAt(file, f, w + ".folder: no poses.csv in '" + f.Scalar() + "'");
     }
-    if (t["joints"]) {
-      const YAML::Node j = t["joints"];
-      r.Keys(j, w + ".joints", {"hand", "elbow", "shoulder", "left_shoulder"});
-      if (j["hand"]) k.hand_joint = r.String(j["hand"], w + ".joints.hand");
-      if (j["elbow"]) k.elbow_joint = r.String(j["elbow"], w + ".joints.elbow");
-      if (j["shoulder"]) k.shoulder_joint = r.String(j["shoulder"], w + ".joints.shoulder");
-      if (j["left_shoulder"])
-        k.left_shoulder_joint = r.String(j["left_shoulder"], w + ".joints.left_shoulder");
-    }
-    if (t["heading"] && !(t["heading"].IsScalar() && t["heading"].Scalar() == "auto"))
-      k.heading_deg = r.Number(t["heading"], w + ".heading");
-    if (t["length_unit"]) k.length_scale = length_scale(t["length_unit"]);
-    if (t["time_unit"]) k.time_scale = time_scale(t["time_unit"]);
-    if (t["segmentation"])
-      k.segmentation = problems::ParseSegmentation(
-          r.Enum(t["segmentation"], w + ".segmentation", {"auto", "labels", "speed"}));
-    if (t["label"]) k.label = r.String(t["label"], w + ".label");
-    if (t["label_column"]) k.label_column = r.String(t["label_column"], w + ".label_column");
-    if (t["speed"]) {
-      const YAML::Node s = t["speed"];
-      r.Keys(s, w + ".speed", {"low", "high", "smoothing"});
-      if (s["low"]) k.speed_low = r.Positive(s["low"], w + ".speed.low");
-      if (s["high"]) k.speed_high = r.Positive(s["high"], w + ".speed.high");
-      if (s["smoothing"])
-        k.smoothing = r.IntegerIn(s["smoothing"], w + ".speed.smoothing", 0, 100000);
-    }
-    if (t["min_duration"])
-      k.min_duration = r.NonNegativeUpTo(t["min_duration"], w + ".min_duration", 3600, "s");
-    if (t["shoulder_origin"])
-      k.shoulder_origin = problems::ParseShoulderOrigin(
-          r.Enum(t["shoulder_origin"], w + ".shoulder_origin", {"frame", "mean", "median"}));
-    if (t["rest_window"])
-      k.rest_window = r.NonNegativeUpTo(t["rest_window"], w + ".rest_window", 3600, "s");
-    if (t["rate"]) k.rate = r.NonNegativeUpTo(t["rate"], w + ".rate", 10000, "Hz");
+    ParseTumKitchenKeys(r, t, w, &k);
     return o;
   }
   o.format = t["columns"] ? problems::TrackingFormat::kColumns
@@ -325,7 +161,7 @@ ClusterFileSpec ParseClusterFile(const std::string& text, const std::string& lab
                                  const std::string& directory,
                                  const std::vector<std::string>& extra_keys) {
   const YAML::Node root = LoadYamlString(text, label);
-  Reader r(label, directory);
+  NodeReader r(label, directory);
   ClusterFileSpec spec;
   spec.file = label;
   spec.directory = directory;
@@ -373,7 +209,7 @@ ClusterFileSpec LoadClusterFile(const std::string& path) {
 SynthFileSpec LoadSynthFile(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
-  Reader r(path, dir);
+  NodeReader r(path, dir);
   SynthFileSpec out;
   out.file = path;
   out.directory = dir;

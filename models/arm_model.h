@@ -107,6 +107,15 @@ struct ArmModel {
   double muscle_regularization = 0.0;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< in B (m/s²)
   std::map<std::string, double> parameters;
+  /// The model file's `transfer:` block (docs/models.md): what a transfer onto this arm as a
+  /// robot assumes where the transfer file does not say. `start_q`: the start posture (rad,
+  /// active joints; empty: the joint zero clamped into the ranges). `human_rotation`: R_BH from
+  /// the human-arm frame to this base frame, the rotation of `source: icub:` (identity: none).
+  struct TransferDefaults {
+    std::vector<double> start_q;
+    bool has_human_rotation = false;
+    Eigen::Matrix3d human_rotation = Eigen::Matrix3d::Identity();
+  } transfer;
 
   /// Number of active joints (the length of q).
   int dof() const;

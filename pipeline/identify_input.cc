@@ -5,38 +5,16 @@
 
 #include <Eigen/Core>
 
+#include "dsl/source_registry.h"
 #include "models/inverse_kinematics.h"
 
 namespace invoc::pipeline {
 
 void LoadTrackingSource(const dsl::ProblemSpec& spec, problems::Trajectory* trajectory,
                         models::Recording* recording) {
-  const dsl::SourceSpec& src = *spec.source;
-  if (src.format != "csv")
-    throw spec.ErrorAt(src.where, "source.tracking.format: '" + src.format +
-                                      "' is not yet available for identify (use csv)");
-  if (src.columns) {
-    problems::ColumnMap map;
-    map.time = src.columns->time;
-    for (int k = 0; k < 3; ++k) map.hand[k] = src.columns->hand[k];
-    if (!src.columns->elbow.empty())
-      for (int k = 0; k < 3; ++k) map.elbow[k] = src.columns->elbow[k];
-    map.length_scale = problems::LengthScale(src.length_unit);
-    map.time_scale = src.time_unit == "ms" ? 1e-3 : 1.0;
-    *trajectory = problems::ReadMappedCsv(src.file, map);
-  } else {
-    *trajectory = problems::ReadTrajectoryCsv(src.file);
-  }
-  try {
-    *recording = trajectory->ToRecording(src.rate);
-  } catch (const std::invalid_argument& e) {
-    throw spec.ErrorAt(src.where, "source.tracking: " + std::string(e.what()) +
-                                      " (source.tracking.rate)");
-  }
-  if (recording->t.size() < 4)
-    throw spec.ErrorAt(src.file_where, "source.tracking.file: at least 4 samples are needed, " +
-                                           src.file + " has " +
-                                           std::to_string(recording->t.size()));
+  dsl::SourceRecording source = dsl::LoadSourceRecording(spec);  // dsl/source_registry.h
+  *trajectory = std::move(source.trajectory);
+  *recording = std::move(source.recording);
 }
 
 IdentifyEndpoints ResolveIdentifyEndpoints(const models::ArmModel& model,

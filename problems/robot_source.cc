@@ -98,11 +98,12 @@ double ArmReach(const models::ArmModel& model, const std::vector<double>& q_in,
 }
 
 std::vector<double> DefaultStartPosture(const models::ArmModel& model) {
-  std::vector<double> q = ClampedZero(model);
-  const std::vector<std::string> icub = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw",
-                                         "elbow"};
-  if (model.ActiveJointNames() == icub) q = {-30 * kPi / 180, 30 * kPi / 180, 0.0, 45 * kPi / 180};
-  return q;
+  // The model file's transfer.start_q (the iCub arm's: models/data/icub-arm.yaml), while it has
+  // one angle per active joint (a file whose `active` flags were changed has not).
+  if (!model.transfer.start_q.empty() &&
+      static_cast<int>(model.transfer.start_q.size()) == model.dof())
+    return model.transfer.start_q;
+  return ClampedZero(model);
 }
 
 void ReadHumanPath(const std::string& path, HumanReach* reach) {

@@ -95,9 +95,9 @@ Eigen::Vector3d ShoulderCentre(const models::ArmModel& model, const std::vector<
 double ArmReach(const models::ArmModel& model, const std::vector<double>& q = {},
                 const std::string& hand_point = "hand");
 
-/// A start posture for reaching: the model's joint zero clamped into each range; for the iCub arm
-/// (its joint names) the posture (−30°, 30°, 0°, 45°) of shoulder pitch, roll, yaw and elbow,
-/// the forearm in front of the body.
+/// A start posture for reaching: the model file's `transfer.start_q` where it has one (the iCub
+/// arm's (−30°, 30°, 0°, 45°) of shoulder pitch, roll, yaw and elbow, the forearm in front of the
+/// body), else the model's joint zero clamped into each range.
 std::vector<double> DefaultStartPosture(const models::ArmModel& model);
 
 /// Reads the hand path (and `t`, where present) of a trajectory CSV: a header row with

@@ -20,6 +20,16 @@ parameters:
 
 gravity: [0, 0, -9.81]
 
+# What a transfer onto this arm assumes where the transfer file does not say (docs/transfer.md):
+# the start posture of shoulder pitch, roll, yaw and elbow (the forearm in front of the body),
+# and the rotation of `source: icub:` from the human-arm frame (x forward, y left, z up) to the
+# iCub root frame (x backward, y right, z up).
+transfer:
+  start_q: [-30 * pi / 180, 30 * pi / 180, 0, 45 * pi / 180]
+  human_rotation: [[-1, 0, 0],
+                   [0, -1, 0],
+                   [0, 0, 1]]
+
 base:                          # H0
   rotation: [[0, -1, 0],
              [0, 0, -1],

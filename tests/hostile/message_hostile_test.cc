@@ -135,24 +135,21 @@ TEST(MessageHostile, IpoptOptionsAreCheckedByValidate) {
            {kValidate}, "17:17", "solver.ipopt.tol: expected a number or a string"});
 }
 
-TEST(MessageHostile, TumKitchenSourceInAProblemFileIsRefusedByValidate) {
-  // Once accepted by validate and refused only by identify ("not yet available").
+TEST(MessageHostile, TumKitchenSourceInAProblemFileIsReadByIdentify) {
+  // Once accepted by validate and refused only by identify ("not yet available"); then refused
+  // by validate too. Now every format the schema accepts is read (dsl/source_registry.h, issue
+  // 14): validate accepts the file and identify reads the poses file, whose error names it.
   const std::string text =
       "model: human-arm\ndiscretization: { intervals: 10 }\n"
       "source:\n  tracking: { file: poses.csv, format: tum-kitchen }\ncosts: [hand_jerk]\n";
   TestFolder dir;
   WriteFile(dir / "poses.csv", "t\n");
   WriteFile(dir / "case.yaml", text);
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"validate", "case.yaml"},
-        std::vector<std::string>{"identify", "case.yaml", "--out", "out"}}) {
-    const BoundedRun r = InvocBounded(args, dir.path());
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find("case.yaml:4:40: source.tracking.format: tum-kitchen recordings are "
-                         "read by cluster and pipeline files"),
-              std::string::npos)
-        << r.err;
-  }
+  const BoundedRun v = InvocBounded({"validate", "case.yaml"}, dir.path());
+  EXPECT_EQ(v.status, 0) << v.err;
+  const BoundedRun r = InvocBounded({"identify", "case.yaml", "--out", "out"}, dir.path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("poses.csv:1: "), std::string::npos) << r.err;
 }
 
 // --- places in the user's file, not in the shipped model ---------------------------------------

@@ -1,0 +1,165 @@
+// The plain values of a parsed problem file (dsl::ProblemSpec and its blocks). Nothing here
+// reads YAML or builds anything: the parser (dsl/problem_loader.h), the robot-source block
+// parser (dsl/robot_source_parser.h) and the source registry (dsl/source_registry.h) all
+// produce or read these values, so each of them includes this header rather than one another
+// (the problem_loader <-> robot_source_loader include cycle of issue 14).
+#ifndef INVOC_DSL_PROBLEM_SPEC_H_
+#define INVOC_DSL_PROBLEM_SPEC_H_
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/transcription.h"
+#include "costs/cost_registry.h"
+#include "dsl/model_loader.h"
+#include "dsl/yaml_error.h"
+#include "problems/robot_source.h"
+#include "problems/tum_kitchen.h"
+
+namespace invoc::dsl {
+
+/// A place in the problem file (1-based; 0: unknown), for errors found after parsing.
+struct Location {
+  int line = 0;
+  int column = 0;
+};
+
+/// Start or goal of the task: joint angles, or a position of a named point.
+struct EndpointSpec {
+  std::vector<double> q;         ///< rad, active joints in model order; empty for a position
+  std::vector<double> position;  ///< m, base frame; empty for joint angles
+  std::string point = "hand";
+  Location where;    ///< the endpoint's map
+  Location values;   ///< the q or position list
+  bool is_position() const { return q.empty(); }
+};
+
+/// One cost term as the file gives it.
+struct CostSpec {
+  std::string name;
+  costs::TermOptions options;     ///< term options, registry defaults filled in
+  std::optional<double> weight;   ///< nullopt: the default 1/n
+  std::optional<double> reference;  ///< nullopt: 'auto'
+  Location where;  ///< the term's key (or list entry)
+};
+
+/// The column map of a generic CSV file (`source.tracking.columns`).
+struct ColumnMapSpec {
+  std::string time;                ///< "" : no time column
+  std::vector<std::string> hand;   ///< 3 names
+  std::vector<std::string> elbow;  ///< 3 names, or empty
+  Location where;
+};
+
+/// The `source: robot:` / `source: icub:` block of a transfer file (dsl/robot_source_loader.h).
+struct RobotSourceSpec {
+  problems::RobotSourceOptions options;
+  std::string weights_file;               ///< identify result.json the weights came from, or ""
+  std::string human_model = "human-arm";  ///< for the human reach (default scale)
+  std::string base_link, tip_link, elbow_link;  ///< a URDF robot's chain and elbow link
+  std::map<std::string, Location> where;  ///< option key (RobotSourceError::key) → place
+};
+
+/// The `transfer:` block: duration search, controller and safety margins.
+struct TransferSpec {
+  double rate = 100.0;            ///< Hz, controller rate of the sampled reference
+  double kp = 20.0;               ///< 1/s, P gain of the simulated joint controller
+  double duration_factor = 1.25;  ///< growth of T per round of the duration search
+  double max_duration = 30.0;     ///< s
+  double velocity_margin = 0.01;  ///< accept when peak |q̇|/limit < 1 − margin
+  double joint_margin = 0.1;      ///< deg: the OCP's joint ranges shrunk by this at both ends
+  double settle = 1.0;            ///< s simulated after the reference has stopped
+  Location where;
+};
+
+/// The `source:` block (identify, transfer): `tracking` (dsl/source_registry.h), robot, icub.
+struct SourceSpec {
+  std::string kind;      ///< "tracking"
+  std::string file;      ///< path resolved against the problem file's folder
+  std::string format = "csv";
+  std::optional<ColumnMapSpec> columns;  ///< nullopt: the trajectory.csv column names
+  std::string length_unit = "m";         ///< m | cm | mm (column-mapped files)
+  std::string time_unit = "s";           ///< s | ms (column-mapped files)
+  double rate = 0.0;                     ///< Hz for files without a time column; 0: not given
+  Location where;
+  Location file_where;  ///< the `file` value
+  /// format tum-kitchen: the TUM keys (docs/sources.md; poses_file is `file`'s name, labels.csv
+  /// next to it) and which of the file's reaches is the recording: `segment`, an index from 0
+  /// or a segment name "<first>-<last>" ("": the file must hold exactly one reach).
+  problems::TumKitchenOptions tum;
+  std::string segment;
+  Location segment_where;
+  std::optional<RobotSourceSpec> robot;  ///< kinds robot and icub (transfer)
+};
+
+/// The `identify:` block.
+struct IdentifySpec {
+  std::string method = "kkt";     ///< kkt | nested | nested-gradient
+  std::string distance = "path";  ///< path | time
+  bool match_elbow = false;
+  std::string nlopt_algorithm;    ///< "" : the method's default
+  int max_evaluations = 300;
+  double max_time = -1.0;  ///< nested methods: wall-clock limit of the outer loop (s); < 0: none
+  /// "costs" (the costs' weights), "equal", or "map" (initial_weight_map, others 0).
+  std::string initial_weights = "costs";
+  std::map<std::string, double> initial_weight_map;
+  int path_fit_degree = 12;
+  Location where;
+  /// Polynomial smoothing of the recording before it is compared and before start and goal are
+  /// taken from it (formulation/recording_smoothing.h): degree d (0: none), rest ends.
+  int smoothing = 10;
+  bool smoothing_rest_ends = true;
+};
+
+/// The `solver:` block.
+struct SolverSpec {
+  std::map<std::string, std::string> ipopt;  ///< passed through as text
+  int max_iter = -1;                         ///< < 0: Ipopt's default
+  double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
+  double max_wall_time = -1.0;               ///< s, per solve; < 0: none
+  int print_level = 0;
+};
+
+/// A parsed, validated problem file. Plain values: nothing is built yet.
+struct ProblemSpec {
+  std::string file;       ///< the file as named (for messages)
+  std::string directory;  ///< its folder; relative paths in the file are resolved against it
+  std::string description;
+
+  std::string model;       ///< name or path as written
+  std::string model_path;  ///< resolved model file
+  ParameterOverrides parameters;
+  std::map<std::string, Location> parameter_locations;
+  Location model_where;
+
+  int intervals = 50;
+  core::Scheme scheme = core::Scheme::kTrapezoidal;
+  std::optional<double> duration;  ///< s; required for solve
+  Location discretization_where;
+  Location intervals_where;  ///< the `intervals` value (unset: the default N)
+
+  std::optional<EndpointSpec> start, goal;
+  Location task_where;
+
+  std::vector<CostSpec> costs;
+  double regularization = 1e-4;
+  bool joint_bounds = true;
+  bool velocity_bounds = true;
+  SolverSpec solver;
+  std::optional<SourceSpec> source;
+  std::optional<IdentifySpec> identify;
+  std::optional<TransferSpec> transfer;
+
+  Location root_where;
+
+  /// The weight of each term: as given, or 1/n for a term without one.
+  std::vector<double> Weights() const;
+  /// An InputError at a location of this file.
+  InputError ErrorAt(const Location& where, const std::string& message) const;
+};
+
+}  // namespace invoc::dsl
+
+#endif  // INVOC_DSL_PROBLEM_SPEC_H_
