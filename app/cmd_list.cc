@@ -10,7 +10,8 @@
 #include "costs/cost_registry.h"
 #include "dsl/model_catalog.h"
 #include "dsl/model_loader.h"
-#include "dsl/problem_schema.h"
+#include "dsl/source_registry.h"
+#include "pipeline/method_registry.h"
 
 namespace invoc::app {
 namespace {
@@ -32,9 +33,30 @@ void PrintSchemes() {
     std::printf("  %-16s order %d\n", name.c_str(), core::SchemeOrder(core::ParseScheme(name)));
 }
 
-void PrintList(const char* title, const std::vector<std::string>& names) {
-  std::cout << title << "\n";
-  for (const std::string& n : names) std::cout << "  " << n << "\n";
+/// A method option's default as the option table gives it.
+std::string DefaultText(const pipeline::MethodOption& o) {
+  if (o.default_value.is_text) return o.default_value.text.empty() ? "''" : o.default_value.text;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", o.default_value.number);
+  return buf;
+}
+
+void PrintSources() {
+  std::cout << "problem sources (dsl/source_registry.h; source.tracking by its format)\n";
+  for (const dsl::SourceInfo& s : dsl::SourceRegistry::Builtin().All())
+    std::printf("  %-16s %s\n  %-16s   %s; read by %s\n", s.name.c_str(), s.doc.c_str(), "",
+                s.written.c_str(), s.commands.c_str());
+}
+
+void PrintMethods() {
+  std::cout << "identification methods (identify.method; options: name (type, default): doc)\n";
+  for (const std::string& name : pipeline::MethodNames()) {
+    const pipeline::MethodInfo* m = pipeline::FindMethod(name);
+    std::printf("  %-16s %s\n", name.c_str(), m->doc.c_str());
+    for (const pipeline::MethodOption& o : m->options)
+      std::printf("      %s (%s, %s): %s\n", o.name.c_str(), pipeline::OptionTypeName(o.type),
+                  DefaultText(o).c_str(), o.doc.c_str());
+  }
 }
 
 int RunList(const std::string& what) {
@@ -42,9 +64,8 @@ int RunList(const std::string& what) {
   if (all || what == "costs") PrintCosts();
   if (all || what == "models") PrintModels();
   if (all || what == "schemes") PrintSchemes();
-  if (all || what == "sources") PrintList("problem sources (source.<kind>)", dsl::SourceKinds());
-  if (all || what == "methods")
-    PrintList("identification methods (identify.method)", dsl::IdentifyMethods());
+  if (all || what == "sources") PrintSources();
+  if (all || what == "methods") PrintMethods();
   return kExitSuccess;
 }
 
