@@ -14,7 +14,12 @@
 # from run to run (timings, the `files` manifest of sizes and hashes); in all of them the case's
 # output folder reads OUT and the repository root SRC. The test applies the same normalisation
 # to its own run before comparing (the dropped keys are in tests/data/golden/volatile-keys.txt).
-# The binary must read its models from this repository's models/data (the build's default).
+# The binary reads its models from its build's models/data, or from INVOC_MODEL_DIR. The
+# binary of f7d661f refuses today's models/data/icub-arm.yaml (its `transfer:` block came
+# later); to capture from it again, give it f7d661f's model files:
+#   git archive f7d661f models/data | tar -x -C /tmp/m && INVOC_MODEL_DIR=/tmp/m/models/data \
+#     scripts/capture-golden.sh /path/to/old/invoc
+# (the one message that names the model folder, bad-negative-mass's, then names /tmp/m).
 set -euo pipefail
 invoc=$(realpath "${1:?usage: scripts/capture-golden.sh INVOC [CASE...]}")
 shift

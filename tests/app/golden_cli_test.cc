@@ -25,8 +25,9 @@
 // relative is 5 times the largest measured spread and still far below every printed or
 // meaningful digit (Ipopt's tolerances are 1e-8 and 1e-10), so a changed formula, default or
 // iteration shows while a reordered floating-point sum does not. Integers are compared exactly;
-// the few numbers measured not to reproduce at all (an infeasible, not accepted transfer round)
-// have their own measured tolerance in tests/data/golden/tolerances.txt.
+// the few numbers measured not to reproduce at that level (transfer-cupboard's infeasible,
+// not accepted first round and its goal residuals of 5e-8 mm) have their own measured
+// tolerances in tests/data/golden/tolerances.txt.
 #include <gtest/gtest.h>
 
 #include <algorithm>
