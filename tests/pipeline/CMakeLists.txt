@@ -3,3 +3,9 @@
 invoc_test_executable(method_registry_test
   SOURCES method_registry_test.cc
   LIBS invoc::pipeline)
+
+# The sweep use case in-process: the test's own method (test_method.h) through the sweep's
+# forked workers from several starts, against the single identify; the caller's journal protocol.
+invoc_test_executable(pipeline_sweep_test
+  SOURCES sweep_test.cc
+  LIBS invoc::pipeline)
