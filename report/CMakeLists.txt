@@ -12,8 +12,9 @@ target_include_directories(invoc_report PUBLIC ${INVOC_ROOT})
 target_link_libraries(invoc_report PUBLIC invoc::pipeline invoc::formulation invoc::solvers invoc::core
                                           nlohmann_json::nlohmann_json)
 
-# The files of solve, cluster, synth and sparsity.
-target_sources(invoc_report PRIVATE solve_result.cc cluster_result.cc synth_result.cc sparsity_result.cc)
+# The files of solve, cluster, synth, sparsity and the kitchen pipeline.
+target_sources(invoc_report PRIVATE solve_result.cc cluster_result.cc synth_result.cc sparsity_result.cc
+                                    kitchen_pipeline_result.cc)
 
 # The files of identify and the joint identification.
 target_sources(invoc_report PRIVATE identify_result.cc)
