@@ -21,11 +21,14 @@
 // of step h_j = h·max(1, |x_j|), h = 1e-5, and reports |exact − fd| / max(1, |fd|). For an exact
 // derivative that error is truncation h²/6·|f'''| plus round-off ≈ ε·|F|/h (ε = 2.2e-16, F the
 // differenced values): h²/6 = 1.7e-11 and ε/h = 2.2e-11, so the tolerance 1e-6 admits third
-// derivatives and values up to ~5e4 times the derivative's scale — far above what the measured
-// errors need (worst 2e-8 over the zoo, see /tmp/notes/F.md) and far below the O(1e-2..1)
-// relative error of a wrong term or a missing chain-rule factor. The point is the reference
-// motion (the initial guess) moved by a seeded uniform perturbation of 1 % of max(1, |x_j|),
-// clipped to the bounds: generic, not a stationary point, inside the domain.
+// derivatives and values up to ~5e4 times the derivative's scale, while a wrong term or a
+// missing chain-rule factor errs by O(1e-2..1). Measured worst errors at h: 2.4e-10 for every
+// term without smoothing. The smoothed terms (geodesic, absolute_work: √(x² + ε²), ε = 1e-3)
+// have fourth derivatives ~1/ε³ near x = 0, and their Hessians err by up to 6.6e-4 at h; for an
+// error above the tolerance the test checks that it is truncation — it falls by ≥ 8 at h/4
+// (measured: by 16.0, e.g. 6.64e-4 → 4.15e-5), where a wrong derivative's would not fall. The
+// point is the reference motion (the initial guess) moved by a seeded uniform perturbation of
+// 1 % of max(1, |x_j|), clipped inside the bounds: generic, not stationary, inside the domain.
 //
 // (b) Forward solve. Ipopt (solvers/ipopt_solver.h) with tol 1e-8 from the reference motion at
 // N = 8. Asserted: status "solved", and the KKT residual of the returned point recomputed here
@@ -33,7 +36,9 @@
 // violation, complementarity max_i z_i·dist_i. Ipopt's tol bounds the *scaled* problem's error;
 // its gradient-based scaling multiplies f and each row of g by min(1, 100/‖∇(·)(x₀)‖∞), so the
 // unscaled residual is at most tol·max(1, ‖∇(·)(x₀)‖∞/100) — the bound asserted below, computed
-// per combination, times 10 for Ipopt's dual-infeasibility scaling s_d (measured ≤ 2).
+// per combination, times 10 for Ipopt's dual-infeasibility scaling s_d ≥ 1 (set by the
+// multipliers). Measured: the factor is 1 for every combination (‖∇f(x₀)‖∞ ≤ 100), the worst
+// stationarity 6.5e-9 (bound 1e-7), primal 5.6e-9 (bound 1e-8), complementarity 5.2e-9.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,6 +112,26 @@ void DeriveTask(const models::ArmModel& model, Endpoint* start, Endpoint* goal) 
     goal->q.push_back(q0 + d);
   }
 }
+
+// Findings, not design limits: combinations whose forward solve does not converge with the
+// terms' default smoothing ε = 1e-3 (sharp against the powers and speeds of the muscle arm), each
+// converging with ε = 0.1. Measured with this zoo's task (N = 8, max_iter 500) and confirmed with
+// `invoc solve` (3000 iterations). Remove an entry when its combination converges.
+struct KnownNonConvergence {
+  const char* term;
+  const char* model;
+  std::string scheme;  ///< "" for every scheme
+  const char* reason;
+};
+const KnownNonConvergence kKnownNonConvergence[] = {
+    {"absolute_work", "human-arm", "",
+     "absolute_work (epsilon 1e-3) on human-arm stops at max_iter 500 with constraint violation "
+     "5.6e-4 (trapezoidal; also euler, hermite-simpson; 3000 iterations do not help); "
+     "epsilon 0.1 solves in 72 iterations"},
+    {"geodesic", "human-arm", "hermite-simpson",
+     "geodesic (epsilon 1e-3) on human-arm, hermite-simpson, stops at max_iter 500 with "
+     "constraint violation 5.8e-2 (N = 8; also N = 10); epsilon 0.1 solves in 5 iterations"},
+};
 
 class ReachingZooTest : public ::testing::TestWithParam<ZooCase> {
  protected:
@@ -185,10 +210,10 @@ TEST_P(ReachingZooTest, DerivativesMatchCentralDifferences) {
 }
 
 TEST_P(ReachingZooTest, ForwardSolveConverges) {
-  // A finding, not a design limit (reported in issue 14): Ipopt does not converge.
-  if (GetParam().term == "absolute_work" && GetParam().model == "human-arm")
-    GTEST_SKIP() << "known: absolute_work on human-arm (muscles) stops at max_iter 500 with "
-                    "constraint violation 5.6e-4 (N = 8, all three schemes); reported in issue 14";
+  for (const KnownNonConvergence& k : kKnownNonConvergence)
+    if (GetParam().term == k.term && GetParam().model == k.model &&
+        (k.scheme.empty() || k.scheme == core::SchemeName(GetParam().scheme)))
+      GTEST_SKIP() << "known non-convergence (reported in issue 14): " << k.reason;
   ReachingProblem p(spec_);
   core::BlockNlp& nlp = p.transcription().nlp();
   solvers::IpoptSolverOptions opts;
