@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "dsl/model_loader.h"
 #include "dsl/scalar_expression.h"
 #include "dsl/yaml_error.h"
@@ -108,6 +112,44 @@ TEST(ModelLoaderTest, ExpressionErrorsPointIntoTheText) {
     EXPECT_EQ(e.column(), 21);  // the 'l' of 'lne'
     EXPECT_NE(e.message().find("did you mean 'len'?"), std::string::npos) << e.what();
   }
+}
+
+TEST(ModelLoaderTest, TransferDefaultsAreDataOfTheModelFile) {
+  // The iCub's start posture and human-to-robot rotation, once constants of
+  // problems/robot_source.cc and dsl/robot_source_loader.cc: the same doubles from the file
+  // (written -30 * pi / 180 as the code computed them), so that transfers are unchanged.
+  const models::ArmModel icub = LoadModel("icub-arm");
+  const double pi = 3.14159265358979323846;
+  EXPECT_EQ(icub.transfer.start_q,
+            (std::vector<double>{-30 * pi / 180, 30 * pi / 180, 0.0, 45 * pi / 180}));
+  ASSERT_TRUE(icub.transfer.has_human_rotation);
+  EXPECT_EQ(icub.transfer.human_rotation, Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix());
+  // Other arms declare none.
+  EXPECT_TRUE(LoadModel("human-arm").transfer.start_q.empty());
+  EXPECT_FALSE(LoadModel("human-arm").transfer.has_human_rotation);
+}
+
+TEST(ModelLoaderTest, TransferBlockErrorsArePlaced) {
+  const std::string arm =
+      "name: a\njoints:\n  - { name: j, axis: [0, 0, 1] }\npoints:\n  - { name: hand, joint: j, "
+      "position: [1, 0, 0] }\n";
+  auto error = [&](const std::string& transfer) {
+    try {
+      ParseModel(arm + transfer, "arm.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("transfer: { start_q: [0, 1] }\n").find("arm.yaml:6:22: transfer.start_q: "
+                                                         "expected a list of 1 numbers"),
+            std::string::npos)
+      << error("transfer: { start_q: [0, 1] }\n");
+  EXPECT_NE(error("transfer: { human_rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 2]] }\n")
+                .find("transfer.human_rotation: not a rotation matrix"),
+            std::string::npos);
+  EXPECT_NE(error("transfer: { start: [0] }\n").find("unknown key 'start'"), std::string::npos)
+      << error("transfer: { start: [0] }\n");
 }
 
 TEST(ScalarExpressionTest, Arithmetic) {
