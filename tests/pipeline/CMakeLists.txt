@@ -9,3 +9,8 @@ invoc_test_executable(method_registry_test
 invoc_test_executable(pipeline_sweep_test
   SOURCES sweep_test.cc
   LIBS invoc::pipeline)
+
+# Solve, cluster and sparsity in-process: result structs and observer events (use_cases_test.cc).
+invoc_test_executable(pipeline_use_cases_test
+  SOURCES use_cases_test.cc
+  LIBS invoc::pipeline)
