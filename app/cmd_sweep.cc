@@ -153,6 +153,28 @@ bool LoadSweep(const SweepCommandOptions& opts, pipeline::IdentifyInput* input,
   return false;
 }
 
+/// results.jsonl opened for this sweep (solvers::SweepJournalWriter: refused with finished runs
+/// unless --resume or --overwrite; checked on --resume). On failure prints the reason and
+/// returns null (exit status 2) — under mpirun as rank 0's, as when the coordinating rank opened
+/// it.
+std::unique_ptr<solvers::SweepJournalWriter> OpenJournal(
+    const SweepCommandOptions& opts, const pipeline::IdentifyInput& input,
+    const std::vector<std::vector<double>>& starts, const fs::path& out, bool mpi) {
+  solvers::SweepOptions jopts;
+  jopts.resume = opts.resume;
+  jopts.overwrite = opts.overwrite;
+  jopts.identity = SweepIdentity(input, opts);
+  jopts.max_attempts = kMaxAttempts;
+  jopts.note = SweepPrinter::Note;
+  try {
+    return std::make_unique<solvers::SweepJournalWriter>((out / "results.jsonl").string(), starts,
+                                                         jopts);
+  } catch (const std::exception& e) {
+    std::cerr << "invoc sweep" << (mpi ? " (rank 0)" : "") << ": " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
 /// The summary lines on stdout.
 void PrintSummary(const pipeline::SweepResult& r, const fs::path& out, bool mpi) {
   std::printf("%s\n", r.message.c_str());
@@ -170,6 +192,35 @@ void PrintSummary(const pipeline::SweepResult& r, const fs::path& out, bool mpi)
                 per.min, per.max, r.timing.wall_s, r.workers,
                 mpi ? "worker ranks" : "processes");
   std::printf("wrote %s/{results.jsonl, result.json, weights.svg}\n", out.string().c_str());
+}
+
+/// result.json and weights.svg, the summary, and the exit status: 0 all runs solved, 1 not,
+/// 2 the files cannot be written, 128 + the signal when interrupted.
+int Finish(const SweepCommandOptions& opts, const pipeline::IdentifyInput& input,
+           solvers::SweepInit init, const pipeline::SweepResult& result, const fs::path& out,
+           bool mpi, double total_s) {
+  report::SweepReportInfo info;
+  info.file = opts.file;
+  info.init = solvers::SweepInitName(init);
+  info.seed = opts.seed;
+  info.cluster_tolerance = opts.cluster_tolerance;
+  info.total_s = total_s;
+  try {
+    report::WriteSweepResult(out, input, result, info);
+  } catch (const std::exception& e) {
+    std::cerr << "invoc sweep: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!opts.quiet) PrintSummary(result, out, mpi);
+  if (result.interrupted()) {
+    std::fprintf(stderr,
+                 "invoc sweep: interrupted by %s: %d of %d runs finished and saved in %s; "
+                 "continue with the same command and --resume\n",
+                 solvers::InterruptName(result.interrupt_signal).c_str(), result.done,
+                 result.total, (out / "results.jsonl").string().c_str());
+    return 128 + result.interrupt_signal;
+  }
+  return result.succeeded == result.done ? kExitSuccess : kExitNotConverged;
 }
 
 int RunSweepCommand(const SweepCommandOptions& opts) {
@@ -221,14 +272,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   try {
     std::unique_ptr<solvers::SweepJournalWriter> journal;
     if (writer) {
-      solvers::SweepOptions jopts;
-      jopts.resume = opts.resume;
-      jopts.overwrite = opts.overwrite;
-      jopts.identity = SweepIdentity(input, opts);
-      jopts.max_attempts = kMaxAttempts;
-      jopts.note = SweepPrinter::Note;
-      journal = std::make_unique<solvers::SweepJournalWriter>((out / "results.jsonl").string(),
-                                                              starts, jopts);
+      journal = OpenJournal(opts, input, starts, out, mpi);
+      if (!journal) return kExitBadInput;
       sweep.finished = journal->runs();
     }
     SweepPrinter printer(opts.quiet, journal.get());
@@ -243,28 +288,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     return kExitBadInput;
   }
 
-  report::SweepReportInfo info;
-  info.file = opts.file;
-  info.init = solvers::SweepInitName(init);
-  info.seed = opts.seed;
-  info.cluster_tolerance = opts.cluster_tolerance;
-  info.total_s = std::chrono::duration<double>(Clock::now() - t_begin).count();
-  try {
-    report::WriteSweepResult(out, input, result, info);
-  } catch (const std::exception& e) {
-    std::cerr << "invoc sweep: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  if (!opts.quiet) PrintSummary(result, out, mpi);
-  if (result.interrupted()) {
-    std::fprintf(stderr,
-                 "invoc sweep: interrupted by %s: %d of %d runs finished and saved in %s; "
-                 "continue with the same command and --resume\n",
-                 solvers::InterruptName(result.interrupt_signal).c_str(), result.done,
-                 result.total, (out / "results.jsonl").string().c_str());
-    return 128 + result.interrupt_signal;
-  }
-  return result.succeeded == result.done ? kExitSuccess : kExitNotConverged;
+  return Finish(opts, input, init, result, out, mpi,
+                std::chrono::duration<double>(Clock::now() - t_begin).count());
 }
 
 }  // namespace
