@@ -173,7 +173,10 @@ std::vector<std::string> MethodNames() { return Registry::Get().Names(); }
 MethodOptions ResolveMethodOptions(const std::string& method, const MethodOptions& given) {
   const MethodInfo& info = Require(method);
   MethodOptions resolved;
-  for (const auto& [name, value] : given) {
+  for (const auto& entry : given) {
+    // Not a structured binding: C++17 lambdas cannot capture one (clang refuses it).
+    const std::string& name = entry.first;
+    const auto& value = entry.second;
     const auto o = std::find_if(info.options.begin(), info.options.end(),
                                 [&](const MethodOption& x) { return x.name == name; });
     if (o == info.options.end()) {
