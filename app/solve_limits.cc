@@ -16,8 +16,9 @@ void AddSolveLimitOptions(CLI::App* cmd, SolveLimits* limits, bool nested) {
   if (nested)
     cmd->add_option("--max-evaluations", limits->max_evaluations,
                     "nested methods: limit of outer evaluations (overrides "
-                    "identify.max_evaluations)")
-        ->check(CLI::PositiveNumber);
+                    "identify.max_evaluations; 1..1000000, the file key's range and the method "
+                    "table's)")
+        ->check(CLI::Range(1, 1000000));
 }
 
 void ApplySolveLimits(const SolveLimits& limits, dsl::IdentifySpec* id) {

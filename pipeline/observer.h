@@ -31,8 +31,10 @@ class Observer {
   /// A stage begins: "load", "cluster", "identify cluster 2", "transfer", ... with one line of
   /// detail (sizes, model, method) for the terminal.
   virtual void OnStage(const std::string& stage, const std::string& detail);
-  /// One Ipopt iteration of the solve in progress (forward solve, KKT NLP, or a nested method's
-  /// outer iteration). Return false to stop the solve.
+  /// One Ipopt iteration of the solve in progress (forward solve, KKT NLP, a transfer round).
+  /// Return false to stop the solve. The nested methods report each outer evaluation as
+  /// OnStage("evaluation", line) instead (its line carries the weights) and cannot be stopped
+  /// from here: they stop at identify.max_evaluations, identify.max_time or Ctrl-C.
   virtual bool OnIteration(const solvers::IterationInfo& info);
   /// A run of a multi-run job finished.
   virtual void OnRun(const RunEvent& run);
