@@ -39,8 +39,13 @@ if [[ " $STEPS " == *" tests "* ]]; then
   echo "ci-sanitize: CTest under ASan + UBSan"
   # Excluded: the MPI sweep. Its plugin is dlopen'd with RTLD_DEEPBIND (solvers/sweep.cc: it
   # must bind to OpenMPI while MUMPS keeps its stub MPI), which the sanitizer runtime refuses
-  # (google/sanitizers#611); the main build runs it.
-  ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 -E '^app\.SweepCli\.MpiRanks'
+  # (google/sanitizers#611); the main build runs it. And the golden-output test: its
+  # expectations are the gcc build's numbers before the re-cut (tests/data/golden), and clang's
+  # round-off differs beyond its 1e-8 relative tolerance on values that are round-off themselves
+  # (a transfer's goal error of 2.12e-9 mm came out 2.12e-9 ± 0.3 %); the main (gcc) build runs
+  # it; the CLI, hostile and fault tests still run every command under the sanitizers here.
+  ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 \
+        -E '^app\.SweepCli\.MpiRanks|^app\.Cases/GoldenCli\.'
   # The whole suite took 5 min 14 s here (2 cores shared with other builds), the slowest test
   # 100 s: nothing else needs excluding.
 fi
