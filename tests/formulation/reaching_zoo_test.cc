@@ -131,6 +131,10 @@ const KnownNonConvergence kKnownNonConvergence[] = {
     {"geodesic", "human-arm", "hermite-simpson",
      "geodesic (epsilon 1e-3) on human-arm, hermite-simpson, stops at max_iter 500 with "
      "constraint violation 5.8e-2 (N = 8; also N = 10); epsilon 0.1 solves in 5 iterations"},
+    {"geodesic", "human-arm", "trapezoidal",
+     "geodesic (epsilon 1e-3) on human-arm, trapezoidal, is on the edge: it solves in the gcc "
+     "build and stops at max_iter 500 with constraint violation 5.4e-3 in the clang ASan build "
+     "(round-off alone decides); euler solves in both"},
 };
 
 class ReachingZooTest : public ::testing::TestWithParam<ZooCase> {
