@@ -314,13 +314,39 @@ Motion ReachingProblem::Extract(const double* x) const {
   Motion motion;
   motion.t = transcription_->Times();
   const int n = spec_.model.dof();
+  const int m = static_cast<int>(spec_.model.muscles.size());
+  for (const auto& pair : spec_.model.muscles) motion.muscle_names.push_back(pair.name);
+  // ṗ = J_p(q) q̇ of every named point, derived as for the cost terms (models/kinematics.h) but
+  // without touching ArmSymbols' memo (Extract is const and may run beside other readers);
+  // compiled here rather than kept, since Extract runs once per solution.
+  std::vector<core::Expr> velocities;
+  for (const auto& point : spec_.model.points) {
+    const auto v =
+        models::PointTimeDerivatives(spec_.model, point.name, symbols_->joints()).velocity;
+    velocities.insert(velocities.end(), v.begin(), v.end());
+  }
+  const core::Function point_velocity("point_velocities", {symbols_->q(), symbols_->qd()},
+                                      {velocities});
+  // Node z = (q, q̇, q̈[, F], q⃛[, Ḟ]) (ArmSymbols::State, Control).
   const auto nodes = transcription_->Nodes(x);
   for (const auto& z : nodes) {
-    std::vector<double> q(z.begin(), z.begin() + n);
+    const auto at = [&](int offset, int count) {
+      return std::vector<double>(z.begin() + offset, z.begin() + offset + count);
+    };
+    std::vector<double> q = at(0, n), qd = at(n, n), qdd = at(2 * n, n);
     const auto p = arm_->PointPositions(q);
-    for (std::size_t i = 0; i < spec_.model.points.size(); ++i)
-      motion.points[spec_.model.points[i].name].push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+    const auto v = point_velocity({q, qd})[0];
+    for (std::size_t i = 0; i < spec_.model.points.size(); ++i) {
+      const std::string& name = spec_.model.points[i].name;
+      motion.points[name].push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+      motion.point_velocities[name].push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+    }
+    motion.tau.push_back(arm_->InverseDynamics(q, qd, qdd));
+    if (m > 0) motion.forces.push_back(at(3 * n, m));
+    motion.qddd.push_back(at(3 * n + m, n));
     motion.q.push_back(std::move(q));
+    motion.qd.push_back(std::move(qd));
+    motion.qdd.push_back(std::move(qdd));
   }
   return motion;
 }

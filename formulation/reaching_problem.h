@@ -72,11 +72,21 @@ struct ReachingSpec {
   std::optional<ReachPostures> postures;
 };
 
-/// A motion sampled at the nodes: times, joint angles and each named point's positions.
+/// A motion sampled at the nodes: times, joint angles and each named point's positions, and —
+/// where the motion comes from a solution (ReachingProblem::Extract) — the rest of the node:
+/// joint velocities to jerks, the torques τ = ID(q, q̇, q̈) of the model's inverse dynamics
+/// (equal to A(q) F with muscles, the path constraint), the muscle pairs' net forces F and each
+/// point's velocity ṗ = J_p(q) q̇. A motion built from a recording fills only t, q and points;
+/// every other member is then empty (writers skip empty members).
 struct Motion {
-  std::vector<double> t;
-  std::vector<std::vector<double>> q;                               ///< [k][joint]
-  std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz]
+  std::vector<double> t;                                            ///< s
+  std::vector<std::vector<double>> q;                               ///< [k][joint] (rad)
+  std::map<std::string, std::vector<std::vector<double>>> points;  ///< name → [k][xyz] (m)
+  std::vector<std::vector<double>> qd, qdd, qddd;  ///< [k][joint] (rad/s, rad/s², rad/s³)
+  std::vector<std::vector<double>> tau;            ///< [k][joint] (N m)
+  std::vector<std::string> muscle_names;           ///< the model's muscle pairs, in order
+  std::vector<std::vector<double>> forces;         ///< [k][pair] signed net force F (N)
+  std::map<std::string, std::vector<std::vector<double>>> point_velocities;  ///< [k][xyz] (m/s)
 };
 
 /// Resolves start, goal and reference end postures (inverse kinematics of position endpoints,
@@ -111,7 +121,8 @@ class ReachingProblem {
 
   /// Changes the weights (no recompilation).
   void SetWeights(const std::vector<double>& w) { transcription_->SetWeights(w); }
-  /// The motion of a solution vector x.
+  /// The motion of a solution vector x: every member of Motion at the nodes. Compiles the point
+  /// velocities' function on each call (a few milliseconds): call it once per solution.
   Motion Extract(const double* x) const;
   /// Each term's normalised integral ∫ ℓᵢ dt / refᵢ at x.
   std::vector<double> NormalizedTermValues(const double* x) const;

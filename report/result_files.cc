@@ -196,18 +196,56 @@ std::string JsonText(const nlohmann::json& j) { return j.dump(2) + "\n"; }
 std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<std::string>& joints) {
   const auto hand = motion.points.find("hand");
   const auto elbow = motion.points.find("elbow");
+  const std::size_t rows = motion.t.size();
+  // The contract's columns first, under their names (readers find them so: t in s, q in rad,
+  // positions in m); then every further quantity the motion has, its unit in the name.
   std::string out = "t";
   for (const std::string& name : joints) out += ",q_" + name;
   if (hand != motion.points.end()) out += ",hand_x,hand_y,hand_z";
   if (elbow != motion.points.end()) out += ",elbow_x,elbow_y,elbow_z";
+  std::vector<const std::vector<std::vector<double>>*> blocks;
+  auto add = [&](const std::vector<std::vector<double>>& values,
+                 const std::vector<std::string>& names, const std::string& prefix,
+                 const std::string& unit) {
+    if (values.size() != rows || names.empty()) return;
+    for (const auto& row : values)
+      if (row.size() != names.size()) return;
+    for (const std::string& name : names) out += "," + prefix + name + "[" + unit + "]";
+    blocks.push_back(&values);
+  };
+  add(motion.qd, joints, "qd_", "rad/s");
+  add(motion.qdd, joints, "qdd_", "rad/s^2");
+  add(motion.qddd, joints, "qddd_", "rad/s^3");
+  add(motion.tau, joints, "tau_", "Nm");
+  add(motion.forces, motion.muscle_names, "F_", "N");
+  // Point velocities and speeds |ṗ|.
+  std::vector<std::vector<std::vector<double>>> velocity_blocks;
+  for (const char* point : {"hand", "elbow"}) {
+    const auto it = motion.point_velocities.find(point);
+    if (it == motion.point_velocities.end() || it->second.size() != rows) continue;
+    std::vector<std::vector<double>> v;
+    for (const auto& p : it->second) {
+      if (p.size() != 3) break;
+      v.push_back({p[0], p[1], p[2], std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])});
+    }
+    if (v.size() != rows) continue;
+    const std::string name = point;
+    out += "," + name + "_vx[m/s]," + name + "_vy[m/s]," + name + "_vz[m/s]," + name +
+           "_speed[m/s]";
+    velocity_blocks.push_back(std::move(v));
+  }
   out += '\n';
-  for (std::size_t k = 0; k < motion.t.size(); ++k) {
+  for (std::size_t k = 0; k < rows; ++k) {
     AppendNumber(&out, motion.t[k]);
     for (double q : motion.q[k]) out += ',', AppendNumber(&out, q);
     if (hand != motion.points.end())
       for (double p : hand->second[k]) out += ',', AppendNumber(&out, p);
     if (elbow != motion.points.end())
       for (double p : elbow->second[k]) out += ',', AppendNumber(&out, p);
+    for (const auto* b : blocks)
+      for (double v : (*b)[k]) out += ',', AppendNumber(&out, v);
+    for (const auto& v : velocity_blocks)
+      for (double x : v[k]) out += ',', AppendNumber(&out, x);
     out += '\n';
   }
   return out;

@@ -83,7 +83,11 @@ nlohmann::json ResultJson(const solvers::SolveReport& report,
 std::string JsonText(const nlohmann::json& j);
 
 /// trajectory.csv: header `t,q_<joint>...,hand_x,hand_y,hand_z[,elbow_x,elbow_y,elbow_z]` (the
-/// elbow columns where the motion has an "elbow" point), one row per node, %.17g.
+/// elbow columns where the motion has an "elbow" point; t in s, q in rad, positions in m, the
+/// names readers look for), then the motion's further quantities where it has them, each name
+/// carrying its unit: `qd_<joint>[rad/s]`, `qdd_<joint>[rad/s^2]`, `qddd_<joint>[rad/s^3]`,
+/// `tau_<joint>[Nm]`, `F_<pair>[N]`, `hand_vx[m/s]`…`hand_speed[m/s]`, `elbow_vx[m/s]`….
+/// One row per node, %.17g.
 std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<std::string>& joints);
 
 /// Hand speed |dp/dt| (m/s) at each node of a motion, by finite differences of the hand

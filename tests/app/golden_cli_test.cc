@@ -213,12 +213,24 @@ bool Number(const std::string& cell, double& x) {
   return end == cell.c_str() + cell.size();
 }
 
+/// Cell by cell. The actual file may have columns after the expected ones, when its header
+/// starts with the expected header: trajectory.csv gained q̇ … speeds after the contract's
+/// columns (issue 18; checked by tests/formulation/motion_test.cc), and those first columns
+/// must still be what they were.
 void CompareCsv(const std::string& e, const std::string& a, Mismatches& m) {
   const std::vector<std::string> el = Split(e, '\n'), al = Split(a, '\n');
   if (el.size() != al.size())
     m.Add("lines", std::to_string(el.size()) + " expected, got " + std::to_string(al.size()));
+  std::size_t extra = 0;  // trailing columns of the actual file beyond the expected header
+  if (!el.empty() && !al.empty()) {
+    const std::vector<std::string> eh = Split(el[0], ','), ah = Split(al[0], ',');
+    if (ah.size() > eh.size() && std::equal(eh.begin(), eh.end(), ah.begin()))
+      extra = ah.size() - eh.size();
+  }
   for (std::size_t i = 0; i < std::min(el.size(), al.size()); ++i) {
-    const std::vector<std::string> ec = Split(el[i], ','), ac = Split(al[i], ',');
+    const std::vector<std::string> ec = Split(el[i], ',');
+    std::vector<std::string> ac = Split(al[i], ',');
+    if (extra > 0 && ac.size() == ec.size() + extra) ac.resize(ec.size());
     const std::string line = "line " + std::to_string(i + 1);
     if (ec.size() != ac.size()) {
       m.Add(line, "expected '" + el[i].substr(0, 100) + "', got '" + al[i].substr(0, 100) + "'");

@@ -76,11 +76,17 @@ TEST_F(SolveCli, PlanarReachWritesTheContractFiles) {
                      0.2 * j["term_values"]["torque_change"].get<double>();
   EXPECT_NEAR(sum, j["objective"].get<double>(), 1e-12);
 
-  // trajectory.csv: the contract header, N + 1 = 51 rows, start and goal postures at the ends.
+  // trajectory.csv: the contract header, then the further quantities with their units (issue
+  // 18), N + 1 = 51 rows, start and goal postures at the ends.
   std::ifstream csv(out / "trajectory.csv");
   std::string header, line, last;
   std::getline(csv, header);
-  EXPECT_EQ(header, "t,q_shoulder,q_elbow,hand_x,hand_y,hand_z,elbow_x,elbow_y,elbow_z");
+  EXPECT_EQ(header,
+            "t,q_shoulder,q_elbow,hand_x,hand_y,hand_z,elbow_x,elbow_y,elbow_z,"
+            "qd_shoulder[rad/s],qd_elbow[rad/s],qdd_shoulder[rad/s^2],qdd_elbow[rad/s^2],"
+            "qddd_shoulder[rad/s^3],qddd_elbow[rad/s^3],tau_shoulder[Nm],tau_elbow[Nm],"
+            "hand_vx[m/s],hand_vy[m/s],hand_vz[m/s],hand_speed[m/s],"
+            "elbow_vx[m/s],elbow_vy[m/s],elbow_vz[m/s],elbow_speed[m/s]");
   int rows = 0;
   std::string first;
   while (std::getline(csv, line)) {

@@ -27,3 +27,9 @@ invoc_test_executable(reaching_zoo_test
 invoc_test_executable(reaching_ik_test
   SOURCES reaching_ik_test.cc
   LIBS invoc::formulation invoc::dsl)
+
+# The full motion of a solution (issue 18): torques against Lagrange's equations, derivatives
+# against the collocation, point velocities against the kinematics.
+invoc_test_executable(motion_test
+  SOURCES motion_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
