@@ -5,6 +5,7 @@ add_library(invoc_solvers
   solve_status.cc
   bilevel_kkt.cc
   bilevel_nested.cc
+  lower_level_sensitivity.cc
   sparsity_report.cc
   sweep.cc
   transfer.cc

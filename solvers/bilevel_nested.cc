@@ -1,7 +1,6 @@
 #include "solvers/bilevel_nested.h"
 
 #include <nlopt.h>
-#include <suitesparse/umfpack.h>
 
 #include <algorithm>
 #include <chrono>
@@ -158,8 +157,11 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
     std::vector<double> dD_dw;
     std::string error;
     const auto t1 = Clock::now();
-    if (ok && Hypergradient(*c.lower, inner.x, inner.lambda, dD_dx, &dD_dw, &error)) {
+    ActiveSet active;
+    if (ok && Hypergradient(*c.lower, inner.x, inner.lambda, inner.z_lower, inner.z_upper, dD_dx,
+                            &dD_dw, &active, &error)) {
       std::copy(dD_dw.begin(), dD_dw.end(), grad);
+      if (active.weakly_active > 0) ++c.result->one_sided_gradients;
     } else {
       std::fill(grad, grad + n, 0.0);
     }
@@ -207,77 +209,26 @@ std::vector<std::string> NloptAlgorithmNames() {
 bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
                    const std::vector<double>& lambda, const std::vector<double>& dD_dx,
                    std::vector<double>* dD_dw, std::string* error) {
-  const int n = lower.num_variables(), m = lower.num_constraints();
-  const int dim = n + m;
-  // Triplets of the symmetric KKT matrix [H Jᵀ; J 0].
-  std::vector<SuiteSparse_long> ti, tj;
-  std::vector<double> tx;
-  const auto& hp = lower.HessianPattern();
-  std::vector<double> hv(hp.nnz());
-  lower.HessianValues(x.data(), 1.0, lambda.data(), hv.data());
-  for (std::size_t k = 0; k < hp.nnz(); ++k) {
-    const auto& e = hp.entries()[k];
-    ti.push_back(e.row); tj.push_back(e.col); tx.push_back(hv[k]);
-    if (e.row != e.col) { ti.push_back(e.col); tj.push_back(e.row); tx.push_back(hv[k]); }
-  }
-  const auto& jp = lower.JacobianPattern();
-  std::vector<double> jv(jp.nnz());
-  lower.JacobianValues(x.data(), jv.data());
-  for (std::size_t k = 0; k < jp.nnz(); ++k) {
-    const auto& e = jp.entries()[k];
-    ti.push_back(n + e.row); tj.push_back(e.col); tx.push_back(jv[k]);
-    ti.push_back(e.col); tj.push_back(n + e.row); tx.push_back(jv[k]);
-  }
-  const SuiteSparse_long nz = static_cast<SuiteSparse_long>(tx.size());
-  std::vector<SuiteSparse_long> ap(dim + 1), ai(nz);
-  std::vector<double> ax(nz);
-  if (umfpack_dl_triplet_to_col(dim, dim, nz, ti.data(), tj.data(), tx.data(), ap.data(),
-                                ai.data(), ax.data(), nullptr) != UMFPACK_OK) {
-    if (error) *error = "UMFPACK could not assemble the KKT matrix";
-    return false;
-  }
-  void* symbolic = nullptr;
-  void* numeric = nullptr;
-  int status = umfpack_dl_symbolic(dim, dim, ap.data(), ai.data(), ax.data(), &symbolic,
-                                   nullptr, nullptr);
-  if (status == UMFPACK_OK)
-    status = umfpack_dl_numeric(ap.data(), ai.data(), ax.data(), symbolic, &numeric, nullptr,
-                                nullptr);
-  umfpack_dl_free_symbolic(&symbolic);
-  if (status != UMFPACK_OK) {
-    if (numeric) umfpack_dl_free_numeric(&numeric);
-    if (error)
-      *error = status == UMFPACK_WARNING_singular_matrix
-                   ? "the lower-level KKT matrix is singular at this solution"
-                   : "UMFPACK factorisation failed (status " + std::to_string(status) + ")";
-    return false;
-  }
-  std::vector<double> rhs(dim, 0.0), sol(dim, 0.0);
-  std::copy(dD_dx.begin(), dD_dx.end(), rhs.begin());
-  status = umfpack_dl_solve(UMFPACK_A, ap.data(), ai.data(), ax.data(), sol.data(), rhs.data(),
-                            numeric, nullptr, nullptr);
-  umfpack_dl_free_numeric(&numeric);
-  if (status != UMFPACK_OK) {
-    if (error) *error = "UMFPACK solve failed (status " + std::to_string(status) + ")";
-    return false;
-  }
-  // ∇ₓFᵢ = ∇f(x | w = eᵢ) − ∇f(x | w = 0): the objective is affine in the weights.
-  const std::vector<double> saved = lower.weights();
-  const int nw = lower.num_weights();
-  std::vector<double> base(n), gi(n);
-  lower.SetWeights(std::vector<double>(nw, 0.0));
-  lower.ObjectiveGradient(x.data(), base.data());
-  dD_dw->assign(nw, 0.0);
-  for (int i = 0; i < nw; ++i) {
-    std::vector<double> e(nw, 0.0);
-    e[i] = 1.0;
-    lower.SetWeights(e);
-    lower.ObjectiveGradient(x.data(), gi.data());
+  return Hypergradient(lower, x, lambda, {}, {}, dD_dx, dD_dw, nullptr, error);
+}
+
+// dD/dw = (∂x*/∂w)ᵀ ∂D/∂x: the same reduced KKT factorisation as the weights' covariance
+// (solvers/lower_level_sensitivity.h). Equivalent to the adjoint form dD/dwᵢ = −aᵀ∇Fᵢ with
+// K a = [∇D; 0] since K is symmetric; one solve per weight instead of one, for k ≤ 10 weights.
+bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
+                   const std::vector<double>& lambda, const std::vector<double>& z_lower,
+                   const std::vector<double>& z_upper, const std::vector<double>& dD_dx,
+                   std::vector<double>* dD_dw, ActiveSet* active, std::string* error) {
+  Sensitivity s;
+  if (!LowerLevelSensitivity(lower, x, lambda, z_lower, z_upper, &s, error)) return false;
+  if (active) *active = s.active;
+  dD_dw->assign(s.weights, 0.0);
+  for (int i = 0; i < s.weights; ++i) {
     double dot = 0.0;
-    for (int j = 0; j < n; ++j) dot += sol[j] * (gi[j] - base[j]);
-    (*dD_dw)[i] = -dot;
+    for (int j = 0; j < s.variables; ++j)
+      dot += dD_dx[j] * s.dx_dw[static_cast<std::size_t>(i) * s.variables + j];
+    (*dD_dw)[i] = dot;
   }
-  lower.SetWeights(saved);
   return true;
 }
 

@@ -9,7 +9,9 @@
 //                      [J  0 ] [b] = [  0   ],     dD/dwᵢ = −aᵀ ∇ₓFᵢ(x*),
 //
 //                    H = ∇²ₓₓL, J = ∇h, Fᵢ the (scaled) integral of term i: one sparse LU
-//                    factorisation (UMFPACK) of the llp KKT matrix per outer iteration.
+//                    factorisation (UMFPACK) of the llp KKT matrix per outer iteration, on
+//                    the active set of the llp's inequalities and bounds
+//                    (solvers/lower_level_sensitivity.h).
 #ifndef INVOC_SOLVERS_BILEVEL_NESTED_H_
 #define INVOC_SOLVERS_BILEVEL_NESTED_H_
 
@@ -19,6 +21,7 @@
 
 #include "core/block_nlp.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/lower_level_sensitivity.h"
 
 namespace invoc::solvers {
 
@@ -58,6 +61,9 @@ struct NestedResult {
   double total_s = 0.0;
   double inner_s = 0.0;          ///< time in lower-level solves
   double hypergradient_s = 0.0;  ///< time in the KKT factorisations
+  /// Gradient evaluations at a lower-level solution with weakly active constraints (strict
+  /// complementarity fails: the hypergradient there is one-sided; see Hypergradient).
+  int one_sided_gradients = 0;
 };
 
 /// Runs the nested method from w0 (projected onto the simplex). The lower level's weights are
@@ -69,8 +75,18 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
 /// LN_AUGLAG (BOBYQA inside) without.
 std::string DefaultNloptAlgorithm(bool use_gradient);
 
-/// dD/dw at a lower-level solution (x, λ) from ∂D/∂x, by one sparse factorisation of the llp KKT
-/// matrix. Returns false with `error` set if the matrix is singular.
+/// dD/dw at a lower-level solution (x, λ, z_L, z_U) from ∂D/∂x: dD/dw = (∂x*/∂w)ᵀ ∂D/∂x with
+/// ∂x*/∂w from one sparse factorisation of the llp KKT matrix on the active set
+/// (solvers/lower_level_sensitivity.h). Returns false with `error` set if the matrix is
+/// singular. `active` (may be null) receives the active set; where it has weakly active
+/// constraints (active->weakly_active > 0) the result is a one-sided derivative — the
+/// hypergradient is not defined there, the caller decides. Empty z vectors: bounds judged by
+/// the primal distance only.
+bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
+                   const std::vector<double>& lambda, const std::vector<double>& z_lower,
+                   const std::vector<double>& z_upper, const std::vector<double>& dD_dx,
+                   std::vector<double>* dD_dw, ActiveSet* active, std::string* error);
+/// The same without bound multipliers and active-set report.
 bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
                    const std::vector<double>& lambda, const std::vector<double>& dD_dx,
                    std::vector<double>* dD_dw, std::string* error);
