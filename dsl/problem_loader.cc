@@ -502,6 +502,21 @@ class ProblemParser {
     }
     if (i["smoothing_rest_ends"])
       id.smoothing_rest_ends = Bool(i["smoothing_rest_ends"], "identify.smoothing_rest_ends");
+    if (const YAML::Node noise = i["noise"]) {
+      Section(noise, "identify.noise");
+      for (const char* key : {"hand_mm", "elbow_mm"}) {
+        if (!noise[key]) continue;
+        const std::string where = std::string("identify.noise.") + key;
+        const double v = Number(noise[key], where);
+        if (!(v > 0.0) || v > 1000.0)
+          throw Error(noise[key], where + ": must be > 0 and <= 1000 (mm)");
+        (key[0] == 'h' ? id.noise_hand_mm : id.noise_elbow_mm) = v;
+      }
+      if (id.noise_hand_mm <= 0.0)
+        throw Error(noise, "identify.noise: needs hand_mm (the hand's tracker noise, mm)");
+      if (id.match_elbow && id.noise_elbow_mm <= 0.0)
+        throw Error(noise, "identify.noise: match_elbow needs elbow_mm too");
+    }
     spec->identify = id;
   }
 

@@ -171,6 +171,13 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"identify.smoothing_rest_ends", "bool", "true",
        "constrain the smoothing fit to zero velocity and acceleration at both ends (the lower "
        "level's own boundary conditions)"},
+      {"identify.noise", "map", "",
+       "tracker noise for the weights' confidence region (weight_uncertainty in result.json); "
+       "absent: estimated from the smoothing residual (or the identification's residual)"},
+      {"identify.noise.hand_mm", "number", "",
+       "standard deviation of each hand coordinate (mm), > 0"},
+      {"identify.noise.elbow_mm", "number", "",
+       "standard deviation of each elbow coordinate (mm), > 0; needed with match_elbow"},
       {"transfer", "map", "{}", "transfer: duration search, controller and margins"},
       {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0 and <= 10000; (max_duration + settle) x "
        "rate controller samples, checked against --max-memory and --max-work"},

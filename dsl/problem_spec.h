@@ -111,6 +111,10 @@ struct IdentifySpec {
   /// taken from it (formulation/recording_smoothing.h): degree d (0: none), rest ends.
   int smoothing = 10;
   bool smoothing_rest_ends = true;
+  /// identify.noise: tracker noise σ per coordinate (mm) for the weights' confidence region
+  /// (pipeline/weight_uncertainty.h); 0: not given (estimated).
+  double noise_hand_mm = 0.0;
+  double noise_elbow_mm = 0.0;
 };
 
 /// The `solver:` block.

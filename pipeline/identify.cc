@@ -181,6 +181,24 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
       IdentifiabilityOrWarning(llp, r.x, r.weights, r.terms, &r.identifiability_ok);
   r.timing.identifiability_s = Seconds(t_ident, Clock::now());
 
+  // The weights' confidence region at the solution (pipeline/weight_uncertainty.h): one
+  // lower-level re-solve and one factorisation.
+  const Clock::time_point t_unc = Clock::now();
+  if (r.converged) {
+    WeightUncertaintyOptions unc;
+    unc.hand_noise_mm = in.identify.noise_hand_mm;
+    unc.elbow_noise_mm = in.identify.noise_elbow_mm;
+    unc.smoothing_degree = in.smoothing.degree;
+    unc.smoothing_rest_ends = in.identify.smoothing_rest_ends;
+    unc.solver = solver_options;
+    r.weight_uncertainty = AnalyzeWeightUncertainty(*problem, in.recording, r.weights, r.x, unc,
+                                                    r.identifiability.weak_direction);
+    llp.SetWeights(r.weights);
+  } else {
+    r.weight_uncertainty.error = "the identification did not converge";
+  }
+  r.timing.weight_uncertainty_s = Seconds(t_unc, Clock::now());
+
   const Clock::time_point t_single = Clock::now();
   SingleTerms(*problem, solver_options, &r);
   r.timing.single_terms_s = Seconds(t_single, Clock::now());
@@ -196,6 +214,8 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   r.warnings = r.range_warnings;
   r.warnings.insert(r.warnings.end(), r.identifiability.warnings.begin(),
                     r.identifiability.warnings.end());
+  r.warnings.insert(r.warnings.end(), r.weight_uncertainty.warnings.begin(),
+                    r.weight_uncertainty.warnings.end());
   for (const std::string& w : r.warnings) observer.OnWarning(w);
   r.timing.total_s = Seconds(options.started, Clock::now());
   return r;

@@ -20,6 +20,7 @@
 #include "pipeline/identify_input.h"
 #include "pipeline/method_registry.h"
 #include "pipeline/observer.h"
+#include "pipeline/weight_uncertainty.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::pipeline {
@@ -44,6 +45,7 @@ struct IdentifyTiming {
   double function_evaluations_s = 0.0;
   double identifiability_s = 0.0;
   double single_terms_s = 0.0;
+  double weight_uncertainty_s = 0.0;   ///< the weights' confidence region
 };
 
 struct IdentifyResult {
@@ -78,6 +80,9 @@ struct IdentifyResult {
   std::vector<std::string> range_warnings;      ///< joints outside the model's ranges
   formulation::IdentifiabilityReport identifiability;
   bool identifiability_ok = true;  ///< false: the analysis failed (its reason in warnings)
+  /// The weights' linearised confidence region under the tracker noise (identify.noise, or
+  /// estimated): ok = false with its reason when it could not be computed.
+  WeightUncertainty weight_uncertainty;
   /// range_warnings, then the identifiability report's warnings (each also sent to
   /// Observer::OnWarning).
   std::vector<std::string> warnings;

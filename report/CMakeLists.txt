@@ -17,4 +17,4 @@ target_sources(invoc_report PRIVATE solve_result.cc cluster_result.cc synth_resu
                                     kitchen_pipeline_result.cc)
 
 # The files of identify and the joint identification.
-target_sources(invoc_report PRIVATE identify_result.cc)
+target_sources(invoc_report PRIVATE identify_result.cc weight_uncertainty_result.cc)

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "report/result_files.h"
+#include "report/weight_uncertainty_result.h"
 
 namespace invoc::report {
 
@@ -75,6 +76,7 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   nlohmann::json result = ResultJson(r.report, names, r.weights, timing);
   result["timing"]["identifiability_s"] = r.timing.identifiability_s;
   result["timing"]["single_terms_s"] = r.timing.single_terms_s;
+  result["timing"]["weight_uncertainty_s"] = r.timing.weight_uncertainty_s;
   result["command"] = "identify";
   result["file"] = r.file;
   result["method"] = r.method;
@@ -103,6 +105,7 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   result["range_check"] = {{"ok", r.range_warnings.empty()}, {"warnings", r.range_warnings}};
   result["identifiability"] = IdentifiabilityJson(r.identifiability);
   if (!r.identifiability_ok) result["identifiability"]["status"] = "failed";
+  result["weight_uncertainty"] = WeightUncertaintyJson(r.weight_uncertainty);
   result["warnings"] = r.warnings;
   result["model"] = in.model.name;
   result["scheme"] = core::SchemeName(ispec.llp.scheme);

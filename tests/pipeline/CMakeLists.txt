@@ -14,3 +14,9 @@ invoc_test_executable(pipeline_sweep_test
 invoc_test_executable(pipeline_use_cases_test
   SOURCES use_cases_test.cc
   LIBS invoc::pipeline)
+
+# The linearised confidence region of the weights (weight_uncertainty.h): coverage of the hidden
+# weights over seeded 1 mm noise on the planar arm, and its warning.
+invoc_test_executable(pipeline_weight_uncertainty_test
+  SOURCES weight_uncertainty_test.cc
+  LIBS invoc::pipeline)
