@@ -52,7 +52,8 @@ Transcription::Transcription(const OcpSpec& spec)
       nu_(static_cast<int>(spec.control.size())),
       nz_(ns_ + nu_),
       nt_(static_cast<int>(spec.terms.size())),
-      nc_(static_cast<int>(spec.path.size())) {
+      nc_(static_cast<int>(spec.path.size())),
+      ni_(static_cast<int>(spec.path_inequality.size())) {
   if (n_ < 1) throw std::invalid_argument("transcription: intervals must be at least 1");
   if (!(spec.duration > 0.0))
     throw std::invalid_argument("transcription: duration must be positive");
@@ -65,6 +66,17 @@ Transcription::Transcription(const OcpSpec& spec)
   if ((!spec.lower.empty() && static_cast<int>(spec.lower.size()) != nz_) ||
       (!spec.upper.empty() && static_cast<int>(spec.upper.size()) != nz_))
     throw std::invalid_argument("transcription: node bounds must have one entry per component");
+  if (static_cast<int>(spec.path_inequality_lower.size()) != ni_ ||
+      static_cast<int>(spec.path_inequality_upper.size()) != ni_)
+    throw std::invalid_argument("transcription: path inequalities need one lower and one upper "
+                                "bound each");
+  for (int c = 0; c < ni_; ++c) {
+    const bool lower = spec.path_inequality_lower[c] > -kInf;
+    const bool upper = spec.path_inequality_upper[c] < kInf;
+    if (lower == upper)
+      throw std::invalid_argument("transcription: path inequality " + std::to_string(c) +
+                                  " must have exactly one finite bound");
+  }
   h_ = spec.duration / n_;
   scales_ = spec.term_scales.empty() ? std::vector<double>(nt_, 1.0) : spec.term_scales;
   const std::vector<double> weights = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
@@ -78,7 +90,8 @@ Transcription::Transcription(const OcpSpec& spec)
   const int nbT = static_cast<int>(spec.goal.size());
   const int num_vars = (n_ + 1) * nz_ + (hs ? n_ * nu_ : 0);
   const int defect_rows = n_ * ns_, path_rows = (n_ + 1) * nc_;
-  const int num_cons = defect_rows + path_rows + nb0 + nbT;
+  const int num_cons = defect_rows + path_rows + nb0 + nbT + (n_ + 1) * ni_;
+  inequality_row0_ = defect_rows + path_rows + nb0 + nbT;
   nlp_ = std::make_shared<BlockNlp>(num_vars, num_cons);
   nlp_->SetNumWeights(nt_);
   nlp_->SetWeights(weights);
@@ -99,6 +112,7 @@ Transcription::Transcription(const OcpSpec& spec)
     ExprVector out = spec.terms;
     out.push_back(spec.regularization);
     out.insert(out.end(), spec.path.begin(), spec.path.end());
+    out.insert(out.end(), spec.path_inequality.begin(), spec.path_inequality.end());
     node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", z, par, out));
     for (int k = 0; k <= n_; ++k) {
       BlockInstance in;
@@ -114,6 +128,11 @@ Transcription::Transcription(const OcpSpec& spec)
       in.weight_index.push_back(BlockInstance::kUnweighted);
       for (int c = 0; c < nc_; ++c) {
         in.rows.push_back(defect_rows + k * nc_ + c);
+        in.coefs.push_back(1.0);
+        in.weight_index.push_back(BlockInstance::kUnweighted);
+      }
+      for (int c = 0; c < ni_; ++c) {
+        in.rows.push_back(PathInequalityRow(k, c));
         in.coefs.push_back(1.0);
         in.weight_index.push_back(BlockInstance::kUnweighted);
       }
@@ -241,8 +260,15 @@ Transcription::Transcription(const OcpSpec& spec)
                                       "]";
   for (int r = defect_rows + path_rows; r < defect_rows + path_rows + nb0; ++r)
     cn[r] = "start[" + std::to_string(r - defect_rows - path_rows) + "]";
-  for (int r = defect_rows + path_rows + nb0; r < num_cons; ++r)
+  for (int r = defect_rows + path_rows + nb0; r < inequality_row0_; ++r)
     cn[r] = "goal[" + std::to_string(r - defect_rows - path_rows - nb0) + "]";
+  for (int k = 0; k <= n_; ++k)
+    for (int c = 0; c < ni_; ++c) {
+      const int r = PathInequalityRow(k, c);
+      cn[r] = Name(spec.path_inequality_names, c, "limit") + "[k=" + std::to_string(k) + "]";
+      nlp_->g_lower()[r] = spec.path_inequality_lower[c];
+      nlp_->g_upper()[r] = spec.path_inequality_upper[c];
+    }
 
   nlp_->Finalize();
 }

@@ -4,7 +4,7 @@
 //
 //   minimise  ∫₀ᵀ Σᵢ wᵢ σᵢ ℓᵢ(s, u) + r(s, u) dt
 //   s.t.      ṡ = f(s, u),  c(s, u) = 0 on [0, T],  b₀(z(0)) = 0,  b_T(z(T)) = 0,
-//             z_lower ≤ z ≤ z_upper
+//             z_lower ≤ z ≤ z_upper,  c_I(s, u) ≥ 0 or ≤ 0 (one-sided path inequalities)
 //
 // with integrands ℓᵢ (the cost terms, scale σᵢ, weight wᵢ), a fixed regularisation r, dynamics f,
 // path constraints c and boundary conditions b. On N intervals of length h = T/N with nodes
@@ -53,6 +53,12 @@ struct OcpSpec {
   std::vector<double> weights;       ///< wᵢ (empty: all 1)
   Expr regularization = Expr(0.0);   ///< r(s, u), weight 1
   ExprVector path;            ///< c(s, u) = 0 at every node
+  /// One-sided path inequalities at every node: lower ≤ c_I(s, u) (upper = +∞) or
+  /// c_I(s, u) ≤ upper (lower = −∞). One-sided, so that the KKT reformulation (core/kkt.h) can
+  /// give each its sign-constrained multiplier; write a two-sided limit as two outputs.
+  ExprVector path_inequality;
+  std::vector<double> path_inequality_lower, path_inequality_upper;
+  std::vector<std::string> path_inequality_names;  ///< for messages; optional
   ExprVector start;           ///< b₀(s, u) = 0 at node 0
   ExprVector goal;            ///< b_T(s, u) = 0 at node N
   ExprVector parameters;      ///< symbols
@@ -107,7 +113,13 @@ class Transcription {
   /// ∫ r dt at x.
   double RegularizationIntegral(const double* x) const;
 
-  /// Kind indices inside nlp(): node kind outputs are [terms…, r, path…]; the interval kind's
+  /// Number of path inequalities per node, and the row of inequality c at node k (rows after
+  /// the defects, path equalities, start and goal).
+  int num_path_inequalities() const { return ni_; }
+  int PathInequalityRow(int k, int c) const { return inequality_row0_ + k * ni_ + c; }
+
+  /// Kind indices inside nlp(): node kind outputs are [terms…, r, path…, path inequalities…];
+  /// the interval kind's
   /// [defects…, (hermite-simpson) midpoint terms…, midpoint r].
   int node_kind() const { return node_kind_; }
   int interval_kind() const { return interval_kind_; }
@@ -115,7 +127,7 @@ class Transcription {
  private:
   std::shared_ptr<BlockNlp> nlp_;
   Scheme scheme_;
-  int n_, ns_, nu_, nz_, nt_, nc_;
+  int n_, ns_, nu_, nz_, nt_, nc_, ni_ = 0, inequality_row0_ = 0;
   double h_;
   std::vector<double> beta_, scales_;
   int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;

@@ -338,8 +338,57 @@ class ProblemParser {
   void ParseBounds(const YAML::Node& b, ProblemSpec* spec) const {
     if (!b) return;
     Section(b, "bounds");
+    spec->has_bounds = true;
+    spec->bounds_where = LocationOf(b);
     if (b["joints"]) spec->joint_bounds = Bool(b["joints"], "bounds.joints");
     if (b["velocities"]) spec->velocity_bounds = Bool(b["velocities"], "bounds.velocities");
+    formulation::MotionLimits& limits = spec->limits;
+    if (const YAML::Node v = b["velocity_limits"])
+      limits.velocity = Limits(v, "bounds.velocity_limits");
+    if (const YAML::Node a = b["accelerations"])
+      limits.acceleration = Limits(a, "bounds.accelerations");
+    if (const YAML::Node t = b["torques"]) {
+      limits.torques = t.IsSequence() || Bool(t, "bounds.torques");
+      if (t.IsSequence()) limits.torque = Limits(t, "bounds.torques");
+    }
+    if (const YAML::Node planes = b["planes"]) {
+      if (!planes.IsSequence())
+        throw Error(planes, "bounds.planes: expected a list of {point, normal, offset}");
+      for (std::size_t i = 0; i < planes.size(); ++i) {
+        const YAML::Node pl = planes[i];
+        const std::string where = "bounds.planes[" + std::to_string(i) + "]";
+        if (!pl.IsMap()) throw Error(pl, where + ": expected a map {point, normal, offset}");
+        CheckMapKeys(file_, pl, "bounds.planes", SectionKeys("bounds.planes"));
+        formulation::PlaneLimit plane;
+        if (pl["point"]) plane.point = String(pl["point"], where + ".point");
+        const std::vector<double> n =
+            Numbers(RequireKey(file_, pl, where, "normal"), where + ".normal", 3);
+        const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(norm > 0.0)) throw Error(pl["normal"], where + ".normal: must not be zero");
+        for (int a = 0; a < 3; ++a) plane.normal[a] = n[a] / norm;
+        plane.offset = Number(RequireKey(file_, pl, where, "offset"), where + ".offset");
+        limits.planes.push_back(plane);
+      }
+    }
+  }
+
+  /// A per-joint list of limits: numbers > 0, or .inf (none for that joint).
+  std::vector<double> Limits(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsSequence())
+      throw Error(n, where + ": expected a list of limits, one per active joint (.inf: none)");
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string at = where + "[" + std::to_string(i) + "]";
+      const std::string s = n[i].IsScalar() ? n[i].Scalar() : "";
+      if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "inf") {
+        v.push_back(core::kInf);
+        continue;
+      }
+      const double x = Number(n[i], at);
+      if (!(x > 0.0)) throw Error(n[i], at + ": a limit must be > 0 (.inf: none)");
+      v.push_back(x);
+    }
+    return v;
   }
 
   void ParseSolver(const YAML::Node& s, ProblemSpec* spec) const {
@@ -670,6 +719,7 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
   r.regularization = spec.regularization;
   r.joint_bounds = spec.joint_bounds;
   r.velocity_bounds = spec.velocity_bounds;
+  r.limits = spec.limits;
   // The postures the solve starts from (inverse kinematics of position endpoints, and of a
   // joint goal's hand for the reference motion), found here so that validate refuses an
   // unreachable goal at its key exactly where the solve would; kept in the spec, so that the

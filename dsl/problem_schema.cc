@@ -35,9 +35,26 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "epsilon of the fixed regularisation of the modes no term sees (|jerk|^2, and with "
        "muscles |F|^2 and |dF/dt|^2), relative to each quantity's value on the reference motion; "
        ">= 0"},
-      {"bounds", "map", "{}", "which of the model's declared limits become bounds"},
+      {"bounds", "map", "{}",
+       "limits of the motion: which of the model's declared limits become constraints, and "
+       "further ones; identify: the lower level keeps limits only if the file has this block "
+       "(an MPCC, docs/method.md)"},
       {"bounds.joints", "bool", "true", "joint ranges as bounds on q"},
       {"bounds.velocities", "bool", "true", "joint velocity limits as bounds on dq/dt"},
+      {"bounds.velocity_limits", "list of numbers", "",
+       "|dq/dt| limits (rad/s), one per active joint (.inf: none), replacing the model's"},
+      {"bounds.accelerations", "list of numbers", "",
+       "|d2q/dt2| limits (rad/s^2), one per active joint (.inf: none), as bounds"},
+      {"bounds.torques", "bool or list of numbers", "false",
+       "joint torque limits |tau| (N m) as path constraints, tau = ID(q, dq, d2q): true for the "
+       "model's torque limits, or one limit per active joint (.inf: none)"},
+      {"bounds.planes", "list of maps", "",
+       "half-spaces a point must stay in at every node: normal . p >= offset"},
+      {"bounds.planes.point", "string", "hand", "the model's named point"},
+      {"bounds.planes.normal", "list of 3 numbers", "",
+       "required: the plane's normal (model base frame; normalised)"},
+      {"bounds.planes.offset", "number", "",
+       "required: offset (m): the point stays where normal . p >= offset"},
       {"solver", "map", "{}", "options of the NLP solver"},
       {"solver.ipopt", "map", "{}",
        "Ipopt options, name: value; any option passes through to Ipopt (tol, "

@@ -14,6 +14,7 @@
 #include "core/transcription.h"
 #include "costs/cost_registry.h"
 #include "dsl/model_loader.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/yaml_error.h"
 #include "problems/robot_source.h"
 #include "problems/tum_kitchen.h"
@@ -151,6 +152,9 @@ struct ProblemSpec {
   double regularization = 1e-4;
   bool joint_bounds = true;
   bool velocity_bounds = true;
+  formulation::MotionLimits limits;  ///< the rest of the `bounds` block
+  bool has_bounds = false;           ///< the file has a `bounds` block (identify: keep limits)
+  Location bounds_where;
   SolverSpec solver;
   std::optional<SourceSpec> source;
   std::optional<IdentifySpec> identify;

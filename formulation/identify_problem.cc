@@ -159,10 +159,13 @@ IdentifyProblem::IdentifyProblem(const IdentifySpec& spec) : spec_(spec) {
     if (!(d.t[j] > d.t[j - 1]))
       throw std::invalid_argument("recording: times must increase (sample " + std::to_string(j) +
                                   ")");
-  // KKT conditions of a bounded lower level would be complementarity conditions: the bounds
-  // are dropped and checked after the solve instead (docs/method.md).
-  spec_.llp.joint_bounds = false;
-  spec_.llp.velocity_bounds = false;
+  // The KKT conditions of a bounded lower level are complementarity conditions (an MPCC,
+  // core/kkt.h): limits are kept only when the problem asks for them (docs/method.md).
+  if (!spec_.lower_level_limits) {
+    spec_.llp.joint_bounds = false;
+    spec_.llp.velocity_bounds = false;
+    spec_.llp.limits = MotionLimits{};
+  }
   reaching_ = std::make_unique<ReachingProblem>(spec_.llp);
   if (spec_.use_elbow && spec_.llp.model.PointIndex("elbow") < 0)
     throw std::invalid_argument("identify: model " + spec_.llp.model.name +
@@ -275,7 +278,9 @@ double IdentifyProblem::Distance(const std::vector<double>& x,
 }
 
 std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<double>& llp_x,
-                                                         const std::vector<double>& llp_lambda) {
+                                                         const std::vector<double>& llp_lambda,
+                                                         const std::vector<double>& z_lower,
+                                                         const std::vector<double>& z_upper) {
   core::Transcription& t = reaching_->transcription();
   auto kkt = core::BuildKktNlp(t.nlp(), &layout_, num_extra_variables(), num_extra_constraints());
   AddDistanceBlocks(kkt.get(), layout_.x_offset(), layout_.extra_offset(), layout_.extra_row(),
@@ -285,6 +290,7 @@ std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<doub
   std::copy(w.begin(), w.end(), x0.begin() + layout_.weight_offset());
   std::copy(llp_x.begin(), llp_x.end(), x0.begin() + layout_.x_offset());
   std::copy(llp_lambda.begin(), llp_lambda.end(), x0.begin() + layout_.lambda_offset());
+  core::InitBoundMultipliers(kkt.get(), layout_, z_lower, z_upper);
   InitExtraVariables(kkt.get(), llp_x, layout_.extra_offset());
   kkt->Finalize();
   return kkt;

@@ -1,6 +1,6 @@
 // The inverse problem: which convex combination of cost terms reproduces a recorded reach?
 //
-// The lower level is a ReachingProblem (without bounds: see core/kkt.h); the upper level
+// The lower level is a ReachingProblem (with its limits only if asked: see core/kkt.h); the upper level
 // minimises the mean squared distance, in mm², between recorded and computed points (hand, and
 // optionally elbow), over (w, X, λ) subject to the lower level's KKT conditions.
 //
@@ -38,6 +38,10 @@ struct IdentifySpec {
   Distance distance = Distance::kPath;
   bool use_elbow = false;
   int fit_degree = 12;   ///< Chebyshev degree of the path fit
+  /// Keep the lower level's limits (llp.joint_bounds, velocity_bounds, limits): the KKT NLP is
+  /// then an MPCC (core/kkt.h). false: every limit is dropped, the paper's problem, and the
+  /// identified motion is only checked against the model's limits afterwards.
+  bool lower_level_limits = false;
 };
 
 class IdentifyProblem {
@@ -49,10 +53,14 @@ class IdentifyProblem {
   ReachingProblem& reaching() { return *reaching_; }
   const IdentifySpec& spec() const { return spec_; }
 
-  /// Builds the single-level NLP, starting from a lower-level solution (x, λ) at the initial
-  /// weights. Finalized and ready to solve.
+  /// Builds the single-level NLP, starting from a lower-level solution (x, λ and, with limits,
+  /// the bound multipliers z_L, z_U; empty: zeros) at the initial weights. Finalized and ready
+  /// to solve; with limits, its complementarity products are relaxed to τ = 0 until the caller
+  /// sets τ (core::SetComplementarityRelaxation).
   std::shared_ptr<core::BlockNlp> BuildKkt(const std::vector<double>& llp_x,
-                                           const std::vector<double>& llp_lambda);
+                                           const std::vector<double>& llp_lambda,
+                                           const std::vector<double>& z_lower = {},
+                                           const std::vector<double>& z_upper = {});
   const core::KktLayout& layout() const { return layout_; }
 
   /// The pieces of BuildKkt, for a KKT NLP that holds this problem's lower level among others

@@ -45,6 +45,16 @@ double Distance(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
+double MotionLimits::VelocityLimit(const models::ArmModel& model, int i) const {
+  if (!velocity.empty()) return velocity.at(i);
+  return model.joints[model.ActiveJoints().at(i)].velocity_limit;
+}
+
+double MotionLimits::TorqueLimit(const models::ArmModel& model, int i) const {
+  if (!torque.empty()) return torque.at(i);
+  return model.joints[model.ActiveJoints().at(i)].torque_limit;
+}
+
 ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegistry& registry)
     : spec_(spec) {
   if (spec_.terms.empty()) throw std::invalid_argument("no cost terms given");
@@ -151,14 +161,58 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   ocp.lower.assign(nz, -core::kInf);
   ocp.upper.assign(nz, core::kInf);
   const std::vector<int> active = spec_.model.ActiveJoints();
+  const MotionLimits& limits = spec_.limits;
+  const auto check_size = [&](const std::vector<double>& v, const char* what) {
+    if (!v.empty() && static_cast<int>(v.size()) != n)
+      throw std::invalid_argument(std::string("bounds.") + what + ": expected " +
+                                  std::to_string(n) + " values (one per active joint), got " +
+                                  std::to_string(v.size()));
+    for (double x : v)
+      if (!(x > 0.0))
+        throw std::invalid_argument(std::string("bounds.") + what + ": limits must be > 0");
+  };
+  check_size(limits.velocity, "velocity_limits");
+  check_size(limits.acceleration, "acceleration_limits");
+  check_size(limits.torque, "torque_limits");
   for (int i = 0; i < n; ++i) {
     const models::Joint& j = spec_.model.joints[active[i]];
     if (spec_.joint_bounds && std::isfinite(j.lower)) ocp.lower[i] = j.lower;
     if (spec_.joint_bounds && std::isfinite(j.upper)) ocp.upper[i] = j.upper;
-    if (spec_.velocity_bounds && std::isfinite(j.velocity_limit)) {
-      ocp.lower[n + i] = -j.velocity_limit;
-      ocp.upper[n + i] = j.velocity_limit;
+    const double v = limits.VelocityLimit(spec_.model, i);
+    if (spec_.velocity_bounds && std::isfinite(v)) {
+      ocp.lower[n + i] = -v;
+      ocp.upper[n + i] = v;
     }
+    if (!limits.acceleration.empty() && std::isfinite(limits.acceleration[i])) {
+      ocp.lower[2 * n + i] = -limits.acceleration[i];
+      ocp.upper[2 * n + i] = limits.acceleration[i];
+    }
+  }
+  // Path inequalities, each one-sided (core/transcription.h): −τ_max ≤ τᵢ and τᵢ ≤ τ_max with
+  // τ = ID(q, q̇, q̈); normal · p(q) ≥ offset for a plane.
+  const auto names = spec_.model.ActiveJointNames();
+  auto add_inequality = [&](const core::Expr& e, double lower, double upper, std::string name) {
+    ocp.path_inequality.push_back(e);
+    ocp.path_inequality_lower.push_back(lower);
+    ocp.path_inequality_upper.push_back(upper);
+    ocp.path_inequality_names.push_back(std::move(name));
+  };
+  if (limits.torques) {
+    for (int i = 0; i < n; ++i) {
+      const double tmax = limits.TorqueLimit(spec_.model, i);
+      if (!std::isfinite(tmax)) continue;
+      add_inequality(arm.Torque()[i], -tmax, core::kInf, "torque " + names[i] + " >= -limit");
+      add_inequality(arm.Torque()[i], -core::kInf, tmax, "torque " + names[i] + " <= limit");
+    }
+  }
+  for (const PlaneLimit& plane : limits.planes) {
+    if (spec_.model.PointIndex(plane.point) < 0)
+      throw std::invalid_argument("bounds.planes: model " + spec_.model.name +
+                                  " has no point '" + plane.point + "'");
+    const core::ExprVector& p = arm.Point(plane.point).position;
+    core::Expr side(0.0);
+    for (int a = 0; a < 3; ++a) side += plane.normal[a] * p[a];
+    add_inequality(side, plane.offset, core::kInf, "plane " + plane.point);
   }
   ocp.duration = spec_.duration;
   ocp.intervals = spec_.intervals;

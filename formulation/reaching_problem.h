@@ -17,6 +17,7 @@
 #ifndef INVOC_FORMULATION_REACHING_PROBLEM_H_
 #define INVOC_FORMULATION_REACHING_PROBLEM_H_
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -55,6 +56,26 @@ struct ReachPostures {
   std::vector<double> reference_goal_q;
 };
 
+/// A half-space the named point must stay in: normal · p(q) ≥ offset (m) at every node.
+struct PlaneLimit {
+  std::string point = "hand";
+  std::array<double, 3> normal{0.0, 0.0, 1.0};  ///< unit length
+  double offset = 0.0;
+};
+
+/// Limits of the motion beyond the model's ranges and velocity limits. Per-joint vectors have
+/// one entry per active joint (+∞: none for that joint) or are empty.
+struct MotionLimits {
+  std::vector<double> velocity;      ///< |q̇ᵢ| (rad/s), replacing the model's; empty: the model's
+  std::vector<double> acceleration;  ///< |q̈ᵢ| (rad/s²) as bounds; empty: none
+  bool torques = false;              ///< |τᵢ| ≤ limit as path inequalities (τ = ID(q, q̇, q̈))
+  std::vector<double> torque;        ///< |τᵢ| (N m), replacing the model's; empty: the model's
+  std::vector<PlaneLimit> planes;
+  /// The velocity and torque limit of joint i that applies (the override, else the model's).
+  double VelocityLimit(const models::ArmModel& model, int i) const;
+  double TorqueLimit(const models::ArmModel& model, int i) const;
+};
+
 struct ReachingSpec {
   models::ArmModel model;
   std::vector<TermChoice> terms;
@@ -65,6 +86,8 @@ struct ReachingSpec {
   double regularization = 1e-4;  ///< ε, relative to each regularised quantity's reference
   bool joint_bounds = true;      ///< model joint ranges as bounds on q
   bool velocity_bounds = true;   ///< model velocity limits as bounds on q̇
+  /// Further limits of the motion (docs/dsl.md, `bounds`), on top of the two above.
+  MotionLimits limits;
   /// The postures of start and goal if already resolved (dsl::MakeReachingSpec resolves them to
   /// locate an unreachable goal at its key): ReachingProblem then skips its inverse kinematics.
   /// It checks them against model, start and goal first and resolves afresh if they do not fit,

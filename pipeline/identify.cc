@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "formulation/identify_problem.h"
+#include "formulation/motion_limits.h"
 #include "solvers/solve_status.h"
 
 namespace invoc::pipeline {
@@ -19,34 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-/// Joints of the identified motion outside the model's ranges: the KKT lower level has no
-/// bounds (docs/method.md), so they are checked afterwards.
-std::vector<std::string> RangeCheck(const formulation::Motion& m, const models::ArmModel& model) {
-  std::vector<std::string> warnings;
-  const auto names = model.ActiveJointNames();
-  const auto lo = model.LowerLimits(), hi = model.UpperLimits();
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    int first = -1, last = -1;
-    double worst = 0.0;
-    for (std::size_t k = 0; k < m.q.size(); ++k) {
-      const double q = m.q[k][j];
-      const double v = std::max(lo[j] - q, q - hi[j]);
-      if (v > 1e-9) {
-        if (first < 0) first = static_cast<int>(k);
-        last = static_cast<int>(k);
-        worst = std::max(worst, v);
-      }
-    }
-    if (first < 0) continue;
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "joint %s leaves its range [%.4g, %.4g] rad at nodes %d-%d (by up to %.3g rad)",
-                  names[j].c_str(), lo[j], hi[j], first, last, worst);
-    warnings.push_back(buf);
-  }
-  return warnings;
 }
 
 /// The header lines of the terminal, as stage events.
@@ -173,7 +146,11 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   r.motion = reaching.Extract(r.x.data());
   r.rmsd_mm = problem->RmsdMm(r.motion);
   r.fit_residual_mm = problem->fit_residual_mm();
-  r.range_warnings = RangeCheck(r.motion, in.model);
+  // Every limit of the model and the file, kept by the lower level or not (a lower level
+  // without limits is the paper's problem: its motion may break them).
+  r.limits = formulation::CheckMotionLimits(reaching, r.x.data(), in.problem.llp);
+  r.range_warnings = r.limits.warnings;
+  r.method_warnings = std::move(m.warnings);
 
   const Clock::time_point t_ident = Clock::now();
   llp.SetWeights(r.weights);
@@ -212,6 +189,7 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   r.lower_nlp.jacobian_nnz = static_cast<long>(llp.JacobianPattern().nnz());
   r.lower_nlp.hessian_nnz = static_cast<long>(llp.HessianPattern().nnz());
   r.warnings = r.range_warnings;
+  r.warnings.insert(r.warnings.end(), r.method_warnings.begin(), r.method_warnings.end());
   r.warnings.insert(r.warnings.end(), r.identifiability.warnings.begin(),
                     r.identifiability.warnings.end());
   r.warnings.insert(r.warnings.end(), r.weight_uncertainty.warnings.begin(),

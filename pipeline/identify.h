@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "formulation/identifiability.h"
+#include "formulation/motion_limits.h"
 #include "formulation/reaching_problem.h"
 #include "pipeline/identify_input.h"
 #include "pipeline/method_registry.h"
@@ -77,7 +78,11 @@ struct IdentifyResult {
   MethodFigures method_figures;                 ///< the method's own keys (method_registry.h)
   solvers::NlpSize lower_nlp;                   ///< sizes of the lower-level NLP
 
-  std::vector<std::string> range_warnings;      ///< joints outside the model's ranges
+  /// The identified motion against every limit of the model and the file (active, violated,
+  /// whether the lower level kept it); range_warnings are its violations.
+  formulation::LimitCheck limits;
+  std::vector<std::string> range_warnings;      ///< limits the motion breaks
+  std::vector<std::string> method_warnings;     ///< the method's doubts (MethodResult::warnings)
   formulation::IdentifiabilityReport identifiability;
   bool identifiability_ok = true;  ///< false: the analysis failed (its reason in warnings)
   /// The weights' linearised confidence region under the tracker noise (identify.noise, or

@@ -111,6 +111,9 @@ struct MethodResult {
   double solver_s = 0.0;         ///< time in the solvers
   double function_evaluations_s = 0.0;
   MethodFigures figures;         ///< method-specific keys of result.json
+  /// What the method found doubtful about its own answer (biactive pairs, a re-solve that
+  /// moved): each joins the result's warnings.
+  std::vector<std::string> warnings;
   /// Not empty: the method's options cannot be used (e.g. an NLopt algorithm the method cannot
   /// run); the text begins with the option's key ("identify.nlopt_algorithm: ..."). The caller
   /// places it at the file's identify block.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "report/identify_html.h"
 #include "report/result_files.h"
 #include "report/weight_uncertainty_result.h"
 
@@ -61,6 +62,29 @@ void AddMethodFigures(const pipeline::MethodFigures& figures, nlohmann::json* j)
   }
 }
 
+/// The identified motion against every limit: each limit with its use, and the names of the
+/// active and the violated ones ("elbow velocity", "hand plane").
+nlohmann::json LimitsJson(const formulation::LimitCheck& check) {
+  nlohmann::json list = nlohmann::json::array(), active = nlohmann::json::array(),
+                 violated = nlohmann::json::array();
+  for (const formulation::LimitUse& u : check.limits) {
+    nlohmann::json j = {{"kind", u.kind},
+                        {"name", u.name},
+                        {"limit", u.limit},
+                        {"unit", u.unit},
+                        {"peak", u.peak},
+                        {"active_nodes", u.active_nodes},
+                        {"violated_nodes", u.violated_nodes},
+                        {"in_lower_level", u.in_lower_level}};
+    if (std::isfinite(u.ratio)) j["ratio"] = u.ratio;
+    if (u.violated_nodes > 0) j["worst_violation"] = u.worst_violation;
+    list.push_back(j);
+    if (u.active_nodes > 0) active.push_back(u.name + " " + u.kind);
+    if (u.violated_nodes > 0) violated.push_back(u.name + " " + u.kind);
+  }
+  return {{"ok", violated.empty()}, {"active", active}, {"violated", violated}, {"limits", list}};
+}
+
 nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
                                   const pipeline::IdentifyResult& r) {
   const dsl::IdentifySpec& id = in.identify;
@@ -103,6 +127,8 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   // A method that iterates on the lower level itself: its NLP is the lower level.
   if (r.solves_lower_level) result["nlp"] = result["lower_nlp"];
   result["range_check"] = {{"ok", r.range_warnings.empty()}, {"warnings", r.range_warnings}};
+  result["limits"] = LimitsJson(r.limits);
+  result["lower_level_limits"] = ispec.lower_level_limits;
   result["identifiability"] = IdentifiabilityJson(r.identifiability);
   if (!r.identifiability_ok) result["identifiability"]["status"] = "failed";
   result["weight_uncertainty"] = WeightUncertaintyJson(r.weight_uncertainty);
@@ -134,7 +160,9 @@ void WriteIdentifyResult(const fs::path& out, const pipeline::IdentifyInput& in,
       {"trajectory.csv", TrajectoryCsv(r.motion, in.model.ActiveJointNames())},
       {"paths.svg", PathsFigureSvg(in.recording, r.motion, title)},
       {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label)}};
-  WriteResultSet(out, std::move(files), IdentifyResultJson(in, r));
+  nlohmann::json result = IdentifyResultJson(in, r);
+  files.push_back({kReportHtmlName, IdentifyReportHtml(in, r, result)});  // html_report.h
+  WriteResultSet(out, std::move(files), result);
 }
 
 nlohmann::json JointIdentifyResultJson(const std::vector<pipeline::IdentifyInput>& inputs,
@@ -205,7 +233,9 @@ void WriteJointIdentifyResult(const fs::path& out,
       {"trajectory.csv", TrajectoryCsv(member.motion, in.model.ActiveJointNames())},
       {"paths.svg", PathsFigureSvg(in.recording, member.motion, title)},
       {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, r.file)}};
-  WriteResultSet(out, std::move(files), JointIdentifyResultJson(inputs, r));
+  nlohmann::json result = JointIdentifyResultJson(inputs, r);
+  files.push_back({kReportHtmlName, JointIdentifyReportHtml(inputs, r, result)});
+  WriteResultSet(out, std::move(files), result);
 }
 
 }  // namespace invoc::report

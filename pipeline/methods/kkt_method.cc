@@ -4,6 +4,13 @@
 // recording. The KKT NLP is built at the first solve (or by nlp()); later solves re-start the
 // same NLP, setting its initial point exactly as IdentifyProblem::BuildKkt would, so a solve is
 // a function of its start alone (a sweep re-uses one NLP per worker).
+//
+// With limits in the lower level the KKT NLP is an MPCC (core/kkt.h), solved by Scholtes'
+// relaxation homotopy (solvers/bilevel_kkt.h); the result reports the final relaxation, the
+// active and biactive complementarity pairs and the stationarity that can be told from them.
+// After any KKT solve the lower level is solved again at the identified weights, from the KKT
+// point: the KKT conditions are only necessary, and the re-solve confirms a minimum (or finds
+// a better one, which is a warning).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,14 +49,19 @@ class KktSession : public MethodSession {
       return observer.OnIteration(it);
     };
     double kkt_setup_s = 0.0;
+    // The relaxation homotopy runs when the KKT NLP has complementarity pairs; the builder
+    // below sets `relax` once the NLP exists (SolveBilevelKkt reads it after building).
+    solvers::MpccHomotopy homotopy;
     const solvers::BilevelKktResult result = solvers::SolveBilevelKkt(
         Llp(),
-        [&](const std::vector<double>& lx, const std::vector<double>& ll) {
+        [&](const solvers::SolveReport& lower) {
+          const auto& lx = lower.x;
+          const auto& ll = lower.lambda;
           if (kkt_) {
-            Restart(start, lx, ll);
+            Restart(start, lower);
           } else {
             const Clock::time_point t0 = Clock::now();
-            kkt_ = problem_.BuildKkt(lx, ll);
+            kkt_ = problem_.BuildKkt(lx, ll, lower.z_lower, lower.z_upper);
             kkt_setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
             char line[160];
             std::snprintf(line, sizeof line,
@@ -58,9 +70,13 @@ class KktSession : public MethodSession {
                           kkt_->num_variables(), kkt_->num_constraints(), kkt_setup_s);
             observer.OnStage("kkt", line);
           }
+          if (HasComplementarity())
+            homotopy.relax = [this](double tau) {
+              core::SetComplementarityRelaxation(kkt_.get(), problem_.layout(), tau);
+            };
           return std::static_pointer_cast<core::Nlp>(kkt_);
         },
-        options_, upper);
+        options_, upper, homotopy);
     out.report = result.upper;
     out.converged = result.upper.solved();
     out.setup_s = kkt_setup_s;
@@ -86,6 +102,8 @@ class KktSession : public MethodSession {
       for (int r = 0; r < layout.num_llp_variables; ++r)
         residual = std::max(residual, std::abs(g[layout.stationarity_row() + r]));
       out.figures.Number("stationarity_residual", residual);
+      ReportComplementarity(result, report.x, &out);
+      if (out.converged) VerifyByResolve(&out);
     } else {
       out.x_last = result.lower.x;
       out.figures.Null("stationarity_residual");
@@ -96,14 +114,107 @@ class KktSession : public MethodSession {
  private:
   core::BlockNlp& Llp() { return problem_.reaching().transcription().nlp(); }
 
+  bool HasComplementarity() const {
+    return kkt_ && problem_.layout().num_complementarity() > 0;
+  }
+
+  /// The MPCC's figures: relaxation, pairs, and the stationarity that can be told. At the last
+  /// τ a pair is active when its gap is ≤ 1e-6 and biactive when also its multiplier is
+  /// ≤ 1e-8 (both far below the pairs' scales: gaps of rad or rad/s, multipliers of the
+  /// normalised cost's gradient, ~1e-3). Without biactive pairs the complementarity is strict,
+  /// the MPCC is locally the NLP of its active set, and a KKT point of that NLP is strongly
+  /// stationary; with biactive pairs Scholtes' limit is only known to be C-stationary
+  /// (Scholtes 2001; docs/method.md).
+  void ReportComplementarity(const solvers::BilevelKktResult& result, const std::vector<double>& x,
+                             MethodResult* out) {
+    const core::KktLayout& layout = problem_.layout();
+    out->figures.Integer("mpcc.pairs", layout.num_complementarity());
+    if (layout.num_complementarity() == 0) return;
+    const core::ComplementarityState s =
+        core::InspectComplementarity(*kkt_, layout, x.data(), 1e-6, 1e-8);
+    out->figures.Number("mpcc.final_relaxation", result.final_tau);
+    out->figures.Integer("mpcc.homotopy_steps", static_cast<long long>(result.steps.size()));
+    std::string steps;
+    for (const solvers::HomotopyStep& st : result.steps) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s%.0e:%d", steps.empty() ? "" : " ", st.tau,
+                    st.iterations);
+      steps += buf;
+    }
+    out->figures.Text("mpcc.iterations_per_step", steps);
+    out->figures.Number("mpcc.max_product", s.max_product);
+    out->figures.Integer("mpcc.active_pairs", s.active);
+    out->figures.Integer("mpcc.biactive_pairs", s.biactive);
+    out->figures.Text("mpcc.stationarity",
+                      s.biactive == 0 ? "strong (no biactive pairs)"
+                                      : "C-stationary (Scholtes limit; biactive pairs present)");
+    if (s.biactive > 0) {
+      std::string names;
+      for (std::size_t i = 0; i < s.biactive_pairs.size() && i < 5; ++i)
+        names += (i ? ", " : "") + kkt_->ConstraintName(layout.pairs[s.biactive_pairs[i]].row);
+      out->warnings.push_back(std::to_string(s.biactive) +
+                              " biactive complementarity pair(s) at the KKT point (limit "
+                              "reached with a zero multiplier: " + names +
+                              (s.biactive > 5 ? ", ..." : "") +
+                              "); the point is C-stationary, strong stationarity is not "
+                              "guaranteed");
+    }
+  }
+
+  /// Solves the lower level again at the identified weights, warm-started from the KKT point,
+  /// and records how far the two motions are apart (joint angles, hand path) and whether the
+  /// re-solve found a lower lower-level objective.
+  void VerifyByResolve(MethodResult* out) {
+    core::BlockNlp& llp = Llp();
+    const std::vector<double> saved = llp.weights();
+    llp.SetWeights(out->weights);
+    solvers::IpoptSolverOptions opts = options_;
+    opts.progress = nullptr;
+    const double f_kkt = llp.Objective(out->x.data());
+    const solvers::SolveReport re = solvers::IpoptSolver(opts).Solve(llp, {out->x, {}, {}, {}});
+    llp.SetWeights(saved);
+    out->figures.Text("verification.status", re.status);
+    if (re.x.empty() || !re.converged()) {
+      out->warnings.push_back("the forward re-solve at the identified weights did not converge (" +
+                              re.status + "): the KKT point is not confirmed as a minimum of "
+                              "the lower level");
+      return;
+    }
+    const formulation::Motion a = problem_.reaching().Extract(out->x.data());
+    const formulation::Motion b = problem_.reaching().Extract(re.x.data());
+    double dq = 0.0, dh2 = 0.0;
+    const auto& ha = a.points.at("hand");
+    const auto& hb = b.points.at("hand");
+    for (std::size_t k = 0; k < a.q.size(); ++k) {
+      for (std::size_t i = 0; i < a.q[k].size(); ++i)
+        dq = std::max(dq, std::abs(a.q[k][i] - b.q[k][i]));
+      for (int c = 0; c < 3; ++c) dh2 += std::pow(ha[k][c] - hb[k][c], 2);
+    }
+    const double hand_mm = 1e3 * std::sqrt(dh2 / static_cast<double>(ha.size()));
+    out->figures.Number("verification.max_joint_difference_rad", dq);
+    out->figures.Number("verification.hand_rmsd_mm", hand_mm);
+    out->figures.Number("verification.lower_objective_kkt", f_kkt);
+    out->figures.Number("verification.lower_objective_resolve", re.objective);
+    // 0.1 mm of hand motion or a relative objective decrease of 1e-6 (Ipopt's tol is 1e-8 on
+    // the scaled problem) separate a confirmation from a different minimum.
+    if (hand_mm > 0.1 || re.objective < f_kkt - 1e-6 * std::max(1.0, std::abs(f_kkt)))
+      out->warnings.push_back(
+          "the forward re-solve at the identified weights moved the motion (hand " +
+          std::to_string(hand_mm) + " mm RMSD, lower-level objective " + std::to_string(f_kkt) +
+          " -> " + std::to_string(re.objective) +
+          "): the KKT point is not the lower level's minimum there");
+  }
+
   /// The KKT NLP's initial point for a start (IdentifyProblem::BuildKkt's, without rebuilding).
-  void Restart(const std::vector<double>& w, const std::vector<double>& x,
-               const std::vector<double>& lambda) {
+  void Restart(const std::vector<double>& w, const solvers::SolveReport& lower) {
+    const std::vector<double>& x = lower.x;
+    const std::vector<double>& lambda = lower.lambda;
     const core::KktLayout& l = problem_.layout();
     auto& x0 = kkt_->x0();
     std::copy(w.begin(), w.end(), x0.begin() + l.weight_offset());
     std::copy(x.begin(), x.end(), x0.begin() + l.x_offset());
     std::copy(lambda.begin(), lambda.end(), x0.begin() + l.lambda_offset());
+    core::InitBoundMultipliers(kkt_.get(), l, lower.z_lower, lower.z_upper);
     if (problem_.spec().distance != formulation::Distance::kPath) return;
     constexpr double kChordSmoothing = 1e-6;  // m, formulation/identify_problem.h
     const formulation::Motion m = problem_.reaching().Extract(x.data());

@@ -33,3 +33,9 @@ invoc_test_executable(reaching_ik_test
 invoc_test_executable(motion_test
   SOURCES motion_test.cc
   LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# Limits in the lower level: the MPCC of the KKT reformulation, the motion's limit check
+# (issue 15).
+invoc_test_executable(limits_identify_test
+  SOURCES limits_identify_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)

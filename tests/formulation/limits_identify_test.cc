@@ -1,0 +1,229 @@
+// Limits in the lower level (core/kkt.h's MPCC, formulation/motion_limits.h): a planar reach
+// whose true motion runs into an elbow velocity limit is identified back with the limit in the
+// lower level (the KKT NLP with Scholtes' relaxation homotopy) and without it (the paper's
+// unbounded lower level), on a coarser grid than the data. With the limit the weights come back;
+// without it they do not, and the identified motion breaks the limit — the reason the limits
+// must be in the lower level.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/derivative_check.h"
+#include "core/kkt.h"
+#include "dsl/model_loader.h"
+#include "formulation/identify_problem.h"
+#include "formulation/motion_limits.h"
+#include "solvers/bilevel_kkt.h"
+
+namespace invoc::formulation {
+namespace {
+
+const std::vector<double> kTruth = {0.6, 0.3, 0.1};
+
+ReachingSpec Planar(int n, const std::vector<double>& w, double elbow_limit) {
+  // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
+  ReachingSpec s;
+  s.model = dsl::LoadModel("planar-2link");
+  const auto& reg = costs::CostRegistry::Builtin();
+  const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s.terms.push_back({names[i], reg.Defaults(names[i]), w[i], {}});
+  s.start.q = {0.3, 1.9};
+  s.goal.q = {0.9, 1.2};
+  s.duration = 1.0;
+  s.intervals = n;
+  s.joint_bounds = false;
+  s.velocity_bounds = std::isfinite(elbow_limit);
+  s.limits.velocity = {core::kInf, elbow_limit};
+  return s;
+}
+
+solvers::IpoptSolverOptions Tight() {
+  solvers::IpoptSolverOptions o;
+  o.ipopt["tol"] = "1e-10";
+  o.max_iter = 1000;
+  return o;
+}
+
+Recording Record(const ReachingProblem& p, const std::vector<double>& x) {
+  const Motion m = p.Extract(x.data());
+  Recording r;
+  r.t = m.t;
+  for (const auto& v : m.points.at("hand")) r.hand.push_back({v[0], v[1], v[2]});
+  return r;
+}
+
+double PeakElbowSpeed(const ReachingProblem& p, const std::vector<double>& x) {
+  double peak = 0.0;
+  for (const auto& z : p.transcription().Nodes(x.data())) peak = std::max(peak, std::abs(z[3]));
+  return peak;
+}
+
+struct Case {
+  double limit = 0.0;  // rad/s, 80 % of the unconstrained peak: active in the true motion
+  Recording data;
+};
+
+// The recording: the true weights' optimal motion under the elbow limit at N = 60.
+const Case& TheCase() {
+  static const Case c = [] {
+    Case out;
+    ReachingProblem free(Planar(60, kTruth, core::kInf));
+    const auto r0 = solvers::IpoptSolver(Tight()).Solve(free.transcription().nlp());
+    EXPECT_TRUE(r0.solved()) << r0.Summary();
+    out.limit = 0.8 * PeakElbowSpeed(free, r0.x);
+    ReachingProblem fwd(Planar(60, kTruth, out.limit));
+    const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+    EXPECT_TRUE(r.solved()) << r.Summary();
+    EXPECT_NEAR(PeakElbowSpeed(fwd, r.x), out.limit, 1e-6 * out.limit);  // active
+    out.data = Record(fwd, r.x);
+    std::printf("elbow limit %.4f rad/s (unconstrained peak %.4f)\n", out.limit,
+                out.limit / 0.8);
+    return out;
+  }();
+  return c;
+}
+
+struct Identified {
+  std::vector<double> w;
+  double rmsd_mm = 0.0;
+  std::string status;
+  LimitCheck limits;
+  core::ComplementarityState mpcc;
+  double final_tau = -1.0;
+};
+
+Identified IdentifyKkt(int n, bool with_limit) {
+  const Case& c = TheCase();
+  IdentifySpec spec;
+  spec.llp = Planar(n, {1.0 / 3, 1.0 / 3, 1.0 / 3}, c.limit);
+  spec.data = c.data;
+  spec.distance = Distance::kTime;
+  spec.lower_level_limits = with_limit;
+  IdentifyProblem problem(spec);
+  solvers::MpccHomotopy homotopy;
+  std::shared_ptr<core::BlockNlp> kkt;
+  const auto result = solvers::SolveBilevelKkt(
+      problem.reaching().transcription().nlp(),
+      [&](const solvers::SolveReport& lower) {
+        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
+        if (problem.layout().num_complementarity() > 0)
+          homotopy.relax = [&](double tau) {
+            core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
+          };
+        return std::static_pointer_cast<core::Nlp>(kkt);
+      },
+      Tight(), Tight(), homotopy);
+  Identified out;
+  out.status = result.upper.status;
+  out.final_tau = result.final_tau;
+  if (result.upper.x.empty()) return out;
+  out.w = problem.Weights(result.upper.x);
+  const auto x = problem.LlpSolution(result.upper.x);
+  out.rmsd_mm = problem.RmsdMm(problem.reaching().Extract(x.data()));
+  out.limits = CheckMotionLimits(problem.reaching(), x.data(), spec.llp);
+  out.mpcc = core::InspectComplementarity(*kkt, problem.layout(), result.upper.x.data(), 1e-6,
+                                          1e-8);
+  for (const auto& st : result.steps)
+    std::printf("  tau %.0e: %s, %d iterations, %.3f s\n", st.tau, st.status.c_str(),
+                st.iterations, st.total_s);
+  std::printf("limit %s: w = (%.4f, %.4f, %.4f), RMSD %.4f mm, %s, %d iterations in %zu "
+              "steps, %.3f s, active pairs %d, biactive %d\n",
+              with_limit ? "in the lower level" : "dropped", out.w[0], out.w[1], out.w[2],
+              out.rmsd_mm, out.status.c_str(), result.upper.iterations, result.steps.size(),
+              result.upper.timing.total_s, out.mpcc.active, out.mpcc.biactive);
+  return out;
+}
+
+double L1(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a[i] - b[i]);
+  return s;
+}
+
+const LimitUse* Elbow(const LimitCheck& c) {
+  for (const LimitUse& u : c.limits)
+    if (u.kind == "velocity" && u.name == "elbow") return &u;
+  return nullptr;
+}
+
+TEST(LimitsIdentifyTest, KktWithTheLimitRecoversTheWeightsOnACoarserGrid) {
+  const Identified id = IdentifyKkt(40, true);
+  ASSERT_EQ(id.status, "solved");
+  // Noise-free data from the same model: what is left is the grid's error — the limit is kept
+  // at the nodes only, and N = 40 nodes sample the N = 60 plateau differently (measured L1:
+  // 0 at N = 60, 0.027 at N = 40, 0.076 at N = 30, 0.16 at N = 20).
+  EXPECT_LE(L1(id.w, kTruth), 0.05);
+  EXPECT_LT(id.rmsd_mm, 0.5);
+  // The limit binds in the identified motion, is kept, and is not broken.
+  const LimitUse* elbow = Elbow(id.limits);
+  ASSERT_NE(elbow, nullptr);
+  EXPECT_TRUE(elbow->in_lower_level);
+  EXPECT_GT(elbow->active_nodes, 0);
+  EXPECT_EQ(elbow->violated_nodes, 0);
+  EXPECT_TRUE(id.limits.warnings.empty());
+  // The homotopy ended at its last relaxation with every product below it.
+  EXPECT_EQ(id.final_tau, solvers::MpccHomotopy{}.schedule.back());
+  // Ipopt meets μ·gap ≤ τ to its constraint tolerance (tol 1e-10 on the scaled problem; the
+  // products come out within 1e-8 of τ).
+  EXPECT_LE(id.mpcc.max_product, 1e-7);
+  EXPECT_GT(id.mpcc.active, 0);
+}
+
+TEST(LimitsIdentifyTest, WithoutTheLimitTheWeightsAreWrongAndTheMotionBreaksIt) {
+  const Identified id = IdentifyKkt(40, false);
+  ASSERT_EQ(id.status, "solved");
+  // The unbounded lower level cannot produce the plateau of the elbow speed: it fits other
+  // weights. 0.2 in L1 is four times the recovery tolerance above.
+  EXPECT_GT(L1(id.w, kTruth), 0.2);
+  const LimitUse* elbow = Elbow(id.limits);
+  ASSERT_NE(elbow, nullptr);
+  EXPECT_FALSE(elbow->in_lower_level);
+  EXPECT_GT(elbow->violated_nodes, 0);
+  ASSERT_FALSE(id.limits.warnings.empty());
+  EXPECT_NE(id.limits.warnings[0].find("elbow exceeds its velocity limit"), std::string::npos)
+      << id.limits.warnings[0];
+}
+
+TEST(LimitsIdentifyTest, MpccDerivativesAgreeWithFiniteDifferences) {
+  // The KKT NLP with bound multipliers, sign bounds and relaxed products, at a perturbed point:
+  // every Jacobian and Hessian entry (including the complementarity products' bilinear terms)
+  // against central differences (core/derivative_check.h explains the 1e-6 tolerance).
+  const Case& c = TheCase();
+  IdentifySpec spec;
+  spec.llp = Planar(8, {1.0 / 3, 1.0 / 3, 1.0 / 3}, c.limit);
+  spec.llp.joint_bounds = true;
+  spec.llp.limits.torques = true;
+  spec.llp.limits.torque = {50.0, 30.0};
+  spec.llp.limits.acceleration = {40.0, 40.0};
+  spec.llp.limits.planes.push_back({"hand", {0.0, 1.0, 0.0}, -1.0});
+  spec.data = c.data;
+  // The time distance: the path distance's arc-length variables, jittered off their chords,
+  // make the objective 1e5 mm² and its round-off the largest error, unrelated to the MPCC.
+  spec.distance = Distance::kTime;
+  spec.lower_level_limits = true;
+  IdentifyProblem problem(spec);
+  core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  std::vector<double> x0(llp.num_variables());
+  llp.InitialGuess(x0.data());
+  auto kkt = problem.BuildKkt(x0, std::vector<double>(llp.num_constraints(), 0.1),
+                              std::vector<double>(llp.num_variables(), 0.2),
+                              std::vector<double>(llp.num_variables(), 0.3));
+  const core::KktLayout& layout = problem.layout();
+  // Pairs per node: 2 torque rows per joint and 1 plane row; 2 bounds for the elbow's velocity
+  // and 2 per joint for the accelerations (planar-2link declares no joint ranges).
+  const int nodes = 9;
+  EXPECT_EQ(layout.num_complementarity(), nodes * (4 + 1) + nodes * (2 + 4));
+  std::vector<double> x(kkt->num_variables());
+  kkt->InitialGuess(x.data());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (double& v : x) v += jitter(rng);
+  const core::DerivativeCheckReport report = core::CheckDerivatives(*kkt, x.data());
+  EXPECT_TRUE(report.ok()) << report.Summary();
+}
+
+}  // namespace
+}  // namespace invoc::formulation
