@@ -17,3 +17,9 @@ target_link_libraries(kkt_benchmark PRIVATE invoc::formulation invoc::dsl invoc:
 add_executable(forward_benchmark forward_benchmark.cc)
 target_link_libraries(forward_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers)
 target_compile_definitions(forward_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
+
+# The weights' linearised confidence region against the identification it follows (issue 16):
+# a program printing both times and the share.
+add_executable(weight_uncertainty_benchmark weight_uncertainty_benchmark.cc)
+target_link_libraries(weight_uncertainty_benchmark PRIVATE invoc::pipeline)
+target_compile_definitions(weight_uncertainty_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
