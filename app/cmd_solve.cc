@@ -82,7 +82,7 @@ int RunSolve(const SolveOptions& opts) {
   // The output folder, locked until the command ends, and never over one of its inputs.
   const fs::path out = OutputPath(opts.out, opts.file);
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(
-      "solve", out, InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg"});
+      "solve", out, InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg", "report.html"});
   if (!folder) return kExitBadInput;
 
   SolvePrinter printer(opts.file);
@@ -96,7 +96,7 @@ int RunSolve(const SolveOptions& opts) {
   }
   if (!opts.quiet) printer.Flush();  // the last iteration, if not yet printed
   try {
-    report::WriteSolveResult(out, result, opts.file);
+    report::WriteSolveResult(out, result, opts.file, &reaching.model, spec.description);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;

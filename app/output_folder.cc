@@ -6,9 +6,12 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <system_error>
+
+#include <nlohmann/json.hpp>
 
 #include "report/result_files.h"
 
@@ -101,12 +104,30 @@ void ProtectInputs(const fs::path& dir, const std::vector<fs::path>& given,
   }
 }
 
+void CheckNotAnotherCommandsResults(const std::string& command, const fs::path& dir) {
+  std::ifstream in(dir / "result.json");
+  if (!in) return;
+  // Only a result.json that says which command wrote it counts: anything else is not ours.
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("command") || !j["command"].is_string()) return;
+  const std::string other = j["command"].get<std::string>();
+  if (other == command) return;
+  throw OutputFolderError((dir / "result.json").string() + " holds the results of 'invoc " +
+                          other + "'; 'invoc " + command +
+                          "' does not overwrite them: choose another --out (e.g. " +
+                          (dir.parent_path() / (dir.filename().string() + "-" + command))
+                              .string() +
+                          ") or remove that folder");
+}
+
 std::unique_ptr<OutputFolder> OpenOutputFolder(const std::string& command, const fs::path& dir,
                                                const std::vector<fs::path>& inputs,
                                                const std::vector<std::string>& outputs) {
   try {
     ProtectInputs(dir, inputs, outputs);
-    return std::make_unique<OutputFolder>(dir);
+    auto folder = std::make_unique<OutputFolder>(dir);
+    CheckNotAnotherCommandsResults(command, dir);
+    return folder;
   } catch (const OutputFolderError& e) {
     std::cerr << "invoc " << command << ": " << e.what() << "\n";
     return nullptr;

@@ -63,9 +63,16 @@ void ProtectInputs(const std::filesystem::path& dir,
                    const std::vector<std::filesystem::path>& inputs,
                    const std::vector<std::string>& outputs);
 
+/// Refuses (OutputFolderError) when `dir` holds a result.json that another command wrote (its
+/// "command" key names another command): identify, sweep and sparsity all default to
+/// results/<stem>, and one's result.json beside the other's companions would be a mixed set.
+/// The same command may write over its own results (a re-run, a resumed sweep).
+void CheckNotAnotherCommandsResults(const std::string& command, const std::filesystem::path& dir);
+
 /// The output folder of every writing command: ProtectInputs first — so that a refused command
 /// leaves nothing behind, not even a folder or a lock file in the user's input folder — then
-/// the folder created and locked (OutputFolder). On failure prints "invoc <command>: <reason>"
+/// the folder created and locked (OutputFolder), then CheckNotAnotherCommandsResults under the
+/// lock. On failure prints "invoc <command>: <reason>"
 /// on stderr and returns null; the command then exits with status 2.
 std::unique_ptr<OutputFolder> OpenOutputFolder(const std::string& command,
                                                const std::filesystem::path& dir,

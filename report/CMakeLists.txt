@@ -18,3 +18,6 @@ target_sources(invoc_report PRIVATE solve_result.cc cluster_result.cc synth_resu
 
 # The files of identify and the joint identification.
 target_sources(invoc_report PRIVATE identify_result.cc weight_uncertainty_result.cc)
+
+# report.html beside every result.json (issue 18).
+target_sources(invoc_report PRIVATE html_report.cc identify_html.cc)

@@ -1,12 +1,14 @@
 #include "report/kitchen_pipeline_result.h"
 
-#include <cmath>
+#include <fstream>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "report/cluster_result.h"
+#include "report/html_report.h"
 #include "report/result_files.h"
 
 namespace invoc::report {
@@ -141,7 +143,52 @@ void WriteKitchenPipelineResult(const std::filesystem::path& dir,
   std::vector<std::pair<std::string, std::string>> files = {
       {"clusters.csv", ClustersCsv(result.clustering)},
       {"summary.md", KitchenPipelineSummaryMd(spec, result)}};
-  WriteResultSet(dir, std::move(files), KitchenPipelineResultJson(spec, result, file));
+  const nlohmann::json j = KitchenPipelineResultJson(spec, result, file);
+  // report.html (report/html_report.h): the summary, then one section per cluster with its
+  // weights and the figure its identification wrote (cluster_<c>/paths.svg, read back), and a
+  // link to the cluster's own report.
+  HtmlReport page(spec.title.empty() ? std::filesystem::path(file).stem().string() : spec.title,
+                  "pipeline", std::filesystem::path(file).filename().string());
+  page.Section("Pipeline");
+  page.Summary(j);
+  std::vector<std::vector<std::string>> overview;
+  for (const auto& c : result.clusters)
+    overview.push_back({c.folder, std::to_string(c.size), c.representative, c.status,
+                        Cell(c.rmsd_mm), MajorityTypeCell(c)});
+  page.Table("clusters", {"cluster", "size", "representative", "status", "RMSD (mm)", "type"},
+             overview);
+  for (const auto& c : result.clusters) {
+    page.Section("Cluster " + std::to_string(c.index) + ": " + c.representative);
+    if (c.failed()) page.Paragraph("failed: " + c.message);
+    std::vector<std::vector<std::string>> weights;
+    for (std::size_t i = 0; i < c.terms.size(); ++i)
+      weights.push_back({c.terms[i], i < c.weights.size() ? Cell(c.weights[i]) : "–",
+                         c.has_true_weights && i < c.true_weights.size()
+                             ? Cell(c.true_weights[i])
+                             : "–"});
+    page.Table("weights", {"term", "identified", "hidden (ground truth)"}, weights);
+    page.KeyValues("identification", {{"status", c.status},
+                                      {"RMSD (mm)", Cell(c.rmsd_mm)},
+                                      {"iterations", std::to_string(c.iterations)},
+                                      {"time (s)", Cell(c.time_s)},
+                                      {"L1 error to the hidden weights",
+                                       c.has_true_weights ? Cell(c.l1_error) : "–"},
+                                      {"members", std::to_string(c.members.size())},
+                                      {"report", c.folder + "/report.html"}});
+    if (!c.terms.empty())
+      page.Figure("weights of cluster " + std::to_string(c.index),
+                  WeightsSvg(c.terms, c.weights, "cluster " + std::to_string(c.index)));
+    std::ifstream paths(dir / c.folder / "paths.svg");
+    if (paths) {
+      std::stringstream svg;
+      svg << paths.rdbuf();
+      page.Figure("recorded and identified paths of cluster " + std::to_string(c.index) +
+                      " (" + c.folder + "/paths.svg)",
+                  svg.str());
+    }
+  }
+  files.push_back({kReportHtmlName, page.Render()});
+  WriteResultSet(dir, std::move(files), j);
 }
 
 }  // namespace invoc::report

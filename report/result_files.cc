@@ -3,11 +3,13 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -251,16 +253,33 @@ std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<s
   return out;
 }
 
-std::vector<double> HandSpeed(const formulation::Motion& motion) {
-  const auto it = motion.points.find("hand");
-  if (it == motion.points.end()) return {};
-  const auto& p = it->second;
-  const std::size_t n = std::min(p.size(), motion.t.size());
+namespace {
+
+using Path = std::vector<std::array<double, 3>>;
+
+Path PathOf(const std::vector<std::vector<double>>& rows) {
+  Path p;
+  for (const auto& r : rows)
+    if (r.size() == 3) p.push_back({r[0], r[1], r[2]});
+  return p;
+}
+
+/// One path of a panel: its legend label and its look.
+struct StyledPath {
+  std::string label;
+  Path path;
+  std::string color;
+  bool dashed = false, markers = false;
+};
+
+/// |dp/dt| by finite differences (central inside, one-sided at the ends), as HandSpeed.
+std::vector<double> PathSpeed(const std::vector<double>& t, const Path& p) {
+  const std::size_t n = std::min(p.size(), t.size());
   std::vector<double> v(n, 0.0);
   if (n < 2) return v;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t lo = k == 0 ? 0 : k - 1, hi = k + 1 == n ? k : k + 1;
-    const double dt = motion.t[hi] - motion.t[lo];
+    const double dt = t[hi] - t[lo];
     double s = 0.0;
     for (int a = 0; a < 3; ++a) s += std::pow((p[hi][a] - p[lo][a]) / dt, 2);
     v[k] = std::sqrt(s);
@@ -268,35 +287,104 @@ std::vector<double> HandSpeed(const formulation::Motion& motion) {
   return v;
 }
 
-std::string HandFigureSvg(const std::vector<std::pair<std::string, formulation::Motion>>& motions,
-                          const std::string& title) {
+}  // namespace
+
+std::vector<double> HandSpeed(const formulation::Motion& motion) {
+  const auto it = motion.points.find("hand");
+  if (it == motion.points.end()) return {};
+  return PathSpeed(motion.t, PathOf(it->second));
+}
+
+std::vector<std::array<int, 2>> PathPlanes(
+    const std::vector<std::vector<std::array<double, 3>>>& paths) {
+  // A coordinate that stays within 1e-9 m over every path is the normal of the motion's plane
+  // (a planar model moves in z = const): only the plane of the other two is drawn.
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  for (const auto& path : paths)
+    for (const auto& p : path)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  std::vector<int> varying;
+  for (int a = 0; a < 3; ++a)
+    if (!(hi[a] - lo[a] <= 1e-9)) varying.push_back(a);
+  if (varying.size() == 2) return {{varying[0], varying[1]}};
+  return {{0, 1}, {0, 2}, {1, 2}};
+}
+
+namespace {
+
+/// The path panels of `point`: each plane of PathPlanes, the paths, the straight line from the
+/// first path's start to its end (dashed grey), and start (green) and goal (black) markers.
+void AddPathPanels(SvgFigure* fig, const std::string& point,
+                   const std::vector<StyledPath>& paths) {
   static const char* const kAxis[] = {"x", "y", "z"};
-  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-  SvgFigure fig(2);
-  fig.set_title(title);
-  for (const auto& plane : kPlanes) {
-    const std::string a = kAxis[plane[0]], b = kAxis[plane[1]];
-    LinePlot plot("hand path, " + a + "-" + b, a + " (m)", b + " (m)");
+  std::vector<Path> all;
+  for (const auto& p : paths) all.push_back(p.path);
+  for (const auto& plane : PathPlanes(all)) {
+    const int a = plane[0], b = plane[1];
+    LinePlot plot(point + " path, " + kAxis[a] + "–" + kAxis[b], std::string(kAxis[a]) + " (m)",
+                  std::string(kAxis[b]) + " (m)");
     plot.set_equal_aspect(true);
-    for (const auto& [label, motion] : motions) {
-      const auto it = motion.points.find("hand");
-      if (it == motion.points.end()) continue;
+    for (const StyledPath& sp : paths) {
       PlotSeries s;
-      s.name = motions.size() > 1 ? label : "";
-      for (const auto& p : it->second) {
-        s.x.push_back(p[plane[0]]);
-        s.y.push_back(p[plane[1]]);
-      }
+      s.name = sp.label;
+      s.color = sp.color;
+      s.dashed = sp.dashed;
+      s.markers = sp.markers;
+      for (const auto& p : sp.path) s.x.push_back(p[a]), s.y.push_back(p[b]);
       plot.AddSeries(std::move(s));
     }
-    fig.Add(std::move(plot));
+    const Path* first = nullptr;
+    for (const auto& sp : paths)
+      if (!sp.path.empty()) {
+        first = &sp.path;
+        break;
+      }
+    if (first) {
+      const auto& p0 = first->front();
+      const auto& p1 = first->back();
+      PlotSeries line;
+      line.name = "straight line";
+      line.color = "#999999";
+      line.dashed = true;
+      line.x = {p0[a], p1[a]};
+      line.y = {p0[b], p1[b]};
+      plot.AddSeries(std::move(line));
+      PlotSeries start, goal;
+      start.name = "start", goal.name = "goal";
+      start.color = "#2ca02c", goal.color = "#000000";
+      start.line = goal.line = false;
+      start.x = {p0[a]}, start.y = {p0[b]};
+      goal.x = {p1[a]}, goal.y = {p1[b]};
+      plot.AddSeries(std::move(start));
+      plot.AddSeries(std::move(goal));
+    }
+    fig->Add(std::move(plot));
   }
+}
+
+const char* const kMotionColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"};
+
+}  // namespace
+
+std::string HandFigureSvg(const std::vector<std::pair<std::string, formulation::Motion>>& motions,
+                          const std::string& title) {
+  std::vector<StyledPath> paths;
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    const auto it = motions[i].second.points.find("hand");
+    if (it == motions[i].second.points.end()) continue;
+    paths.push_back({motions[i].first, PathOf(it->second), kMotionColors[i % 4]});
+  }
+  SvgFigure fig(2);
+  fig.set_title(title);
+  AddPathPanels(&fig, "hand", paths);
   LinePlot speed("hand speed", "t (s)", "speed (m/s)");
-  for (const auto& [label, motion] : motions) {
+  for (std::size_t i = 0; i < motions.size(); ++i) {
     PlotSeries s;
-    s.name = motions.size() > 1 ? label : "";
-    s.x = motion.t;
-    s.y = HandSpeed(motion);
+    s.name = motions[i].first;
+    s.color = kMotionColors[i % 4];
+    s.x = motions[i].second.t;
+    s.y = HandSpeed(motions[i].second);
     speed.AddSeries(std::move(s));
   }
   fig.Add(std::move(speed));
@@ -305,43 +393,35 @@ std::string HandFigureSvg(const std::vector<std::pair<std::string, formulation::
 
 std::string PathsFigureSvg(const models::Recording& recorded, const formulation::Motion& computed,
                            const std::string& title) {
-  static const char* const kAxis[] = {"x", "y", "z"};
-  static const int kPlanes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-  SvgFigure fig(3, 380, 340);
+  SvgFigure fig(3, 380, 360);
   fig.set_title(title);
-  auto add_row = [&](const std::string& point,
-                     const std::vector<std::array<double, 3>>& data) {
+  auto add_row = [&](const std::string& point, const Path& data) {
+    std::vector<StyledPath> paths = {{"recorded", data, "#333333", true, false}};
     const auto it = computed.points.find(point);
-    for (const auto& plane : kPlanes) {
-      const int a = plane[0], b = plane[1];
-      LinePlot plot(point + " path, " + kAxis[a] + "–" + kAxis[b],
-                    std::string(kAxis[a]) + " (m)", std::string(kAxis[b]) + " (m)");
-      plot.set_equal_aspect(true);
-      PlotSeries rec;
-      rec.name = "recorded";
-      rec.color = "#333333";
-      rec.dashed = true;
-      for (const auto& p : data) {
-        rec.x.push_back(p[a]);
-        rec.y.push_back(p[b]);
-      }
-      plot.AddSeries(std::move(rec));
-      if (it != computed.points.end()) {
-        PlotSeries comp;
-        comp.name = "computed";
-        comp.color = "#d62728";
-        comp.markers = true;
-        for (const auto& p : it->second) {
-          comp.x.push_back(p[a]);
-          comp.y.push_back(p[b]);
-        }
-        plot.AddSeries(std::move(comp));
-      }
-      fig.Add(std::move(plot));
-    }
+    if (it != computed.points.end())
+      paths.push_back({"identified", PathOf(it->second), "#d62728", false, true});
+    AddPathPanels(&fig, point, paths);
   };
   add_row("hand", recorded.hand);
   if (!recorded.elbow.empty() && computed.points.count("elbow")) add_row("elbow", recorded.elbow);
+  // The speed profiles (the bell shape of reaching), recorded against identified.
+  for (const char* point : {"hand", "elbow"}) {
+    const Path& data = std::string(point) == "hand" ? recorded.hand : recorded.elbow;
+    const auto it = computed.points.find(point);
+    if (data.empty() || it == computed.points.end()) continue;
+    LinePlot speed(std::string(point) + " speed", "t (s)", "speed (m/s)");
+    PlotSeries rec, comp;
+    rec.name = "recorded", comp.name = "identified";
+    rec.color = "#333333", comp.color = "#d62728";
+    rec.dashed = true;
+    rec.x = recorded.t, rec.y = PathSpeed(recorded.t, data);
+    rec.x.resize(rec.y.size());
+    comp.x = computed.t, comp.y = PathSpeed(computed.t, PathOf(it->second));
+    comp.x.resize(comp.y.size());
+    speed.AddSeries(std::move(rec));
+    speed.AddSeries(std::move(comp));
+    fig.Add(std::move(speed));
+  }
   return fig.Render();
 }
 

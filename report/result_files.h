@@ -4,6 +4,7 @@
 #ifndef INVOC_REPORT_RESULT_FILES_H_
 #define INVOC_REPORT_RESULT_FILES_H_
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -94,14 +95,22 @@ std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<s
 /// positions (central inside, one-sided at the ends).
 std::vector<double> HandSpeed(const formulation::Motion& motion);
 
-/// hand.svg: the hand path of each motion in the x–y, x–z and y–z planes (equal scales) and its
-/// speed against time. `motions` pairs a legend label with a motion ("computed", "recorded").
+/// The planes a figure of these paths shows, as pairs of coordinates (0 x, 1 y, 2 z): the one
+/// plane of a planar motion (one coordinate constant within 1e-9 m over all paths), else x–y,
+/// x–z and y–z.
+std::vector<std::array<int, 2>> PathPlanes(
+    const std::vector<std::vector<std::array<double, 3>>>& paths);
+
+/// hand.svg: the hand path of each motion in the planes of PathPlanes (equal scales), with the
+/// straight line from start to goal and start and goal markers, and its speed against time.
+/// `motions` pairs a legend label with a motion ("computed", "recorded").
 std::string HandFigureSvg(const std::vector<std::pair<std::string, formulation::Motion>>& motions,
                           const std::string& title);
 
-/// paths.svg of `invoc identify` (Fig. 6 of the paper): the recorded and the computed hand path
-/// in the x–y, x–z and y–z planes (equal scales), and the elbow paths in a second row where the
-/// recording has elbow positions and the motion an "elbow" point.
+/// paths.svg of `invoc identify` (Fig. 6 of the paper): the recorded and the identified hand path
+/// in the planes of PathPlanes (equal scales) with start, goal and the straight line, the elbow
+/// paths where the recording has elbow positions and the motion an "elbow" point, and the hand
+/// (and elbow) speed profiles, recorded against identified.
 std::string PathsFigureSvg(const models::Recording& recorded, const formulation::Motion& computed,
                            const std::string& title);
 

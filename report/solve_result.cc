@@ -3,6 +3,7 @@
 #include <utility>
 #include <vector>
 
+#include "report/html_report.h"
 #include "report/result_files.h"
 
 namespace invoc::report {
@@ -34,15 +35,44 @@ nlohmann::json SolveResultJson(const pipeline::SolveResult& r, const std::string
   return result;
 }
 
+std::string SolveReportHtml(const pipeline::SolveResult& r, const nlohmann::json& result,
+                            const std::string& file, const models::ArmModel* model,
+                            const std::string& description) {
+  const std::string title = ProblemTitle(description, file);
+  HtmlReport page(title, "solve", std::filesystem::path(file).filename().string());
+  page.Section("Result");
+  page.Summary(result);
+  std::vector<std::vector<std::string>> terms;
+  for (std::size_t i = 0; i < r.terms.size(); ++i)
+    terms.push_back({r.terms[i], i < r.weights.size() ? Cell(r.weights[i]) : "–",
+                     i < r.term_values.size() ? Cell(r.term_values[i]) : "–",
+                     i < r.references.size() ? Cell(r.references[i]) : "–"});
+  page.Table("cost terms", {"term", "weight", "normalised value", "reference"}, terms);
+  std::vector<std::vector<std::string>> postures;
+  for (std::size_t j = 0; j < r.joint_names.size(); ++j)
+    postures.push_back({r.joint_names[j], j < r.start_q.size() ? Cell(r.start_q[j]) : "–",
+                        j < r.goal_q.size() ? Cell(r.goal_q[j]) : "–"});
+  page.Table("postures (rad)", {"joint", "start", "goal"}, postures);
+  page.Section("Motion");
+  page.Animation("the arm", r.motion);
+  page.Figure("hand path and speed", HandFigureSvg({{"computed", r.motion}}, title));
+  page.Figure("joints", JointFiguresSvg(r.motion, r.joint_names,
+                                        model ? ModelJointLimits(*model) : JointLimits{}, title));
+  page.Figure("weights", WeightsSvg(r.terms, r.weights, title));
+  return page.Render();
+}
+
 void WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& r,
-                      const std::string& file) {
+                      const std::string& file, const models::ArmModel* model,
+                      const std::string& description) {
   // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
+  const std::string title = ProblemTitle(description, file);
+  nlohmann::json result = SolveResultJson(r, file);
   std::vector<std::pair<std::string, std::string>> files = {
       {"trajectory.csv", TrajectoryCsv(r.motion, r.joint_names)},
-      {"hand.svg", HandFigureSvg({{"computed", r.motion}},
-                                 std::filesystem::path(file).filename().string() + " (" +
-                                     r.status + ")")}};
-  WriteResultSet(dir, std::move(files), SolveResultJson(r, file));
+      {"hand.svg", HandFigureSvg({{"computed", r.motion}}, title + " (" + r.status + ")")},
+      {kReportHtmlName, SolveReportHtml(r, result, file, model, description)}};
+  WriteResultSet(dir, std::move(files), result);
 }
 
 }  // namespace invoc::report

@@ -16,10 +16,18 @@ namespace invoc::report {
 /// result.json of `invoc solve` for problem file `file`.
 nlohmann::json SolveResultJson(const pipeline::SolveResult& result, const std::string& file);
 
-/// Writes result.json, trajectory.csv and hand.svg into `dir` (WriteResultSet). Throws
-/// std::runtime_error when a file cannot be written.
+/// report.html of a solve (report/html_report.h): summary, terms, postures, the arm's animation,
+/// hand path and speed, joint angles, velocities and torques with `model`'s limits (none drawn
+/// when null), weights. `result` is SolveResultJson's; titled ProblemTitle(description, file).
+std::string SolveReportHtml(const pipeline::SolveResult& result, const nlohmann::json& json,
+                            const std::string& file, const models::ArmModel* model = nullptr,
+                            const std::string& description = "");
+
+/// Writes result.json, trajectory.csv, hand.svg and report.html into `dir` (WriteResultSet).
+/// Throws std::runtime_error when a file cannot be written.
 void WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& result,
-                      const std::string& file);
+                      const std::string& file, const models::ArmModel* model = nullptr,
+                      const std::string& description = "");
 
 }  // namespace invoc::report
 

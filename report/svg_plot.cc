@@ -99,8 +99,29 @@ void LinePlot::AddSeries(const std::string& name, std::vector<double> x, std::ve
 
 std::string LinePlot::Render(double left, double top, double width, double height) const {
   // Plot area inside the panel: room for the title, tick labels and axis labels.
-  const double ml = 62, mr = 14, mt = 28, mb = 44;
-  const double pw = std::max(10.0, width - ml - mr), ph = std::max(10.0, height - mt - mb);
+  // The legend's entries in rows below the x-axis label (about 6 px per character).
+  const double ml = 62, mr = 14, mt = 28;
+  const double pw = std::max(10.0, width - ml - mr);
+  struct LegendEntry {
+    std::size_t series;
+    double x;
+    int row;
+  };
+  std::vector<LegendEntry> legend;
+  {
+    double x = 0.0;
+    int row = 0;
+    for (std::size_t k = 0; k < series_.size(); ++k) {
+      if (series_[k].name.empty()) continue;
+      const double w = 30.0 + 6.0 * static_cast<double>(series_[k].name.size());
+      if (x > 0.0 && x + w > pw) x = 0.0, ++row;
+      legend.push_back({k, x, row});
+      x += w;
+    }
+  }
+  const int legend_rows = legend.empty() ? 0 : legend.back().row + 1;
+  const double mb = 44 + 14.0 * legend_rows;
+  const double ph = std::max(10.0, height - mt - mb);
   const double x0 = left + ml, y0 = top + mt;
 
   Range rx, ry;
@@ -165,35 +186,44 @@ std::string LinePlot::Render(double left, double top, double width, double heigh
      << XmlEscape(y_label_) << "</text>\n";
 
   // Series, clipped to the plot area by construction of the ranges.
-  int legend_rows = 0;
+  std::vector<std::string> colors;
   for (std::size_t k = 0; k < series_.size(); ++k) {
     const PlotSeries& s = series_[k];
-    const std::string color =
-        s.color.empty() ? kPalette[k % (sizeof kPalette / sizeof kPalette[0])] : s.color;
+    colors.push_back(s.color.empty() ? kPalette[k % (sizeof kPalette / sizeof kPalette[0])]
+                                     : s.color);
+    const std::string& color = colors.back();
     std::ostringstream pts;
     const std::size_t n = std::min(s.x.size(), s.y.size());
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       pts << Num(px(s.x[i])) << ',' << Num(py(s.y[i])) << ' ';
     }
-    os << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.6\""
-       << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << " points=\"" << pts.str() << "\"/>\n";
-    if (s.markers) {
+    if (s.line)
+      os << "<polyline class=\"series\" fill=\"none\" stroke=\"" << color
+         << "\" stroke-width=\"1.6\"" << (s.dashed ? " stroke-dasharray=\"5,3\"" : "")
+         << " points=\"" << pts.str() << "\"/>\n";
+    if (s.markers || !s.line) {
       for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-        os << "<circle cx=\"" << Num(px(s.x[i])) << "\" cy=\"" << Num(py(s.y[i]))
-           << "\" r=\"1.8\" fill=\"" << color << "\"/>\n";
+        os << "<circle class=\"series\" cx=\"" << Num(px(s.x[i])) << "\" cy=\""
+           << Num(py(s.y[i])) << "\" r=\"" << (s.line ? "1.8" : "4") << "\" fill=\"" << color
+           << "\"/>\n";
       }
     }
-    if (!s.name.empty()) {
-      const double y = y0 + 12 + 14 * legend_rows++;
-      const double x = x0 + pw - 110;
+  }
+  for (const LegendEntry& e : legend) {
+    const PlotSeries& s = series_[e.series];
+    const std::string& color = colors[e.series];
+    const double y = y0 + ph + 50 + 14 * e.row, x = x0 + e.x;
+    if (s.line)
       os << "<line x1=\"" << Num(x) << "\" y1=\"" << Num(y - 3) << "\" x2=\"" << Num(x + 18)
          << "\" y2=\"" << Num(y - 3) << "\" stroke=\"" << color << "\" stroke-width=\"2\""
          << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << "/>\n";
-      os << "<text x=\"" << Num(x + 22) << "\" y=\"" << Num(y) << "\" font-size=\"10\">"
-         << XmlEscape(s.name) << "</text>\n";
-    }
+    else
+      os << "<circle cx=\"" << Num(x + 9) << "\" cy=\"" << Num(y - 3) << "\" r=\"4\" fill=\""
+         << color << "\"/>\n";
+    os << "<text x=\"" << Num(x + 22) << "\" y=\"" << Num(y) << "\" font-size=\"10\">"
+       << XmlEscape(s.name) << "</text>\n";
   }
   os << "</g>\n";
   return os.str();
@@ -245,7 +275,8 @@ std::string BarChart::Render(double left, double top, double width, double heigh
     if (std::isfinite(b.value)) {
       std::snprintf(value, sizeof value, "%.3g", b.value);
       const double yv = py(b.value);
-      os << "<rect x=\"" << Num(cx - bw / 2) << "\" y=\"" << Num(yv) << "\" width=\"" << Num(bw)
+      os << "<rect class=\"bar\" x=\"" << Num(cx - bw / 2) << "\" y=\"" << Num(yv)
+         << "\" width=\"" << Num(bw)
          << "\" height=\"" << Num(y0 + ph - yv) << "\" fill=\""
          << (b.color.empty() ? kPalette[0] : b.color) << "\"/>\n";
       os << "<text x=\"" << Num(cx) << "\" y=\"" << Num(yv - 4)

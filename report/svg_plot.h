@@ -25,9 +25,11 @@ struct PlotSeries {
   std::string color;  ///< CSS colour; "" picks the next colour of the palette
   bool dashed = false;
   bool markers = false;  ///< a small circle at each point
+  bool line = true;      ///< false: markers only (start and goal points), larger circles
 };
 
-/// A single panel: title, axis labels, series. Non-finite points are skipped.
+/// A single panel: title, axis labels, series. Non-finite points are skipped. The legend sits in
+/// rows below the x-axis label, outside the plot area, so that it never covers data.
 class LinePlot {
  public:
   LinePlot(std::string title, std::string x_label, std::string y_label);

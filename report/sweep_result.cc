@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "report/html_report.h"
+#include "report/identify_html.h"
 #include "report/result_files.h"
 #include "report/svg_plot.h"
 
@@ -107,6 +109,24 @@ void WriteSweepResult(const std::filesystem::path& dir, const pipeline::Identify
                                       label + ": final against initial weights (" +
                                           std::to_string(r.succeeded) + "/" +
                                           std::to_string(r.done) + " solved; red: not solved)")}};
+  // report.html (report/html_report.h): the summary, the distinct solutions, the figure.
+  const std::string title = ProblemTitle(input.spec.description, info.file);
+  HtmlReport page(title, "sweep", label);
+  page.Section("Sweep");
+  page.Summary(result);
+  std::vector<std::pair<std::string, std::string>> counts;
+  for (const char* key : {"runs", "runs_done", "succeeded", "failed", "crashed", "success_rate",
+                          "init", "seed", "method", "complete"})
+    if (result.contains(key)) counts.push_back({key, result[key].is_number_float()
+                                                         ? Cell(result[key].get<double>())
+                                                         : result[key].dump()});
+  page.KeyValues("runs", counts);
+  AddJsonArrayTable(&page, "distinct local solutions, best first", result.value("solutions",
+                                                                     nlohmann::json()));
+  page.Figure("final against initial weights of every start (weights.svg)", files[0].second);
+  page.Figure("the best solution's weights", WeightsSvg(r.terms,
+              r.solutions.empty() ? std::vector<double>{} : r.solutions.front().weights, title));
+  files.push_back({kReportHtmlName, page.Render()});
   WriteResultSet(dir, std::move(files), result);
 }
 

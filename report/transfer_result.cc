@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report/html_report.h"
+#include "report/identify_html.h"
 #include "report/result_files.h"
 #include "report/svg_plot.h"
 
@@ -190,6 +192,19 @@ void WriteTransferResult(const std::filesystem::path& dir, const pipeline::Trans
       {TransferReferenceName(r), SampledTrajectoryCsv(r.reference, r.reference_hand, r.joints)},
       {"execution.csv", SampledTrajectoryCsv(r.executed, r.executed_hand, r.joints)},
       {"transfer.svg", TransferFigureSvg(r, title)}};
+  // report.html (report/html_report.h).
+  const std::string name = ProblemTitle(input.spec.description, file);
+  HtmlReport page(name, "transfer", std::filesystem::path(file).filename().string());
+  page.Section("Transfer onto " + r.robot);
+  page.Summary(j);
+  for (const char* key : {"limit_margins", "deviation", "deviations", "lag", "controller"})
+    if (j.contains(key) && j[key].is_object()) page.KeyValues(key, JsonRows(j[key]));
+  page.Animation("the robot's planned motion", r.motion);
+  page.Figure("the human's and the robot's paths and joint speeds against their limits "
+              "(transfer.svg)",
+              files.back().second);
+  page.Figure("the robot's joints (planned)", JointFiguresSvg(r.motion, r.joints, {}, name));
+  files.push_back({kReportHtmlName, page.Render()});
   WriteResultSet(dir, std::move(files), j);
 }
 

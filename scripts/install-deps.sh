@@ -18,6 +18,7 @@ PACKAGES=(
   liburdfdom-dev                      # URDF import
   libopenmpi-dev openmpi-bin          # sweeps across machines
   clang-14 libclang-rt-14-dev         # ASan/UBSan + libFuzzer build (scripts/ci-sanitize.sh)
+  chromium                            # report.html in a real browser (tests/report, docs/report.md)
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -1,0 +1,138 @@
+#include "report/identify_html.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "report/result_files.h"
+
+namespace invoc::report {
+
+std::vector<std::pair<std::string, std::string>> JsonRows(const nlohmann::json& object,
+                                                          const std::string& prefix) {
+  std::vector<std::pair<std::string, std::string>> rows;
+  if (!object.is_object()) return rows;
+  auto scalar = [](const nlohmann::json& v) -> std::string {
+    if (v.is_number_float()) return Cell(v.get<double>());
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_null()) return "–";
+    return v.dump();
+  };
+  for (const auto& [key, v] : object.items()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    if (v.is_object()) {
+      const auto sub = JsonRows(v, name);
+      rows.insert(rows.end(), sub.begin(), sub.end());
+    } else if (v.is_array()) {
+      std::string joined;
+      for (const auto& x : v) joined += (joined.empty() ? "" : ", ") + scalar(x);
+      rows.push_back({name, joined.empty() ? "(none)" : joined});
+    } else {
+      rows.push_back({name, scalar(v)});
+    }
+  }
+  return rows;
+}
+
+void AddJsonArrayTable(HtmlReport* page, const std::string& caption, const nlohmann::json& array) {
+  if (!array.is_array() || array.empty() || !array[0].is_object()) return;
+  std::vector<std::string> header;
+  for (const auto& [key, v] : array[0].items()) header.push_back(key);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& item : array) {
+    std::vector<std::string> row;
+    for (const std::string& key : header) {
+      if (!item.contains(key)) {
+        row.push_back("–");
+        continue;
+      }
+      std::string cell;
+      nlohmann::json one = nlohmann::json::object();
+      one[key] = item[key];
+      for (const auto& [k, v] : JsonRows(one))
+        cell += (cell.empty() ? "" : "; ") + (k == key ? v : k.substr(key.size() + 1) + " " + v);
+      row.push_back(cell);
+    }
+    rows.push_back(std::move(row));
+  }
+  page->Table(caption, header, rows);
+}
+
+void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
+                         const pipeline::IdentifyResult& r, const nlohmann::json& result) {
+  page->Summary(result);
+  // Weights: initial, identified, and per term whatever weight_uncertainty says of it.
+  const nlohmann::json uncertainty =
+      result.contains("weight_uncertainty") ? result["weight_uncertainty"] : nlohmann::json();
+  std::vector<std::vector<std::string>> weights;
+  for (std::size_t i = 0; i < r.terms.size(); ++i)
+    weights.push_back({r.terms[i],
+                       i < r.initial_weights.size() ? Cell(r.initial_weights[i]) : "–",
+                       i < r.weights.size() ? Cell(r.weights[i]) : "–",
+                       i < r.single_term_rmsd_mm.size() ? Cell(r.single_term_rmsd_mm[i]) : "–"});
+  page->Table("weights", {"term", "initial", "identified", "RMSD of the term alone (mm)"},
+              weights);
+  if (uncertainty.is_object() && !uncertainty.empty())
+    page->KeyValues("weight uncertainty", JsonRows(uncertainty));
+  if (result.contains("identifiability"))
+    page->KeyValues("identifiability", JsonRows(result["identifiability"]));
+  const std::string label = std::filesystem::path(r.file).filename().string();
+  char title[200];
+  std::snprintf(title, sizeof title, "%s: recorded and identified (RMSD %.3g mm, %s)",
+                ProblemTitle(in.spec.description, r.file).c_str(), r.rmsd_mm,
+                r.report.status.c_str());
+  page->Animation("the identified motion", r.motion);
+  page->Figure("recorded and identified hand and elbow paths and speeds (paths.svg)",
+               PathsFigureSvg(in.recording, r.motion, title));
+  page->Figure("RMSD of each term alone against the identified combination (single_terms.svg)",
+               SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label));
+  page->Figure("identified weights", WeightsSvg(r.terms, r.weights, title));
+  page->Figure("joints of the identified motion",
+               JointFiguresSvg(r.motion, in.model.ActiveJointNames(), ModelJointLimits(in.model),
+                               title));
+}
+
+std::string IdentifyReportHtml(const pipeline::IdentifyInput& in,
+                               const pipeline::IdentifyResult& r, const nlohmann::json& result) {
+  HtmlReport page(ProblemTitle(in.spec.description, r.file), "identify",
+                  std::filesystem::path(r.file).filename().string());
+  page.Section("Identification");
+  AddIdentifySections(&page, in, r, result);
+  return page.Render();
+}
+
+std::string JointIdentifyReportHtml(const std::vector<pipeline::IdentifyInput>& inputs,
+                                    const pipeline::JointIdentifyResult& r,
+                                    const nlohmann::json& result) {
+  const pipeline::IdentifyInput& in = inputs.at(r.representative);
+  const pipeline::JointMember& member = r.members.at(r.representative);
+  const std::string name = ProblemTitle(in.spec.description, r.file);
+  HtmlReport page(name, "identify (joint)", std::filesystem::path(r.file).filename().string());
+  page.Section("Joint identification over " + std::to_string(r.members.size()) + " recordings");
+  page.Summary(result);
+  std::vector<std::vector<std::string>> weights;
+  for (std::size_t i = 0; i < r.terms.size(); ++i)
+    weights.push_back({r.terms[i],
+                       i < r.initial_weights.size() ? Cell(r.initial_weights[i]) : "–",
+                       i < r.weights.size() ? Cell(r.weights[i]) : "–",
+                       i < r.single_term_rmsd_mm.size() ? Cell(r.single_term_rmsd_mm[i]) : "–"});
+  page.Table("weights", {"term", "initial", "identified", "RMS RMSD of the term alone (mm)"},
+             weights);
+  if (result.contains("identifiability"))
+    page.KeyValues("identifiability", JsonRows(result["identifiability"]));
+  std::vector<std::vector<std::string>> members;
+  for (const auto& m : r.members) members.push_back({m.name, Cell(m.rmsd_mm)});
+  page.Table("members", {"recording", "RMSD (mm)"}, members);
+  page.Section("Representative member: " + member.name);
+  char title[200];
+  std::snprintf(title, sizeof title, "%s: %s (RMSD %.3g mm)", name.c_str(), member.name.c_str(),
+                member.rmsd_mm);
+  page.Animation("the identified motion of " + member.name, member.motion);
+  page.Figure("recorded and identified paths and speeds",
+              PathsFigureSvg(in.recording, member.motion, title));
+  page.Figure("identified weights", WeightsSvg(r.terms, r.weights, name));
+  page.Figure("joints", JointFiguresSvg(member.motion, in.model.ActiveJointNames(),
+                                        ModelJointLimits(in.model), title));
+  return page.Render();
+}
+
+}  // namespace invoc::report
