@@ -16,6 +16,8 @@
 #include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
+#include "pipeline/identify_input.h"
+#include "problems/trajectory_csv.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/zoo/hs_problems.h"
 
@@ -50,12 +52,22 @@ int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& chec
   std::unique_ptr<formulation::ReachingProblem> problem;
   try {
     const dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
-    models::ArmModel model = dsl::LoadProblemModel(spec);
-    dsl::CheckAgainstModel(spec, model);
-    formulation::ReachingSpec reaching = dsl::MakeReachingSpec(spec, std::move(model));
+    formulation::ReachingSpec reaching;
+    if (spec.identify || (spec.source && !spec.source->robot)) {
+      // An identify file: its lower level, with start, goal and duration from the recording
+      // exactly as `invoc identify` resolves them — the problem whose KKT conditions it solves.
+      reaching = pipeline::LoadIdentifyInput(opts.file).problem.llp;
+    } else {
+      models::ArmModel model = dsl::LoadProblemModel(spec);
+      dsl::CheckAgainstModel(spec, model);
+      reaching = dsl::MakeReachingSpec(spec, std::move(model));
+    }
     if (opts.kkt) reaching.joint_bounds = reaching.velocity_bounds = false;
     problem = std::make_unique<formulation::ReachingProblem>(reaching);
   } catch (const dsl::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const problems::DataError& e) {  // the recording of an identify file
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {

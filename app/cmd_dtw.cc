@@ -22,8 +22,10 @@ struct DtwOptions {
 
 int RunDtw(const DtwOptions& opts) {
   try {
-    const problems::Trajectory a = problems::ReadTrajectoryCsv(opts.a);
-    const problems::Trajectory b = problems::ReadTrajectoryCsv(opts.b);
+    // DTW compares two paths in whatever frame they share and names no arm: no reach bound
+    // (the speed and time-step checks still catch a wrong unit).
+    const problems::Trajectory a = problems::ReadTrajectoryCsv(opts.a, 0.0);
+    const problems::Trajectory b = problems::ReadTrajectoryCsv(opts.b, 0.0);
     problems::DtwOptions o;
     o.window = opts.window;
     o.normalize_start = opts.normalize_start;

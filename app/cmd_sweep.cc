@@ -298,7 +298,7 @@ void RegisterSweepCommand(CommandRegistry& registry) {
   SweepCommandOptions& opts = registry.Options<SweepCommandOptions>();
   CLI::App* cmd = registry.Add(
       "sweep",
-      "identification from many initial weight vectors, in parallel (threads; MPI under mpirun)",
+      "identification from many initial weight vectors, in parallel (forked worker processes; MPI ranks under mpirun)",
       [&opts] { return RunSweepCommand(opts); });
   cmd->add_option("FILE", opts.file, "identify file (YAML) with costs, source and identify")
       ->required();
@@ -335,7 +335,7 @@ void RegisterSweepCommand(CommandRegistry& registry) {
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Under `mpirun -np K invoc sweep …` rank 0 hands out runs to ranks 1…K−1 and writes the "
-      "files; the results equal the threaded run's. A run whose worker process dies is recorded "
+      "files; the results equal those of forked workers. A run whose worker process dies is recorded "
       "with status worker_crashed and the sweep goes on (--resume runs it again). Ctrl-C writes the "
       "summary of the finished runs. Exit status: 0 all runs solved, 1 some did not converge or "
       "crashed (files written), 2 bad input, an unwritable or busy DIR, or another sweep's "

@@ -17,6 +17,9 @@
 #include "dsl/robot_source_loader.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
+#include "dsl/plausibility.h"
+#include "pipeline/identify_input.h"
+#include "problems/trajectory_csv.h"
 
 namespace invoc::app {
 namespace {
@@ -85,19 +88,40 @@ int RunValidate(const std::string& file) {
     // What each command resolves before it solves, resolved here the same way, so that what
     // validate accepts the command does not refuse: a transfer file's robot task (start within
     // the ranges, goal reachable), a forward problem's postures (inverse kinematics).
+    std::vector<std::string> warnings;
     if (spec.source && spec.source->robot) {
       dsl::ResolveTransferTask(spec);
     } else {
       models::ArmModel model = dsl::LoadProblemModel(spec);
       dsl::CheckAgainstModel(spec, model);
+      // The numbers against the model's scales (dsl/plausibility.h), as solve and identify
+      // report them in their results.
+      warnings = dsl::ProblemWarnings(spec, model);
+      if (spec.source) {
+        problems::Trajectory trajectory;
+        models::Recording recording;
+        pipeline::LoadTrackingSource(spec, &trajectory, &recording);
+        const bool model_frame = !spec.source->columns && spec.source->format == "csv";
+        for (const std::string& w :
+             dsl::RecordingWarnings(recording, model, spec.source->file, model_frame))
+          warnings.push_back(w);
+      }
       if (spec.start && spec.duration) dsl::MakeReachingSpec(spec, std::move(model));
     }
+    for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+    std::cout << file << ": ok";
+    if (!warnings.empty())
+      std::cout << " (" << warnings.size() << (warnings.size() == 1 ? " warning" : " warnings")
+                << ")";
+    std::cout << "\n";
+    return kExitSuccess;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const problems::DataError& e) {  // an identify file's recording
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
   }
-  std::cout << file << ": ok\n";
-  return kExitSuccess;
 }
 
 }  // namespace

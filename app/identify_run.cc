@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/progress_printer.h"
+#include "dsl/plausibility.h"
 #include "pipeline/identify.h"
 #include "report/identify_result.h"
 
@@ -13,7 +14,8 @@ namespace {
 
 /// The lines after the solve: status, weights, RMSD, single terms, identifiability, warnings,
 /// counts, timing, sizes, the files written.
-void PrintSummary(const pipeline::IdentifyResult& r, const std::filesystem::path& out) {
+void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::IdentifyResult& r,
+                  const std::filesystem::path& out) {
   const std::vector<std::string>& names = r.terms;
   const solvers::SolveReport& report = r.report;
   std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
@@ -21,7 +23,13 @@ void PrintSummary(const pipeline::IdentifyResult& r, const std::filesystem::path
   std::printf("weights:");
   for (std::size_t i = 0; i < names.size(); ++i)
     std::printf(" %s %.6f", names[i].c_str(), r.weights[i]);
-  std::printf("\nRMSD: %.4g mm (path fit residual %.3g mm)", r.rmsd_mm, r.fit_residual_mm);
+  // distance: path compares at equal arc length along a smooth fit of the recorded path (its
+  // residual bounds what the RMSD can reach); distance: time compares at equal times, no fit.
+  if (input.identify.distance == "time")
+    std::printf("\nRMSD: %.4g mm (at equal times)", r.rmsd_mm);
+  else
+    std::printf("\nRMSD: %.4g mm (at equal arc length; path fit residual %.3g mm)", r.rmsd_mm,
+                r.fit_residual_mm);
   const pipeline::MethodFigure* residual = r.method_figures.Find("stationarity_residual");
   if (residual && residual->kind == pipeline::MethodFigure::Kind::kNumber)
     std::printf("   stationarity residual: %.2e", residual->number);
@@ -46,7 +54,23 @@ void PrintSummary(const pipeline::IdentifyResult& r, const std::filesystem::path
               out.string().c_str());
 }
 
+std::string RecordingName(const pipeline::IdentifyInput& input, const std::string& name) {
+  if (!name.empty()) return name;
+  return input.spec.source ? input.spec.source->file : std::string("the recording");
+}
+
 }  // namespace
+
+std::vector<std::string> IdentifyPlausibilityWarnings(const pipeline::IdentifyInput& input) {
+  std::vector<std::string> w = dsl::ProblemWarnings(input.spec, input.model);
+  // trajectory.csv is in the model's base frame; a column-mapped file in a lab's.
+  const bool model_frame = input.spec.source && !input.spec.source->columns &&
+                           input.spec.source->format == "csv";
+  const std::vector<std::string> rec = dsl::RecordingWarnings(
+      input.recording, input.model, RecordingName(input, ""), model_frame);
+  w.insert(w.end(), rec.begin(), rec.end());
+  return w;
+}
 
 IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
                                      const IdentifyRunOptions& ro) {
@@ -59,10 +83,17 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   po.print_warnings = false;
   ProgressPrinter printer(po);
   pipeline::Observer& observer = ro.quiet ? pipeline::SilentObserver() : printer;
-  const pipeline::IdentifyResult r = pipeline::Identify(input, options, observer);
+  pipeline::IdentifyResult r = pipeline::Identify(input, options, observer);
+  // The recording against the model's scales and the fit against the recording's extent
+  // (dsl/plausibility.h), first in the warnings: a unit mix-up explains the rest.
+  std::vector<std::string> plausibility = IdentifyPlausibilityWarnings(input);
+  const std::string rmsd =
+      dsl::RmsdWarning(r.rmsd_mm, input.recording, RecordingName(input, ro.recording_name));
+  if (!rmsd.empty()) plausibility.push_back(rmsd);
+  r.warnings.insert(r.warnings.begin(), plausibility.begin(), plausibility.end());
   printer.Flush();  // the solve's last iteration, when it was not printed
   report::WriteIdentifyResult(ro.out, input, r);
-  if (!ro.quiet) PrintSummary(r, ro.out);
+  if (!ro.quiet) PrintSummary(input, r, ro.out);
 
   IdentifyRunSummary summary;
   summary.status = r.report.status;

@@ -12,7 +12,8 @@ target_link_libraries(invoc_dsl PUBLIC invoc::models invoc::core yaml-cpp)
 target_compile_definitions(invoc_dsl PRIVATE INVOC_MODEL_DIR="${INVOC_MODEL_DIR}")
 
 # Problem files: schema table, parser and validation, spec -> costs::ReachingSpec + solver options.
-target_sources(invoc_dsl PRIVATE problem_spec.cc problem_schema.cc problem_loader.cc model_catalog.cc)
+target_sources(invoc_dsl PRIVATE problem_spec.cc problem_schema.cc problem_loader.cc model_catalog.cc
+                                 plausibility.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::formulation invoc::solvers)
 # Transfer files: the robot source block, URDF robots, identify result.json weights.
 target_sources(invoc_dsl PRIVATE robot_source_parser.cc robot_source_loader.cc)

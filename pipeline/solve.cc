@@ -4,6 +4,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "dsl/plausibility.h"
+
 namespace invoc::pipeline {
 namespace {
 
@@ -54,6 +56,12 @@ SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec&
   }
   SolveResult result;
   result.timing.setup_s = Seconds(t_setup, Clock::now());
+  // The file's numbers against the model's scales (dsl/plausibility.h): a unit mix-up said
+  // before the solve, not discovered after it as "infeasible" or a 40 m/s hand.
+  for (const std::string& w : dsl::ProblemWarnings(spec, reaching.model)) {
+    result.warnings.push_back(w);
+    observer.OnWarning(w);
+  }
 
   observer.OnStage("solve", StageDetail(spec, reaching));
   solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(spec);

@@ -53,7 +53,8 @@ struct SolveResult {
   std::vector<double> start_q, goal_q;    ///< the resolved postures
   /// At the solver's last iterate (the initial guess where it returned none).
   formulation::Motion motion;
-  std::vector<std::string> warnings;      ///< none today; also sent to Observer::OnWarning
+  /// Plausibility of the file's numbers (dsl/plausibility.h); also sent to Observer::OnWarning.
+  std::vector<std::string> warnings;
 
   bool solved() const { return report.solved(); }
 };

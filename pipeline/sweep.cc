@@ -139,7 +139,7 @@ SweepResult Sweep(const IdentifyInput& input, const std::vector<std::vector<doub
   const Clock::time_point t_begin = Clock::now();
   SweepResult result;
   result.total = static_cast<int>(starts.size());
-  result.mode = options.mpi ? "mpi" : "threads";
+  result.mode = options.mpi ? "mpi" : "processes";
   for (const auto& c : input.spec.costs) result.terms.push_back(c.name);
   const solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(input.spec);
   MethodOptions method_options = MethodOptionsFromSpec(input.identify.method, input.identify);

@@ -89,7 +89,7 @@ struct SweepResult {
   long iterations = 0;  ///< over all finished runs (the method's count: iterations, evaluations)
   bool stopped = false;           ///< stop_after cut the sweep short
   int interrupt_signal = 0;       ///< SIGINT or SIGTERM stopped it
-  std::string mode = "threads";   ///< "threads" (processes on this machine) or "mpi"
+  std::string mode = "processes";  ///< "processes" (forked workers on this machine) or "mpi"
   int workers = 1;
   bool has_nlp = false;           ///< the method NLP's sizes are known
   solvers::NlpSize nlp;           ///< of the first worker's method NLP

@@ -65,9 +65,9 @@ inline std::string NotRegularFileReason(const std::filesystem::path& path) {
 }
 
 /// Opens `path` read-only without blocking on a FIFO: returns a file descriptor in blocking
-/// mode (the caller closes it), or −1 with `*reason` set ("is a FIFO (named pipe), not a
-/// regular file", "is a directory, not a file", "cannot open the file: " and the system's
-/// reason).
+/// mode (the caller closes it), or −1 with `*reason` set ("no such file", "is a FIFO (named
+/// pipe), not a regular file", "is a directory, not a file", "cannot open the file: " and the
+/// system's reason).
 /// Regular files and character devices (/dev/zero: the caller bounds what it reads) pass.
 inline int OpenInputFile(const std::filesystem::path& path, std::string* reason) {
   if (HasNulByte(path)) {
@@ -76,7 +76,9 @@ inline int OpenInputFile(const std::filesystem::path& path, std::string* reason)
   }
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) {
-    *reason = std::string("cannot open the file: ") + std::strerror(errno);
+    // The commonest mistake (a typo in the name, the wrong folder) said plainly.
+    *reason = errno == ENOENT ? std::string("no such file")
+                              : std::string("cannot open the file: ") + std::strerror(errno);
     return -1;
   }
   struct stat st {};

@@ -14,9 +14,6 @@ namespace {
 /// ms read as s (a 100 Hz file gives 10 "s").
 constexpr double kMaxHandSpeed = 100.0;  // m/s
 constexpr double kMaxTimeStep = 2.0;     // s
-/// trajectory.csv is in the model's base frame (at the shoulder or the robot's base): no arm
-/// reaches 20 m from it, a human hand in mm read as m is 300–800 "m" away.
-constexpr double kMaxReach = 20.0;  // m
 
 std::string Num(double v) {
   std::ostringstream os;
@@ -109,7 +106,7 @@ models::Recording Trajectory::ToRecording(double rate) const {
   return r;
 }
 
-Trajectory ReadTrajectoryCsv(const std::string& path) {
+Trajectory ReadTrajectoryCsv(const std::string& path, double max_reach) {
   CsvReader csv(path);
   std::array<int, 3> hand = Triple(csv, "hand_");
   if (hand[0] < 0) hand = Triple(csv, "");
@@ -127,7 +124,7 @@ Trajectory ReadTrajectoryCsv(const std::string& path) {
       names.joint_names.push_back(h.substr(2));
     }
   }
-  Trajectory out = ReadColumns(csv, csv.Column("t"), hand, elbow, q_cols, 1.0, 1.0, kMaxReach);
+  Trajectory out = ReadColumns(csv, csv.Column("t"), hand, elbow, q_cols, 1.0, 1.0, max_reach);
   out.joint_names = std::move(names.joint_names);
   return out;
 }

@@ -30,10 +30,16 @@ struct Trajectory {
   models::Recording ToRecording(double rate = 0.0) const;
 };
 
+/// No arm reaches 20 m from its base (at the shoulder or the robot's base); a human hand in mm
+/// read as m is 300–800 "m" away.
+inline constexpr double kModelFrameMaxReach = 20.0;  // m
+
 /// Reads a trajectory.csv (layout above). DataError "FILE:LINE: …" for a missing position
 /// column, a row with the wrong number of fields, a non-numeric or non-finite value, or
-/// decreasing times. The file is streamed: only the used columns are kept.
-Trajectory ReadTrajectoryCsv(const std::string& path);
+/// decreasing times. The file is streamed: only the used columns are kept. The positions are
+/// in a model's base frame, so a hand farther than `max_reach` metres from it is refused as a
+/// wrong unit; `max_reach` 0 skips that check (a file compared without a model, `invoc dtw`).
+Trajectory ReadTrajectoryCsv(const std::string& path, double max_reach = kModelFrameMaxReach);
 
 /// The columns of a generic CSV file.
 struct ColumnMap {

@@ -25,6 +25,7 @@ nlohmann::json SolveResultJson(const pipeline::SolveResult& r, const std::string
   result["joint_names"] = r.joint_names;
   result["start_q"] = r.start_q;
   result["goal_q"] = r.goal_q;
+  result["warnings"] = r.warnings;  // plausibility of the file's numbers (dsl/plausibility.h)
   nlohmann::json term_values = nlohmann::json::object(), references = nlohmann::json::object();
   for (std::size_t i = 0; i < r.terms.size() && i < r.term_values.size(); ++i)
     term_values[r.terms[i]] = r.term_values[i];

@@ -3,6 +3,14 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <dlfcn.h>
+#if __has_include(<HSLLoader.h>) && __has_include(<PardisoLoader.h>)
+#include <HSLLoader.h>
+#include <PardisoLoader.h>
+#define INVOC_IPOPT_HAS_LOADER 1
+#else
+#define INVOC_IPOPT_HAS_LOADER 0
+#endif
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -288,6 +296,64 @@ std::string RangeText(const Ipopt::RegisteredOption& o) {
   return os.str();
 }
 
+/// Whether this Ipopt build can use `linear_solver`. The registry lists every solver Ipopt
+/// knows (ma27, ma57, ma77, ma86, ma97, pardiso, wsmp, mumps, custom) whether or not it was
+/// compiled in or can be loaded, and a solve cannot find out safely: Ipopt 3.11's stubs for a
+/// missing HSL routine print "Abort..." and exit(1) from inside the solve. So the build's own
+/// answers are asked instead: the linear-solver loader (HSLLoader.h, PardisoLoader.h) for the
+/// HSL solvers and Pardiso, which it loads at run time from libhsl.so and libpardiso.so (the
+/// loading Ipopt would do itself); the linked symbols for MUMPS and WSMP, which are compiled in
+/// or absent. `custom` needs a solver object invoc never supplies.
+bool LinearSolverWorks(const std::string& solver) {
+#if INVOC_IPOPT_HAS_LOADER
+  char message[512];
+  if (solver == "ma27" || solver == "ma57" || solver == "ma77" || solver == "ma86" ||
+      solver == "ma97") {
+    if (!LSL_isHSLLoaded() && LSL_loadHSL(nullptr, message, sizeof message) != 0) return false;
+    if (solver == "ma27") return LSL_isMA27available() != 0;
+    if (solver == "ma57") return LSL_isMA57available() != 0;
+    if (solver == "ma77") return LSL_isMA77available() != 0;
+    if (solver == "ma86") return LSL_isMA86available() != 0;
+    return LSL_isMA97available() != 0;
+  }
+  if (solver == "pardiso")
+    return LSL_isPardisoLoaded() || LSL_loadPardisoLib(nullptr, message, sizeof message) == 0;
+#else
+  // Without the loader's headers (a later Ipopt): the HSL solvers and Pardiso are taken as
+  // the registry lists them; Ipopt itself refuses a missing one at the solve.
+  if (solver == "ma27" || solver == "ma57" || solver == "ma77" || solver == "ma86" ||
+      solver == "ma97" || solver == "pardiso")
+    return true;
+#endif
+  if (solver == "mumps") return dlsym(RTLD_DEFAULT, "dmumps_c") != nullptr;
+  if (solver == "wsmp") return dlsym(RTLD_DEFAULT, "wssmp_") != nullptr;
+  return false;  // custom, or a solver a later Ipopt adds
+}
+
+/// The linear solvers LinearSolverWorks accepts, in the registry's order. Asked once per
+/// process; the set cannot change while it runs.
+const std::vector<std::string>& AvailableLinearSolvers(Ipopt::RegisteredOptions& registry) {
+  static const std::vector<std::string> available = [&registry] {
+    std::vector<std::string> v;
+    Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = registry.GetOption("linear_solver");
+    if (!Ipopt::IsValid(o)) return v;
+    for (const auto& s : o->GetValidStrings())
+      if (LinearSolverWorks(s.value_)) v.push_back(s.value_);
+    return v;
+  }();
+  return available;
+}
+
+/// "" when `solver` is available, else the error naming the option and the available ones.
+std::string LinearSolverRefusal(Ipopt::RegisteredOptions& registry, const std::string& solver) {
+  const std::vector<std::string>& available = AvailableLinearSolvers(registry);
+  if (std::find(available.begin(), available.end(), solver) != available.end()) return "";
+  std::string list;
+  for (const std::string& a : available) list += (list.empty() ? "" : ", ") + a;
+  return "invalid value '" + solver + "' for Ipopt option 'linear_solver': not available in " +
+         "this Ipopt build (available: " + list + ")";
+}
+
 // Sets an option, typed by Ipopt's registry, after CheckIpoptOption (so that Ipopt never prints
 // its own complaint). Returns false (and fills *error) when the option is refused.
 std::string CheckOption(Ipopt::RegisteredOptions& registry, const std::string& name,
@@ -363,6 +429,11 @@ std::string CheckOption(Ipopt::RegisteredOptions& registry, const std::string& n
 
 }  // namespace
 
+std::vector<std::string> IpoptLinearSolvers() {
+  std::lock_guard<std::mutex> lock(RegistryMutex());
+  return AvailableLinearSolvers(SharedRegistry());
+}
+
 bool IsFileIpoptOption(const std::string& name) {
   std::lock_guard<std::mutex> lock(RegistryMutex());
   return IsFileOption(SharedRegistry(), name);
@@ -370,7 +441,11 @@ bool IsFileIpoptOption(const std::string& name) {
 
 std::string CheckIpoptOption(const std::string& name, const std::string& value) {
   std::lock_guard<std::mutex> lock(RegistryMutex());
-  return CheckOption(SharedRegistry(), name, value);
+  const std::string error = CheckOption(SharedRegistry(), name, value);
+  // A value the registry knows may still be missing from this build (the HSL solvers, pardiso,
+  // wsmp): checked here, where a file's options are, and not on every solve's default mumps.
+  if (error.empty() && name == "linear_solver") return LinearSolverRefusal(SharedRegistry(), value);
+  return error;
 }
 
 const std::vector<std::string>& IpoptOptionNames() {
@@ -446,9 +521,15 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   if (options_.max_iter >= 0) app->Options()->SetIntegerValue("max_iter", options_.max_iter);
   if (options_.max_cpu_time > 0)
     app->Options()->SetNumericValue("max_cpu_time", options_.max_cpu_time);
-  for (const auto& [name, value] : options_.ipopt)
+  for (const auto& [name, value] : options_.ipopt) {
     if (!SetTypedOption(GetRawPtr(app), name, value, &error))
       return fail(status::kInvalidOption, error);
+    // A missing HSL solver would end the process inside Ipopt (LinearSolverWorks).
+    if (name == "linear_solver") {
+      error = LinearSolverRefusal(*app->RegOptions(), value);
+      if (!error.empty()) return fail(status::kInvalidOption, error);
+    }
+  }
   if (!warm.lambda.empty()) app->Options()->SetStringValue("warm_start_init_point", "yes");
   if (!options_.log_file.empty()) app->Options()->SetStringValue("output_file", options_.log_file);
 
@@ -511,14 +592,35 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   // Violation of bounds and constraints at the returned point, from our own g(x).
   std::vector<double> xl(n), xu(n), gl(m), gu(m);
   nlp.Bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  // The largest violation and where it is (a bound of variable i, or constraint row i).
   double violation = 0.0;
-  for (int i = 0; i < n; ++i)
-    violation = std::max({violation, xl[i] - report.x[i], report.x[i] - xu[i]});
+  int worst = -1;
+  bool worst_is_constraint = false;
+  auto track = [&](double v, int i, bool constraint) {
+    if (v > violation) violation = v, worst = i, worst_is_constraint = constraint;
+  };
+  for (int i = 0; i < n; ++i) track(std::max(xl[i] - report.x[i], report.x[i] - xu[i]), i, false);
   if (report.g.size() == static_cast<std::size_t>(m)) {
     for (int i = 0; i < m; ++i)
-      violation = std::max({violation, gl[i] - report.g[i], report.g[i] - gu[i]});
+      track(std::max(gl[i] - report.g[i], report.g[i] - gu[i]), i, true);
   }
   report.constraint_violation = violation;
+  // An infeasible end names what could not be met: at Ipopt's last iterate (the restoration
+  // phase's point when it gave up), the bound or constraint violated most, in the NLP's names.
+  if (worst >= 0 && (report.status == status::kInfeasible ||
+                     report.status == status::kRestorationFailed)) {
+    std::ostringstream os;
+    os.precision(4);
+    if (worst_is_constraint)
+      os << "; the largest violation at the last iterate is constraint '"
+         << nlp.ConstraintName(worst) << "' = " << report.g[worst] << " outside ["
+         << gl[worst] << ", " << gu[worst] << "] by " << violation;
+    else
+      os << "; the largest violation at the last iterate is the bound of '"
+         << nlp.VariableName(worst) << "' = " << report.x[worst] << " outside [" << xl[worst]
+         << ", " << xu[worst] << "] by " << violation;
+    report.message += os.str();
+  }
 
   report.timing.function_evaluations_s = adapter->callback_seconds();
   report.timing.solver_s = std::max(0.0, ipopt_s - adapter->callback_seconds());

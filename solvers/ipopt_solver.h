@@ -122,6 +122,14 @@ bool IsFileIpoptOption(const std::string& name);
 /// accepts the solve does not refuse.
 std::string CheckIpoptOption(const std::string& name, const std::string& value);
 
+/// The linear solvers this Ipopt build can use, in the registry's order (mumps alone in Debian's
+/// Ipopt 3.11 without libhsl.so): the values of the registry's `linear_solver` that are linked in
+/// (MUMPS, WSMP) or that Ipopt's linear-solver loader finds (the HSL solvers in libhsl.so,
+/// Pardiso in libpardiso.so). CheckIpoptOption and IpoptSolver::Solve refuse the others with
+/// this list ("invalid value 'ma57' for Ipopt option 'linear_solver': not available in this
+/// Ipopt build (available: mumps)").
+std::vector<std::string> IpoptLinearSolvers();
+
 /// The names of every option in the installed Ipopt's registry, sorted (for "did you mean").
 const std::vector<std::string>& IpoptOptionNames();
 

@@ -9,8 +9,9 @@
 #    clusters → KKT identification of each cluster from all its members jointly (OUT/pipeline/).
 # 2. For each motion, the cluster whose majority type it is (from OUT/pipeline/summary.md) gives
 #    the identified weights: a copy of <motion>.yaml gets `weights: OUT/pipeline/cluster_<c>/
-#    result.json` under source.icub, which replaces the weights in the file (docs/transfer.md),
-#    and `invoc transfer` solves it on the iCub (OUT/<motion>/).
+#    result.json` under source.icub (OUT/inputs/<motion>.yaml), which replaces the weights in the
+#    file (docs/transfer.md), and `invoc transfer` solves it on the iCub (OUT/<motion>/).
+# Everything is written under OUT.
 #
 # The <motion>.yaml files alone (`invoc transfer examples/kitchen-transfer/cupboard.yaml`) run
 # with the set's hidden weights instead.
@@ -30,13 +31,14 @@ for motion in cupboard table drawer; do
     exit 1
   fi
   weights="$out/pipeline/cluster_$cluster/result.json"
-  # The copy stays beside the original so that its relative paths keep their meaning.
-  file="$here/.$motion-identified.yaml"
+  # The copy goes under OUT (nothing is written into the source tree), named as the motion so
+  # that the figures' titles name it; the motion files name no other file by a relative path
+  # (model by name, weights by the absolute path above), so the copy means what the original
+  # does.
+  mkdir -p "$out/inputs"
+  file="$out/inputs/$motion.yaml"
   sed "s|^  icub:\$|  icub:\n    weights: $weights|" "$here/$motion.yaml" > "$file"
   echo "$motion: cluster $cluster, weights from $weights"
-  status=0
-  "$invoc" transfer "$file" --out "$out/$motion" || status=$?
-  rm -f "$file"
-  [ "$status" -eq 0 ] || exit "$status"
+  "$invoc" transfer "$file" --out "$out/$motion"
 done
-echo "wrote $out/{pipeline,cupboard,table,drawer}"
+echo "wrote $out/{pipeline,inputs,cupboard,table,drawer}"

@@ -67,3 +67,9 @@ invoc_cli_test(atomic_write_cli_test)
 # capture from the binary before the re-cut of issue 14 (tests/data/golden/, captured by
 # scripts/capture-golden.sh; tolerances in golden_cli_test.cc).
 invoc_cli_test(golden_cli_test)
+
+# A newcomer's mistakes and the words that come back (issue 21): did-you-mean for a command,
+# "no such file", an unavailable linear solver, the worst violation of an infeasible problem,
+# check --kkt on identify files, dtw without a reach bound, and the plausibility warnings of
+# dsl/plausibility.h in validate, solve and identify.
+invoc_cli_test(newcomer_cli_test LIBS invoc::solvers)

@@ -413,8 +413,7 @@ TEST(UrdfImportTest, OnlyRegularFilesAreRead) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(error_of(fifo), fifo + ": not a regular file (a URDF is a text file)");
   EXPECT_EQ(error_of(dir.string()), dir.string() + ": not a regular file (a URDF is a text file)");
-  EXPECT_EQ(error_of((dir / "none.urdf").string()).find("cannot read the file"),
-            (dir / "none.urdf").string().size() + 2);
+  EXPECT_EQ(error_of((dir / "none.urdf").string()), (dir / "none.urdf").string() + ": no such file");
   std::filesystem::remove_all(dir);
 }
 
