@@ -40,3 +40,5 @@ add_subdirectory(report)
 add_subdirectory(fuzz)
 add_subdirectory(hostile)
 add_subdirectory(docs)
+# The Python module (python/, docs/python.md): its pytest suite and examples/python/.
+add_subdirectory(python)

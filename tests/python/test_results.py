@@ -1,0 +1,69 @@
+"""A result's arrays have the documented shapes and units (docs/python.md)."""
+
+import numpy as np
+import pytest
+
+import invoc
+
+
+@pytest.fixture(scope="module")
+def planar(examples):
+    return invoc.solve(examples / "planar-reach.yaml")
+
+
+def test_motion_shapes(planar):
+    m = planar.motion
+    # 50 trapezoidal intervals: 51 nodes; the planar arm has 2 joints.
+    assert m.time.shape == (51,)
+    assert m.q.shape == (51, 2)
+    assert m.hand.shape == (51, 3)
+    assert m.joint_names == planar.joint_names and len(m) == 51
+    assert m.time.dtype == np.float64
+    # Time from 0 to the file's duration (1 s), the nodes equally spaced.
+    np.testing.assert_allclose(m.time, np.linspace(0.0, 1.0, 51), rtol=0, atol=1e-14)
+    # The end postures are the task's (rad).
+    np.testing.assert_allclose(m.q[0], [0.3, 1.9], atol=1e-9)
+    np.testing.assert_allclose(m.q[-1], [0.9, 1.2], atol=1e-9)
+    assert set(m.points) >= {"hand"}
+
+
+def test_hand_path_is_the_models_forward_kinematics(planar):
+    # Independent of the solve: the model's compiled FK of the solved joint angles (m).
+    model = invoc.Model("planar-2link")
+    fk = model.forward_kinematics(planar.motion.q)
+    np.testing.assert_allclose(fk["hand"], planar.motion.hand, rtol=0, atol=1e-12)
+
+
+def test_solve_attributes(planar):
+    assert planar.terms == ["hand_jerk", "joint_jerk", "torque_change"]
+    assert planar.weights.shape == (3,) and planar.weights.sum() == pytest.approx(1.0)
+    assert planar.term_values.shape == (3,)
+    assert planar.start_q.shape == planar.goal_q.shape == (2,)
+    assert planar.stopped_by is None
+    # The objective is the weighted sum of the normalised term values (no regularisation).
+    assert planar.objective == pytest.approx(float(planar.weights @ planar.term_values), rel=1e-9)
+    assert planar.report["nlp"]["variables"] > 0
+
+
+def test_identify_shapes(examples):
+    r = invoc.identify(examples / "identify-planar.yaml")
+    k = len(r.terms)
+    assert r.weights.shape == r.initial_weights.shape == r.single_term_rmsd_mm.shape == (k,)
+    assert r.initial_weights == pytest.approx([1 / 3] * 3)  # initial_weights: equal
+    assert r.recording.hand.shape == (len(r.recording), 3)
+    assert r.motion.hand.shape == (len(r.motion), 3)
+    ident = r.identifiability
+    assert ident["weak_direction"].shape == (k,)
+    assert ident["weak_direction"].sum() == pytest.approx(0.0, abs=1e-9)  # on the simplex
+    assert ident["cosines"].shape == (k, k)
+
+
+def test_cluster_shapes(examples, tmp_path):
+    r = invoc.cluster(examples.parent / "data" / "synthetic-kitchen" / "cluster.yaml")
+    n = len(r.names)
+    assert r.distances.shape == (n, n)
+    np.testing.assert_array_equal(r.distances, r.distances.T)
+    np.testing.assert_array_equal(np.diag(r.distances), 0.0)
+    assert len(r.labels) == n and sum(r.sizes) == n and len(r.representatives) == r.k
+    r.write(tmp_path)
+    assert (tmp_path / "clusters.csv").read_text().count("\n") == n + 1
