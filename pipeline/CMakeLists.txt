@@ -9,7 +9,7 @@ target_link_libraries(invoc_pipeline PUBLIC invoc::dsl invoc::problems invoc::fo
 
 # Identification: the method registry, single and joint identification.
 target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc methods/kkt_method.cc
-                                      weight_uncertainty.cc
+                                      weight_uncertainty.cc weight_bootstrap.cc
                                       methods/nested_method.cc identify.cc joint_identify.cc)
 
 # Sweeps and transfer.

@@ -20,3 +20,8 @@ invoc_test_executable(pipeline_use_cases_test
 invoc_test_executable(pipeline_weight_uncertainty_test
   SOURCES weight_uncertainty_test.cc
   LIBS invoc::pipeline)
+
+# The parametric bootstrap against the linearised region (weight_bootstrap.h).
+invoc_test_executable(pipeline_weight_bootstrap_test
+  SOURCES weight_bootstrap_test.cc
+  LIBS invoc::pipeline)

@@ -1,0 +1,57 @@
+// The parametric bootstrap (pipeline/weight_bootstrap.h) against the linearised region
+// (pipeline/weight_uncertainty.h) it checks: B1's recording (data/planar-reach.csv, exact, on the
+// identification's grid) identified with two terms by kkt under the time distance, tracker noise
+// 1 mm given in the file; 30 replicas of the identified motion with fresh noise identified again.
+#include "pipeline/weight_bootstrap.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace invoc::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(WeightBootstrap, CloudAgreesWithTheLinearisedRegionOnTwoTerms) {
+  const fs::path dir = fs::temp_directory_path() / ("invoc_bootstrap_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "identify.yaml";
+  std::ofstream(file) << "model: planar-2link\n"
+                         "discretization: { intervals: 50, scheme: trapezoidal }\n"
+                         "source:\n  tracking: { file: " INVOC_SOURCE_DIR "/data/planar-reach.csv }\n"
+                         "costs:\n  joint_jerk: {}\n  torque_change: {}\n"
+                         "identify:\n  method: kkt\n  distance: time\n  initial_weights: equal\n"
+                         "  smoothing: 0\n  noise: { hand_mm: 1.0 }\n"
+                         "solver:\n  ipopt: { tol: 1.0e-10 }\n";
+  const IdentifyInput in = LoadIdentifyInput(file.string());
+  IdentifyOptions options;
+  options.file = file.string();
+  const IdentifyResult r = Identify(in, options);
+  ASSERT_TRUE(r.converged) << r.report.message;
+  ASSERT_TRUE(r.weight_uncertainty.ok) << r.weight_uncertainty.error;
+  EXPECT_EQ(r.weight_uncertainty.noise_source, "file");
+  const WeightBootstrap b = BootstrapWeights(in, r, {30, 7});
+  fs::remove_all(dir);
+  ASSERT_EQ(b.converged, 30);
+  ASSERT_EQ(b.sd_ratio.size(), 1u);
+  std::printf("weights %.4f %.4f; linearised sd %.4g, bootstrap sd %.4g (ratio %.3f), mean %.4f "
+              "%.4f, %.2f s\n",
+              r.weights[0], r.weights[1], r.weight_uncertainty.directions[0].sd,
+              b.direction_sd[0], b.sd_ratio[0], b.mean[0], b.mean[1], b.total_s);
+  // The sd of 30 Gaussian draws is within ±26 % (2 standard errors, 1/√(2·29)) of the true one;
+  // the coverage test measured the linearisation's own error on two terms at 1.19 ×: together
+  // 0.7 … 1.6.
+  EXPECT_GT(b.sd_ratio[0], 0.7);
+  EXPECT_LT(b.sd_ratio[0], 1.6);
+  // The cloud is centred on the identified weights (its mean within 2 standard errors).
+  EXPECT_NEAR(b.mean[0], r.weights[0], 2 * b.direction_sd[0] / std::sqrt(30.0) + 1e-6);
+}
+
+}  // namespace
+}  // namespace invoc::pipeline
