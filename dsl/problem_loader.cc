@@ -506,6 +506,8 @@ class ProblemParser {
     if (i["method"]) id.method = Enum(i["method"], "identify.method", IdentifyMethods());
     if (i["distance"]) id.distance = Enum(i["distance"], "identify.distance", DistanceMetrics());
     if (i["match_elbow"]) id.match_elbow = Bool(i["match_elbow"], "identify.match_elbow");
+    if (i["lower_level_limits"])
+      id.lower_level_limits = Bool(i["lower_level_limits"], "identify.lower_level_limits");
     if (i["nlopt_algorithm"])
       id.nlopt_algorithm = Enum(i["nlopt_algorithm"], "identify.nlopt_algorithm",
                                 solvers::NloptAlgorithmNames());

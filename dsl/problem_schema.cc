@@ -165,6 +165,9 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"identify.distance", "string", "path",
        "distance between recorded and computed hand paths: path (equal arc length) | time "
        "(equal normalised time)"},
+      {"identify.lower_level_limits", "bool", "true with a bounds block",
+       "whether the lower level keeps the file's bounds (the KKT NLP becomes an MPCC, "
+       "docs/method.md); false: the limits are only checked in the identified motion"},
       {"identify.match_elbow", "bool", "false",
        "also compare elbow positions (the recording needs elbow columns, the model an elbow point)"},
       {"identify.nlopt_algorithm", "string", "",

@@ -100,6 +100,9 @@ struct IdentifySpec {
   std::string method = "kkt";     ///< kkt | nested | nested-gradient
   std::string distance = "path";  ///< path | time
   bool match_elbow = false;
+  /// Whether the lower level keeps the file's `bounds` (an MPCC); unset: when the file has a
+  /// `bounds` block. false with a `bounds` block: the limits are only checked afterwards.
+  std::optional<bool> lower_level_limits;
   std::string nlopt_algorithm;    ///< "" : the method's default
   int max_evaluations = 300;
   double max_time = -1.0;  ///< nested methods: wall-clock limit of the outer loop (s); < 0: none

@@ -114,7 +114,7 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
   ispec.distance = formulation::ParseDistance(in.identify.distance);
   ispec.use_elbow = in.identify.match_elbow;
   ispec.fit_degree = in.identify.path_fit_degree;
-  ispec.lower_level_limits = spec.has_bounds;
+  ispec.lower_level_limits = in.identify.lower_level_limits.value_or(spec.has_bounds);
   if (in.identify.match_elbow && in.recording.elbow.empty())
     throw spec.ErrorAt(in.identify.where, "identify.match_elbow: the recording " +
                                               (spec.source ? spec.source->file : "") +

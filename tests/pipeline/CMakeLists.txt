@@ -25,3 +25,10 @@ invoc_test_executable(pipeline_weight_uncertainty_test
 invoc_test_executable(pipeline_weight_bootstrap_test
   SOURCES weight_bootstrap_test.cc
   LIBS invoc::pipeline)
+
+# Limits in the lower level as a user meets them (examples/limits/): every method recovers the
+# weights of a recording at its elbow velocity limit; without the limit, kkt's answer is wrong and
+# the result says so (issue 15).
+invoc_test_executable(pipeline_limits_test
+  SOURCES limits_use_case_test.cc
+  LIBS invoc::pipeline)
