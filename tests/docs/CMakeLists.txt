@@ -8,3 +8,10 @@ invoc_test_executable(docs_links_test
 # source tree only.
 invoc_test_executable(include_graph_test
   SOURCES include_graph_test.cc)
+
+# Every `invoc …` command README.md and docs/*.md show in a code block runs and exits 0, unless
+# its block is marked <!-- illustrative --> (tests/docs/docs_commands_test.cc); runs the built
+# invoc through the CLI tests' runner (tests/app/cli_runner.h).
+invoc_test_executable(docs_commands_test
+  SOURCES docs_commands_test.cc
+  LIBS invoc_cli_runner)
