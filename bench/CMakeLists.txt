@@ -23,3 +23,7 @@ target_compile_definitions(forward_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_R
 add_executable(weight_uncertainty_benchmark weight_uncertainty_benchmark.cc)
 target_link_libraries(weight_uncertainty_benchmark PRIVATE invoc::pipeline)
 target_compile_definitions(weight_uncertainty_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
+
+# Limits in the lower level: the MPCC's homotopy against the unconstrained KKT NLP (issue 15).
+add_executable(limits_benchmark limits_benchmark.cc)
+target_link_libraries(limits_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers)
