@@ -89,13 +89,10 @@ foreach(f ${INVOC_PYTHON_FILES})
   configure_file(invoc/${f} ${CMAKE_CURRENT_BINARY_DIR}/invoc/${f} COPYONLY)
 endforeach()
 
-# Where `cmake --install` puts the package: the interpreter's platlib for the install prefix
-# (Debian: /usr/local/lib/python3.X/dist-packages for /usr/local). A virtual environment's:
-# -DINVOC_PYTHON_INSTALL_DIR=$(venv/bin/python -c 'import sysconfig; print(sysconfig.get_path("platlib"))')
+# Where `cmake --install` puts the package: the interpreter's own platlib (Debian's python3:
+# /usr/local/lib/python3.X/dist-packages; a virtual environment's python: its site-packages).
 execute_process(
-  COMMAND ${Python3_EXECUTABLE} -c
-          "import sysconfig, sys; print(sysconfig.get_path('platlib', vars={'base': sys.argv[1], 'platbase': sys.argv[1]}))"
-          ${CMAKE_INSTALL_PREFIX}
+  COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
   OUTPUT_VARIABLE invoc_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(INVOC_PYTHON_INSTALL_DIR "${invoc_platlib}" CACHE PATH "Where cmake --install puts the invoc package")
 install(TARGETS _invoc LIBRARY DESTINATION ${INVOC_PYTHON_INSTALL_DIR}/invoc COMPONENT python)
