@@ -99,7 +99,8 @@ TEST_F(SolveCli, PlanarReachWritesTheContractFiles) {
   EXPECT_EQ(first.rfind("0,0.29999999999999999,1.8999999999999999,", 0), 0u) << first;
   EXPECT_EQ(last.rfind("1,", 0), 0u) << last;
 
-  // hand.svg: an SVG document with four panels.
+  // hand.svg: an SVG document with two panels: the planar arm's x–y plane (the other two
+  // projections of a motion in z = const are lines, issue 18) and the speed.
   const std::string svg = Slurp(out / "hand.svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -107,7 +108,7 @@ TEST_F(SolveCli, PlanarReachWritesTheContractFiles) {
   for (std::size_t p = svg.find("class=\"panel\""); p != std::string::npos;
        p = svg.find("class=\"panel\"", p + 1))
     ++panels;
-  EXPECT_EQ(panels, 4u);
+  EXPECT_EQ(panels, 2u);
   // No temporary files are left behind by the atomic writes.
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
