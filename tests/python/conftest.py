@@ -24,14 +24,15 @@ def examples():
 
 @pytest.fixture(scope="session")
 def cli_result(tmp_path_factory):
-    """Runs `invoc ARGS... --out DIR --quiet` once per argument tuple and returns result.json;
+    """Runs `invoc ARGS... --out DIR [--quiet]` once per argument tuple and returns result.json;
     run.folder(*args) is its output folder, run.files(*args) the files the command wrote."""
     cache = {}
 
     def folder(*args):
         if args not in cache:
             out = tmp_path_factory.mktemp("cli")
-            proc = subprocess.run([str(CLI), *map(str, args), "--out", str(out), "--quiet"],
+            quiet = [] if args[0] == "cluster" else ["--quiet"]  # cluster has no --quiet
+            proc = subprocess.run([str(CLI), *map(str, args), "--out", str(out), *quiet],
                                   capture_output=True, text=True, timeout=600)
             assert proc.returncode in (0, 1), proc.stderr
             cache[args] = out

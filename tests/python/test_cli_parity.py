@@ -136,3 +136,31 @@ def test_kitchen_pipeline_matches_cli(cli_result, examples, tmp_path):
     for c in range(r.k):  # each cluster's identify files, as the command writes them
         assert sorted(p.name for p in (tmp_path / f"cluster_{c}").iterdir()) == sorted(
             p.name for p in (cli_result.folder("pipeline", f) / f"cluster_{c}").iterdir())
+
+
+def test_cluster_matches_cli(cli_result, examples, tmp_path):
+    f = examples.parent / "data" / "synthetic-kitchen" / "cluster.yaml"
+    cli = cli_result("cluster", f)
+    r = invoc.cluster(f)
+    assert r.k == cli["k"] and r.sizes == cli["sizes"]
+    assert r.silhouette == pytest.approx(cli["silhouette"], rel=REL)
+    r.write(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == cli_result.files("cluster", f)
+    # The assignment and the DTW matrix, as the command wrote them (%.17g: every digit).
+    for name in ("clusters.csv", "distances.csv"):
+        assert (tmp_path / name).read_text() == (cli_result.folder("cluster", f) / name).read_text()
+
+
+def test_synthesize_matches_cli(cli_result, examples, tmp_path):
+    f = examples.parent / "data" / "synthetic-kitchen" / "synth.yaml"
+    cli_folder = cli_result.folder("synth", f)
+    r = invoc.synthesize(f)
+    assert r.status == "solved"
+    assert r.poses.shape == (len(r.time), len(r.joints), 3)
+    r.write(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == cli_result.files("synth", f)
+    assert (tmp_path / "labels.csv").read_text() == (cli_folder / "labels.csv").read_text()
+    mine = np.genfromtxt(tmp_path / "poses.csv", delimiter=",", skip_header=1)
+    theirs = np.genfromtxt(cli_folder / "poses.csv", delimiter=",", skip_header=1)
+    # poses.csv has 0.01 mm: a round-off difference can move the last digit by one, no more.
+    np.testing.assert_allclose(mine, theirs, rtol=0, atol=0.0100001)
