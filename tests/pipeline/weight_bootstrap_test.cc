@@ -4,6 +4,8 @@
 // 1 mm given in the file; 30 replicas of the identified motion with fresh noise identified again.
 #include "pipeline/weight_bootstrap.h"
 
+#include "dsl/yaml_error.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +19,32 @@ namespace invoc::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
+
+// identify.noise's bad values are refused at their key (FILE:LINE:COL).
+TEST(WeightBootstrap, NoiseKeyErrorsAreLocated) {
+  const fs::path dir = fs::temp_directory_path() / ("invoc_noise_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "identify.yaml";
+  auto refused = [&](const std::string& noise, int line, int column, const std::string& words) {
+    std::ofstream(file) << "model: planar-2link\n"
+                           "source:\n  tracking: { file: " INVOC_SOURCE_DIR "/data/planar-reach.csv }\n"
+                           "costs:\n  joint_jerk: {}\n  torque_change: {}\n"
+                           "identify:\n  noise: " << noise << "\n";
+    try {
+      LoadIdentifyInput(file.string());
+      ADD_FAILURE() << noise << " was accepted";
+    } catch (const dsl::InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.column(), column) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused("{ hand_mm: -1 }", 8, 21, "identify.noise.hand_mm: must be > 0 and <= 1000 (mm)");
+  refused("{ hand_mm: 1, elbow_mm: 0 }", 8, 34, "identify.noise.elbow_mm: must be > 0");
+  refused("{ elbow_mm: 1 }", 8, 10, "identify.noise: needs hand_mm");
+  refused("{ hand_mm: 1, foot_mm: 1 }", 8, 24, "foot_mm");
+  fs::remove_all(dir);
+}
 
 TEST(WeightBootstrap, CloudAgreesWithTheLinearisedRegionOnTwoTerms) {
   const fs::path dir = fs::temp_directory_path() / ("invoc_bootstrap_" + std::to_string(::getpid()));
