@@ -49,3 +49,13 @@ def test_bad_shapes():
         m.inverse_dynamics(np.zeros(2), np.zeros(2), np.zeros((1, 2)))
     with pytest.raises(invoc.InputError):
         invoc.Model("no-such-arm")
+
+
+def test_model_of_a_problem(examples):
+    m = invoc.Model.of(examples / "reach-minjerk.yaml")
+    r = invoc.solve(examples / "reach-minjerk.yaml")
+    assert m.joint_names == r.joint_names
+    # The solved motion's torques are the model's inverse dynamics of its q, qd, qdd (N m).
+    motion = r.motion
+    np.testing.assert_allclose(m.inverse_dynamics(motion.q, motion.qd, motion.qdd), motion.tau,
+                               rtol=1e-9, atol=1e-9)

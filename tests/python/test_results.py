@@ -67,3 +67,15 @@ def test_cluster_shapes(examples, tmp_path):
     assert len(r.labels) == n and sum(r.sizes) == n and len(r.representatives) == r.k
     r.write(tmp_path)
     assert (tmp_path / "clusters.csv").read_text().count("\n") == n + 1
+
+
+def test_sparsity_cases(examples):
+    cases = [(10, "trapezoidal"), (20, "trapezoidal"), (30, "trapezoidal")]
+    r = invoc.sparsity(examples / "identify-planar.yaml", cases=cases, orderings=False)
+    assert [c["intervals"] for c in r.cases] == [10, 20, 30]
+    # A node-structured transcription: every interval adds the same variables and constraints,
+    # so the sizes are affine in the number of intervals.
+    for problem in ("forward", "kkt"):
+        for key in ("variables", "constraints"):
+            v = [c[problem][key] for c in r.cases]
+            assert v[2] - v[1] == v[1] - v[0] > 0, (problem, key, v)
