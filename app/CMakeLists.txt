@@ -46,3 +46,11 @@ target_precompile_headers(invoc PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 
 # Problem sources, DTW and clustering: invoc dtw, cluster, synth.
 target_link_libraries(invoc PRIVATE invoc::problems)
+
+# `cmake --install build --prefix P`: P/bin/invoc and the shipped models in P/share/invoc/models,
+# where the installed binary looks for them first (dsl/model_catalog.h ModelSearchPath), so the
+# installation works wherever P is and without the source tree. Component `tool`.
+include(GNUInstallDirs)
+install(TARGETS invoc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tool)
+install(DIRECTORY ${INVOC_ROOT}/models/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/invoc/models
+        COMPONENT tool FILES_MATCHING PATTERN "*.yaml" PATTERN "*.urdf")

@@ -22,7 +22,9 @@ void PrintCosts() {
 }
 
 void PrintModels() {
-  std::cout << "models (in " << dsl::ModelDirectory() << ")\n";
+  std::string folders;
+  for (const std::string& f : dsl::ModelSearchPath()) folders += (folders.empty() ? "" : ":") + f;
+  std::cout << "models (in " << folders << ")\n";
   for (const dsl::ModelEntry& m : dsl::ShippedModels())
     std::printf("  %-16s %s\n", m.name.c_str(), m.description.c_str());
 }

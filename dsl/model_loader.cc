@@ -15,6 +15,8 @@
 #include "dsl/yaml_error.h"
 #include "problems/path_checks.h"
 
+#include "dsl/model_catalog.h"
+
 #ifndef INVOC_MODEL_DIR
 #define INVOC_MODEL_DIR "models/data"
 #endif
@@ -360,8 +362,8 @@ class ModelParser {
 }  // namespace
 
 std::string ModelDirectory() {
-  const char* env = std::getenv("INVOC_MODEL_DIR");
-  return env && *env ? std::string(env) : std::string(INVOC_MODEL_DIR);
+  const std::vector<std::string> path = ModelSearchPath();
+  return path.empty() ? std::string(INVOC_MODEL_DIR) : path.front();
 }
 
 bool IsModelPath(const std::string& value) {
@@ -383,12 +385,17 @@ std::string ResolveModelPath(const std::string& value, const std::string& base_d
                                              : "no such model file '" + p.string() + "'");
   }
   std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(ModelDirectory(), ec))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  for (const std::string& folder : ModelSearchPath()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  }
   std::sort(names.begin(), names.end());
-  if (!value.empty() && std::find(names.begin(), names.end(), value) != names.end())
-    return (fs::path(ModelDirectory()) / (value + ".yaml")).string();
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  if (!value.empty() && std::find(names.begin(), names.end(), value) != names.end()) {
+    const std::string file = FindModelFile(value);
+    if (!file.empty()) return file;
+  }
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   throw InputError(value, 0, 0,

@@ -19,8 +19,9 @@ namespace invoc::dsl {
 /// evaluated, e.g. {{"body_mass", 75}} or a segment length. An unknown name is an InputError.
 using ParameterOverrides = std::map<std::string, double>;
 
-/// The directory of the shipped model files (models/data), overridable with the environment
-/// variable INVOC_MODEL_DIR.
+/// The first folder of the model search path (dsl/model_catalog.h ModelSearchPath: the
+/// environment's INVOC_MODEL_PATH and INVOC_MODEL_DIR, an installation's share/invoc/models,
+/// the build's models/data).
 std::string ModelDirectory();
 
 /// Whether a model value names a file: it contains a '/' or ends in ".yaml" or ".urdf"
@@ -31,7 +32,7 @@ bool IsModelPath(const std::string& value);
 /// The file a model value names. A path (IsModelPath) is taken relative to `base_dir` (the
 /// folder of the file that names it; "" for the current folder, as for a command-line
 /// argument) unless absolute, and must be a regular file; a name must be a shipped model,
-/// `ModelDirectory()/NAME.yaml`. Throws InputError (file = the value, no line) otherwise:
+/// NAME.yaml in the first folder of the model search path that has it. Throws InputError (file = the value, no line) otherwise:
 /// "no such model file 'dir/x.yaml'", or "unknown model 'human-amr'; did you mean 'human-arm'?
 /// (shipped models: ...; a model file needs a '/' or a .yaml/.urdf suffix)".
 std::string ResolveModelPath(const std::string& value, const std::string& base_dir = "");

@@ -73,3 +73,9 @@ invoc_cli_test(golden_cli_test)
 # check --kkt on identify files, dtw without a reach bound, and the plausibility warnings of
 # dsl/plausibility.h in validate, solve and identify.
 invoc_cli_test(newcomer_cli_test LIBS invoc::solvers)
+
+# An install that moves (tests/app/install_test.sh): cmake --install into a temporary prefix,
+# then the installed invoc solves an example in another folder, with its models found beside it.
+add_test(NAME app.install_moves
+         COMMAND sh ${INVOC_ROOT}/tests/app/install_test.sh ${CMAKE_BINARY_DIR} ${INVOC_ROOT})
+set_tests_properties(app.install_moves PROPERTIES TIMEOUT 120)

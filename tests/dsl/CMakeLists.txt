@@ -1,5 +1,5 @@
 invoc_test_executable(dsl_model_tests
-  SOURCES model_loader_test.cc
+  SOURCES model_loader_test.cc model_search_path_test.cc
   LIBS invoc::dsl)
 
 # Problem files (dsl/problem_loader.h) and docs/dsl.md against the registries.
