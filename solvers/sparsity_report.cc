@@ -110,6 +110,7 @@ std::string BlockRole(const std::string& kind_name) {
   if (kind_name == "interval") return "defects";
   if (kind_name == "start" || kind_name == "goal") return "boundary";
   if (kind_name == "simplex") return "weights";
+  if (kind_name == "bound_lower" || kind_name == "bound_upper") return "complementarity";
   if (kind_name.find("distance") != std::string::npos || kind_name.find("chord") != std::string::npos)
     return "upper level";
   return "other";
@@ -320,10 +321,12 @@ SparsityReport AnalyzeSparsity(const core::BlockNlp& nlp, const std::string& nam
     };
     add(&r.variable_groups, "w", l.weight_offset(), l.x_offset());
     add(&r.variable_groups, "x", l.x_offset(), l.lambda_offset());
-    add(&r.variable_groups, "lambda", l.lambda_offset(), l.extra_offset());
+    add(&r.variable_groups, "lambda", l.lambda_offset(), l.bound_multiplier_offset());
+    add(&r.variable_groups, "zeta", l.bound_multiplier_offset(), l.extra_offset());
     add(&r.variable_groups, "upper", l.extra_offset(), l.num_variables());
     add(&r.row_groups, "stationarity", l.stationarity_row(), l.constraint_row());
-    add(&r.row_groups, "llp constraints", l.constraint_row(), l.simplex_row());
+    add(&r.row_groups, "llp constraints", l.constraint_row(), l.complementarity_row());
+    add(&r.row_groups, "complementarity", l.complementarity_row(), l.simplex_row());
     add(&r.row_groups, "simplex", l.simplex_row(), l.extra_row());
     add(&r.row_groups, "upper", l.extra_row(), l.num_constraints());
   } else {
