@@ -160,6 +160,10 @@ void WriteIdentifyResult(const fs::path& out, const pipeline::IdentifyInput& in,
       {"trajectory.csv", TrajectoryCsv(r.motion, in.model.ActiveJointNames())},
       {"paths.svg", PathsFigureSvg(in.recording, r.motion, title)},
       {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label)}};
+  // Three terms: the simplex with the estimate and its confidence ellipse.
+  if (std::string svg = WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region");
+      !svg.empty())
+    files.push_back({"weights.svg", std::move(svg)});
   nlohmann::json result = IdentifyResultJson(in, r);
   files.push_back({kReportHtmlName, IdentifyReportHtml(in, r, result)});  // html_report.h
   WriteResultSet(out, std::move(files), result);

@@ -2,8 +2,12 @@
 #include "report/weight_uncertainty_result.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
 
 #include "report/identify_result.h"
+#include "report/svg_plot.h"
 
 namespace invoc::report {
 
@@ -46,6 +50,68 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
   j["seconds"] = u.seconds;
   j["warnings"] = u.warnings;
   return j;
+}
+
+std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title) {
+  if (!u.ok || u.terms.size() != 3 || u.covariance.size() != 3) return "";
+  // Vertices (px): term 0 bottom left, term 1 bottom right, term 2 top; p(w) = Σ wᵢ Vᵢ = M w.
+  const double side = 400.0, x0 = 60.0, y0 = 470.0;
+  Eigen::Matrix<double, 2, 3> M;
+  M << x0, x0 + side, x0 + side / 2, y0, y0, y0 - side * std::sqrt(3.0) / 2;
+  const Eigen::Vector3d w(u.weights[0], u.weights[1], u.weights[2]);
+  Eigen::Matrix3d cov;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) cov(i, j) = u.covariance[i][j];
+  const Eigen::Vector2d c = M * w;
+  // The region in the plane: p − c = M δw with δw ~ N(0, Cov) on Σδw = 0, so Cov_p = M Cov Mᵀ
+  // (rank 2: M is one-to-one on the tangent space), and the 95 % ellipse is
+  // (p − c)ᵀ Cov_p⁻¹ (p − c) = χ²₂(0.95) = 5.991.
+  const Eigen::Matrix2d cp = M * cov * M.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cp);
+  const double chi2 = 5.991464547107979;
+  std::string points;
+  char buf[256];
+  for (int a = 0; a <= 120; ++a) {
+    const double t = 2 * M_PI * a / 120;
+    const Eigen::Vector2d p =
+        c + std::sqrt(chi2 * std::max(0.0, es.eigenvalues()[0])) * std::cos(t) * es.eigenvectors().col(0) +
+        std::sqrt(chi2 * std::max(0.0, es.eigenvalues()[1])) * std::sin(t) * es.eigenvectors().col(1);
+    std::snprintf(buf, sizeof buf, "%s%.3f,%.3f", a ? " " : "", p[0], p[1]);
+    points += buf;
+  }
+  std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"520\" height=\"540\" "
+      "viewBox=\"0 0 520 540\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  svg += "<text x=\"260\" y=\"22\" text-anchor=\"middle\">" + XmlEscape(title) + "</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<clipPath id=\"simplex\"><polygon points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f\"/>"
+                "</clipPath>\n<polygon points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f\" fill=\"#f7f7f7\" "
+                "stroke=\"#444\"/>\n",
+                M(0, 0), M(1, 0), M(0, 1), M(1, 1), M(0, 2), M(1, 2), M(0, 0), M(1, 0), M(0, 1),
+                M(1, 1), M(0, 2), M(1, 2));
+  svg += buf;
+  const char* anchor[3] = {"end", "start", "middle"};
+  const double dx[3] = {-6, 6, 0}, dy[3] = {16, 16, -8};
+  for (int i = 0; i < 3; ++i) {
+    std::snprintf(buf, sizeof buf, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"%s\">", M(0, i) + dx[i],
+                  M(1, i) + dy[i], anchor[i]);
+    svg += buf + XmlEscape(u.terms[i]) + " = 1</text>\n";
+  }
+  std::snprintf(buf, sizeof buf,
+                "<polyline class=\"ellipse\" clip-path=\"url(#simplex)\" fill=\"#3b7dd8\" "
+                "fill-opacity=\"0.25\" stroke=\"#3b7dd8\" data-chi2=\"%.6f\" points=\"",
+                chi2);
+  svg += buf + points + "\"/>\n";
+  std::snprintf(buf, sizeof buf,
+                "<circle class=\"estimate\" cx=\"%.3f\" cy=\"%.3f\" r=\"4\" fill=\"#c0392b\"/>\n",
+                c[0], c[1]);
+  svg += buf;
+  std::snprintf(buf, sizeof buf,
+                "<text x=\"260\" y=\"520\" text-anchor=\"middle\">estimate (%.3f, %.3f, %.3f) "
+                "and its linearised 95 %% region (noise %.3g mm, %s)</text>\n</svg>\n",
+                w[0], w[1], w[2], u.hand_noise_mm, u.noise_source.c_str());
+  svg += buf;
+  return svg;
 }
 
 }  // namespace invoc::report

@@ -3,6 +3,8 @@
 #ifndef INVOC_REPORT_WEIGHT_UNCERTAINTY_RESULT_H_
 #define INVOC_REPORT_WEIGHT_UNCERTAINTY_RESULT_H_
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "pipeline/weight_uncertainty.h"
@@ -14,6 +16,13 @@ namespace invoc::report {
 /// simplex_width, identifiable}], condition_number_mm, active_set, one_sided, warnings, ...};
 /// {status: "failed", reason} when it could not be computed.
 nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u);
+
+/// weights.svg: for three terms, the simplex as a ternary plot (term i at vertex i: bottom left,
+/// bottom right, top) with the estimate and its linearised 95 % confidence ellipse (χ²₂ = 5.991
+/// in the plane of the triangle, clipped to it); "" for any other number of terms or a region
+/// that could not be computed. The ellipse is one <polyline class="ellipse"> in the pixel
+/// coordinates of the triangle, the first <polygon> after the clip path.
+std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title);
 
 }  // namespace invoc::report
 

@@ -10,3 +10,9 @@ add_test(NAME report.browser_reports
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_report_test.sh $<TARGET_FILE:invoc>
                  ${INVOC_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(report.browser_reports PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# weights.svg (report/weight_uncertainty_result.h): the ternary plot's ellipse is the linearised
+# 95 % region of result.json's covariance.
+invoc_test_executable(report_weights_svg_test
+  SOURCES weights_svg_test.cc
+  LIBS invoc::report)
