@@ -33,6 +33,23 @@ std::vector<std::pair<std::string, std::string>> JsonRows(const nlohmann::json& 
   return rows;
 }
 
+namespace {
+
+/// term, initial and identified weight, and the term's own RMSD, one row per term.
+void AddWeightsTable(HtmlReport* page, const std::vector<std::string>& terms,
+                     const std::vector<double>& initial, const std::vector<double>& identified,
+                     const std::vector<double>& single_rmsd, const std::string& rmsd_heading) {
+  auto at = [](const std::vector<double>& v, std::size_t i) {
+    return i < v.size() ? Cell(v[i]) : std::string("–");
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    rows.push_back({terms[i], at(initial, i), at(identified, i), at(single_rmsd, i)});
+  page->Table("weights", {"term", "initial", "identified", rmsd_heading}, rows);
+}
+
+}  // namespace
+
 void AddJsonArrayTable(HtmlReport* page, const std::string& caption, const nlohmann::json& array) {
   if (!array.is_array() || array.empty() || !array[0].is_object()) return;
   std::vector<std::string> header;
@@ -63,18 +80,8 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   // Weights: initial, identified, and per term whatever weight_uncertainty says of it.
   const nlohmann::json uncertainty =
       result.contains("weight_uncertainty") ? result["weight_uncertainty"] : nlohmann::json();
-  std::vector<std::vector<std::string>> weights;
-  for (std::size_t i = 0; i < r.terms.size(); ++i)
-    weights.push_back({r.terms[i],
-                       i < r.initial_weights.size() ? Cell(r.initial_weights[i]) : "–",
-                       i < r.weights.size() ? Cell(r.weights[i]) : "–",
-                       i < r.single_term_rmsd_mm.size() ? Cell(r.single_term_rmsd_mm[i]) : "–"});
-  page->Table("weights", {"term", "initial", "identified", "RMSD of the term alone (mm)"},
-              weights);
-  if (uncertainty.is_object() && !uncertainty.empty())
-    page->KeyValues("weight uncertainty", JsonRows(uncertainty));
-  if (result.contains("identifiability"))
-    page->KeyValues("identifiability", JsonRows(result["identifiability"]));
+  AddWeightsTable(page, r.terms, r.initial_weights, r.weights, r.single_term_rmsd_mm,
+                  "RMSD of the term alone (mm)");
   const std::string label = std::filesystem::path(r.file).filename().string();
   char title[200];
   std::snprintf(title, sizeof title, "%s: recorded and identified (RMSD %.3g mm, %s)",
@@ -89,6 +96,11 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   page->Figure("joints of the identified motion",
                JointFiguresSvg(r.motion, in.model.ActiveJointNames(), ModelJointLimits(in.model),
                                title));
+  // The analyses last: long tables, read after the figures.
+  if (uncertainty.is_object() && !uncertainty.empty())
+    page->KeyValues("weight uncertainty", JsonRows(uncertainty));
+  if (result.contains("identifiability"))
+    page->KeyValues("identifiability", JsonRows(result["identifiability"]));
 }
 
 std::string IdentifyReportHtml(const pipeline::IdentifyInput& in,
@@ -109,14 +121,8 @@ std::string JointIdentifyReportHtml(const std::vector<pipeline::IdentifyInput>& 
   HtmlReport page(name, "identify (joint)", std::filesystem::path(r.file).filename().string());
   page.Section("Joint identification over " + std::to_string(r.members.size()) + " recordings");
   page.Summary(result);
-  std::vector<std::vector<std::string>> weights;
-  for (std::size_t i = 0; i < r.terms.size(); ++i)
-    weights.push_back({r.terms[i],
-                       i < r.initial_weights.size() ? Cell(r.initial_weights[i]) : "–",
-                       i < r.weights.size() ? Cell(r.weights[i]) : "–",
-                       i < r.single_term_rmsd_mm.size() ? Cell(r.single_term_rmsd_mm[i]) : "–"});
-  page.Table("weights", {"term", "initial", "identified", "RMS RMSD of the term alone (mm)"},
-             weights);
+  AddWeightsTable(&page, r.terms, r.initial_weights, r.weights, r.single_term_rmsd_mm,
+                  "RMS RMSD of the term alone (mm)");
   if (result.contains("identifiability"))
     page.KeyValues("identifiability", JsonRows(result["identifiability"]));
   std::vector<std::vector<std::string>> members;

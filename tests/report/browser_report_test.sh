@@ -69,7 +69,7 @@ check() {  # NAME PAGE MIN_FIGURES
     echo "FAIL $name: console messages above"
     fail=1
   fi
-  "${browser[@]}" --window-size=1300,2400 --virtual-time-budget=1000 \
+  "${browser[@]}" --window-size=1300,3400 --virtual-time-budget=1000 \
     --screenshot="$out/$name.png" "file://$page" >/dev/null 2>&1
   if [ ! -s "$out/$name.png" ]; then
     echo "FAIL $name: no screenshot"
