@@ -107,6 +107,10 @@ class SweepPrinter : public pipeline::SweepObserver {
   }
   void OnSweepProgress(const solvers::SweepProgress& p) override {
     if (quiet_) return;
+    // Piped: a line when a run has finished (and the first), not also when one starts — the
+    // terminal's line is redrawn in place and may change with every event.
+    if (!tty_ && p.done == last_done_ && p.failed == last_failed_) return;
+    last_done_ = p.done, last_failed_ = p.failed;
     std::fprintf(stderr, "%ssweep: %d/%d done", tty_ ? "\r\033[K" : "", p.done, p.total);
     if (p.resumed > 0) std::fprintf(stderr, " (%d resumed)", p.resumed);
     std::fprintf(stderr, ", %d running, %d failed, %s elapsed, %s left%s", p.running, p.failed,
@@ -122,6 +126,7 @@ class SweepPrinter : public pipeline::SweepObserver {
 
  private:
   bool quiet_, tty_;
+  int last_done_ = -1, last_failed_ = -1;  ///< of the last line printed (piped)
   solvers::SweepJournalWriter* journal_;
 };
 

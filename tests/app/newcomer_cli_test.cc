@@ -136,6 +136,23 @@ TEST(NewcomerCli, AnInfeasibleProblemNamesTheWorstViolation) {
   EXPECT_NEAR(by, violation, 1e-3 * violation);  // printed with 4 significant digits
 }
 
+TEST(NewcomerCli, PipedSweepProgressIsOneLinePerFinishedRun) {
+  TestFolder dir;
+  const CliRun r = Invoc("sweep " + Quote(kExamples + "identify-planar.yaml") +
+                             " --inits 4 --jobs 2 --out " + Quote(dir / "o"),
+                         dir.path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  // stderr is a file here, not a terminal: the first line (0/4 done) and one per finished run.
+  std::vector<std::string> done;
+  std::size_t at = 0;
+  while ((at = r.err.find("sweep: ", at)) != std::string::npos) {
+    const std::size_t slash = r.err.find('/', at);
+    done.push_back(r.err.substr(at + 7, slash - at - 7));
+    at = slash;
+  }
+  EXPECT_EQ(done, (std::vector<std::string>{"0", "1", "2", "3", "4"})) << r.err;
+}
+
 TEST(NewcomerCli, DegreesForRadiansAreNamed) {
   TestFolder dir;
   // elbow_flexion 90 is outside 0..150° = 0..2.62 rad, and 90° = 1.57 rad is inside.
