@@ -1,6 +1,7 @@
 // The identify run shared by `invoc identify` and `invoc pipeline` (see identify_run.h).
 #include "app/identify_run.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -11,6 +12,40 @@
 
 namespace invoc::app {
 namespace {
+
+/// The limits the identified motion is at (and whether the lower level kept them), and for an
+/// MPCC its relaxation and stationarity: one line each, only where there is something to say.
+void PrintLimits(const pipeline::IdentifyResult& r) {
+  std::string active;
+  for (const formulation::LimitUse& u : r.limits.limits)
+    if (u.active_nodes > 0)
+      active += (active.empty() ? "" : ", ") + u.name + " " + u.kind + " (" +
+                std::to_string(u.active_nodes) + " nodes, " +
+                (u.in_lower_level ? "kept" : "not in the lower level") + ")";
+  if (!active.empty() || r.limits.num_violated() > 0)
+    std::printf("limits: at %s; %d violated\n", active.empty() ? "none" : active.c_str(),
+                r.limits.num_violated());
+  const pipeline::MethodFigure* pairs = r.method_figures.Find("mpcc.pairs");
+  if (!pairs || pairs->integer == 0) return;
+  const auto text = [&](const char* name) {
+    const pipeline::MethodFigure* f = r.method_figures.Find(name);
+    return f ? f->text : std::string("?");
+  };
+  const auto integer = [&](const char* name) {
+    const pipeline::MethodFigure* f = r.method_figures.Find(name);
+    return f ? f->integer : -1LL;
+  };
+  const pipeline::MethodFigure* tau = r.method_figures.Find("mpcc.final_relaxation");
+  std::printf("MPCC: %lld complementarity pairs, relaxation %.0e (tau:iterations %s), %lld "
+              "active, %lld biactive: %s\n",
+              pairs->integer, tau ? tau->number : NAN, text("mpcc.iterations_per_step").c_str(),
+              integer("mpcc.active_pairs"), integer("mpcc.biactive_pairs"),
+              text("mpcc.stationarity").c_str());
+  const pipeline::MethodFigure* moved = r.method_figures.Find("verification.hand_rmsd_mm");
+  if (moved)
+    std::printf("re-solve at the identified weights: %s, hand moved %.2g mm\n",
+                text("verification.status").c_str(), moved->number);
+}
 
 /// The lines after the solve: status, weights, RMSD, single terms, identifiability, warnings,
 /// counts, timing, sizes, the files written.
@@ -41,6 +76,7 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   for (std::size_t i = 0; i < r.identifiability.weak_direction.size(); ++i)
     std::printf(" %s %+.3f", names[i].c_str(), r.identifiability.weak_direction[i]);
   std::printf("\n");
+  PrintLimits(r);
   for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
   std::printf("%s: %d   objective: %.10g\n", r.count_word.c_str(), report.iterations,
               report.objective);
