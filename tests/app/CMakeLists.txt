@@ -79,3 +79,6 @@ invoc_cli_test(newcomer_cli_test LIBS invoc::solvers)
 add_test(NAME app.install_moves
          COMMAND sh ${INVOC_ROOT}/tests/app/install_test.sh ${CMAKE_BINARY_DIR} ${INVOC_ROOT})
 set_tests_properties(app.install_moves PROPERTIES TIMEOUT 120)
+
+# A command refuses a folder holding another command's result.json (issue 18).
+invoc_cli_test(output_folder_cli_test)
