@@ -55,7 +55,7 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
 std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title) {
   if (!u.ok || u.terms.size() != 3 || u.covariance.size() != 3) return "";
   // Vertices (px): term 0 bottom left, term 1 bottom right, term 2 top; p(w) = Σ wᵢ Vᵢ = M w.
-  const double side = 400.0, x0 = 60.0, y0 = 470.0;
+  const double side = 400.0, x0 = 120.0, y0 = 470.0;
   Eigen::Matrix<double, 2, 3> M;
   M << x0, x0 + side, x0 + side / 2, y0, y0, y0 - side * std::sqrt(3.0) / 2;
   const Eigen::Vector3d w(u.weights[0], u.weights[1], u.weights[2]);
@@ -80,9 +80,9 @@ std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::s
     points += buf;
   }
   std::string svg =
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"520\" height=\"540\" "
-      "viewBox=\"0 0 520 540\" font-family=\"sans-serif\" font-size=\"13\">\n";
-  svg += "<text x=\"260\" y=\"22\" text-anchor=\"middle\">" + XmlEscape(title) + "</text>\n";
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"540\" "
+      "viewBox=\"0 0 640 540\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  svg += "<text x=\"320\" y=\"22\" text-anchor=\"middle\">" + XmlEscape(title) + "</text>\n";
   std::snprintf(buf, sizeof buf,
                 "<clipPath id=\"simplex\"><polygon points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f\"/>"
                 "</clipPath>\n<polygon points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f\" fill=\"#f7f7f7\" "
@@ -90,8 +90,8 @@ std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::s
                 M(0, 0), M(1, 0), M(0, 1), M(1, 1), M(0, 2), M(1, 2), M(0, 0), M(1, 0), M(0, 1),
                 M(1, 1), M(0, 2), M(1, 2));
   svg += buf;
-  const char* anchor[3] = {"end", "start", "middle"};
-  const double dx[3] = {-6, 6, 0}, dy[3] = {16, 16, -8};
+  const char* anchor[3] = {"middle", "middle", "middle"};
+  const double dx[3] = {0, 0, 0}, dy[3] = {20, 20, -8};
   for (int i = 0; i < 3; ++i) {
     std::snprintf(buf, sizeof buf, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"%s\">", M(0, i) + dx[i],
                   M(1, i) + dy[i], anchor[i]);
@@ -107,7 +107,7 @@ std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::s
                 c[0], c[1]);
   svg += buf;
   std::snprintf(buf, sizeof buf,
-                "<text x=\"260\" y=\"520\" text-anchor=\"middle\">estimate (%.3f, %.3f, %.3f) "
+                "<text x=\"320\" y=\"520\" text-anchor=\"middle\">estimate (%.3f, %.3f, %.3f) "
                 "and its linearised 95 %% region (noise %.3g mm, %s)</text>\n</svg>\n",
                 w[0], w[1], w[2], u.hand_noise_mm, u.noise_source.c_str());
   svg += buf;
