@@ -24,7 +24,17 @@ std::vector<std::pair<std::string, std::string>> JsonRows(const nlohmann::json& 
       rows.insert(rows.end(), sub.begin(), sub.end());
     } else if (v.is_array()) {
       std::string joined;
-      for (const auto& x : v) joined += (joined.empty() ? "" : ", ") + scalar(x);
+      for (const auto& x : v) {
+        std::string item;
+        if (x.is_object()) {  // an object in a list: its entries "key value; …" in brackets
+          for (const auto& [k, text] : JsonRows(x))
+            item += (item.empty() ? "" : "; ") + k + " " + text;
+          item = "[" + item + "]";
+        } else {
+          item = scalar(x);
+        }
+        joined += (joined.empty() ? "" : ", ") + item;
+      }
       rows.push_back({name, joined.empty() ? "(none)" : joined});
     } else {
       rows.push_back({name, scalar(v)});
