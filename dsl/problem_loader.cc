@@ -157,9 +157,20 @@ class ProblemParser {
 
   // --- sections --------------------------------------------------------------------------------
   void ParseModel(const YAML::Node& root, ProblemSpec* spec) const {
-    const YAML::Node m = RequireKey(file_, root, "the problem file", "model");
-    spec->model = String(m, "model");
+    YAML::Node m = RequireKey(file_, root, "the problem file", "model");
     spec->model_where = LocationOf(m);
+    if (m.IsMap()) {
+      // A URDF arm with its chain: model: {urdf: FILE, base_link, tip_link[, elbow_link]}.
+      CheckMapKeys(file_, m, "model", SectionKeys("model"));
+      const YAML::Node urdf = RequireKey(file_, m, "model", "urdf");
+      spec->urdf_base_link = String(RequireKey(file_, m, "model", "base_link"), "model.base_link");
+      spec->urdf_tip_link = String(RequireKey(file_, m, "model", "tip_link"), "model.tip_link");
+      if (m["elbow_link"]) spec->urdf_elbow_link = String(m["elbow_link"], "model.elbow_link");
+      if (!IsUrdfPath(String(urdf, "model.urdf")))
+        throw Error(urdf, "model.urdf: expected a URDF file (a name ending in .urdf)");
+      m = urdf;
+    }
+    spec->model = String(m, "model");
     // A path (a '/' or a .yaml/.urdf suffix) relative to this file's folder, else a shipped
     // name: a file in the current folder never stands in for a shipped model.
     try {

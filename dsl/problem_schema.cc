@@ -5,9 +5,15 @@ namespace invoc::dsl {
 const std::vector<SchemaKey>& ProblemSchema() {
   static const std::vector<SchemaKey> schema = {
       {"description", "string", "", "free text describing the problem (ignored by the solvers)"},
-      {"model", "string", "",
+      {"model", "string or map", "",
        "required: a model name from models/data (human-arm, planar-2link, icub-arm) or a path to "
-       "a model file, relative to the problem file's folder"},
+       "a model file, relative to the problem file's folder; or a URDF arm as a map (below)"},
+      {"model.urdf", "string", "",
+       "required in the map: a URDF file (.urdf), relative to the problem file's folder"},
+      {"model.base_link", "string", "", "required in the map: the base link of the chain"},
+      {"model.tip_link", "string", "",
+       "required in the map: the tip link; point `hand` is its origin"},
+      {"model.elbow_link", "string", "", "a link whose origin is point `elbow`"},
       {"parameters", "map", "{}",
        "overrides of the model file's parameters, name: number (SI units, as in the model file)"},
       {"discretization", "map", "{}", "time grid of the transcription"},

@@ -138,6 +138,9 @@ struct ProblemSpec {
 
   std::string model;       ///< name or path as written
   std::string model_path;  ///< resolved model file
+  /// `model: {urdf, base_link, tip_link, elbow_link}`: the URDF chain ("" with the other forms,
+  /// where a URDF's chain comes from source.robot).
+  std::string urdf_base_link, urdf_tip_link, urdf_elbow_link;
   ParameterOverrides parameters;
   std::map<std::string, Location> parameter_locations;
   Location model_where;

@@ -323,16 +323,18 @@ bool IsUrdfPath(const std::string& path) { return fs::path(path).extension() == 
 models::ArmModel LoadUrdfRobot(const ProblemSpec& spec) {
   const RobotSourceSpec* robot =
       spec.source && spec.source->robot ? &*spec.source->robot : nullptr;
-  if (!robot || robot->base_link.empty() || robot->tip_link.empty())
+  // The chain: model.base_link/tip_link (model as a map), else source.robot's (the older form).
+  const bool in_model = !spec.urdf_base_link.empty();
+  if (!in_model && (!robot || robot->base_link.empty() || robot->tip_link.empty()))
     throw spec.ErrorAt(spec.model_where,
-                       "model: a URDF robot needs source.robot.base_link and "
-                       "source.robot.tip_link (the chain to import)");
+                       "model: a URDF robot needs its chain: model: {urdf: FILE, base_link: B, "
+                       "tip_link: T} (or source.robot.base_link and source.robot.tip_link)");
   models::UrdfImportOptions o;
-  o.base_link = robot->base_link;
-  o.tip_link = robot->tip_link;
-  o.points.push_back({"hand", robot->tip_link, Eigen::Vector3d::Zero()});
-  if (!robot->elbow_link.empty())
-    o.points.push_back({"elbow", robot->elbow_link, Eigen::Vector3d::Zero()});
+  o.base_link = in_model ? spec.urdf_base_link : robot->base_link;
+  o.tip_link = in_model ? spec.urdf_tip_link : robot->tip_link;
+  const std::string elbow = in_model ? spec.urdf_elbow_link : robot->elbow_link;
+  o.points.push_back({"hand", o.tip_link, Eigen::Vector3d::Zero()});
+  if (!elbow.empty()) o.points.push_back({"elbow", elbow, Eigen::Vector3d::Zero()});
   try {
     models::ArmModel m = models::ImportUrdfFile(spec.model_path, o);
     for (models::Joint& j : m.joints)  // no <limit velocity>: the iCub's assumed 50 deg/s
@@ -340,7 +342,7 @@ models::ArmModel LoadUrdfRobot(const ProblemSpec& spec) {
         j.velocity_limit = 50.0 * M_PI / 180.0;
     return m;
   } catch (const std::invalid_argument& e) {
-    throw spec.ErrorAt(robot->where.count("") ? robot->where.at("") : spec.model_where,
+    throw spec.ErrorAt(!in_model && robot->where.count("") ? robot->where.at("") : spec.model_where,
                        std::string("model: ") + e.what());
   }
 }

@@ -153,6 +153,32 @@ TEST(NewcomerCli, PipedSweepProgressIsOneLinePerFinishedRun) {
   EXPECT_EQ(done, (std::vector<std::string>{"0", "1", "2", "3", "4"})) << r.err;
 }
 
+TEST(NewcomerCli, AUrdfArmIsAModelMapInAnySolveFile) {
+  TestFolder dir;
+  const std::string task = R"(
+discretization: { intervals: 20, duration: 1.0 }
+task:
+  start: { q: [0.2, 0.3, 0.0] }
+  goal: { q: [0.5, 0.6, 0.1] }
+costs: [hand_jerk, joint_jerk]
+)";
+  const std::string urdf = kSourceDir + "/tests/data/models/three-link.urdf";
+  const fs::path file = WriteFile(
+      dir / "urdf.yaml", "model: { urdf: " + urdf + ", base_link: base, tip_link: hand }" + task);
+  const CliRun r = Invoc("solve " + Quote(file) + " --quiet --out " + Quote(dir / "o"), dir.path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = ReadJson(dir / "o" / "result.json");
+  // three-link.urdf: revolute j1, fixed j1_fixed, revolute j2, continuous j3 from base to hand.
+  EXPECT_EQ(j["joint_names"], nlohmann::json::array({"j1", "j2", "j3"}));
+  EXPECT_EQ(j["status"], "solved");
+  // The chain is required in the map, at the map.
+  const fs::path bad =
+      WriteFile(dir / "bad.yaml", "model: { urdf: " + urdf + ", base_link: base }" + task);
+  const CliRun b = Invoc("validate " + Quote(bad), dir.path());
+  EXPECT_EQ(b.status, 2);
+  EXPECT_TRUE(Contains(b.err, "bad.yaml:1:8: model: missing 'tip_link'")) << b.err;
+}
+
 TEST(NewcomerCli, DegreesForRadiansAreNamed) {
   TestFolder dir;
   // elbow_flexion 90 is outside 0..150° = 0..2.62 rad, and 90° = 1.57 rad is inside.
