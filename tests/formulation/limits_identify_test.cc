@@ -187,6 +187,93 @@ TEST(LimitsIdentifyTest, WithoutTheLimitTheWeightsAreWrongAndTheMotionBreaksIt) 
       << id.limits.warnings[0];
 }
 
+// B2 (docs/benchmarks.md): the human arm's reach, T = 1.1 s, weights 0.25, 0.45, 0.30.
+ReachingSpec HumanArm(int n, const std::vector<double>& w) {
+  ReachingSpec s;
+  s.model = dsl::LoadModel("human-arm");
+  const auto& reg = costs::CostRegistry::Builtin();
+  const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s.terms.push_back({names[i], reg.Defaults(names[i]), w[i], {}});
+  s.start.q = {0.1, 0.1, 0.3, 1.6, 0.0};
+  s.goal.position = {0.42, -0.05, -0.08};
+  s.duration = 1.1;
+  s.intervals = n;
+  s.joint_bounds = s.velocity_bounds = false;
+  return s;
+}
+
+TEST(LimitsIdentifyTest, HumanArmWithAnActiveTorqueLimit) {
+  const std::vector<double> truth = {0.25, 0.45, 0.30};
+  // The joint whose torque peaks furthest above its static torques at start and goal (those
+  // hold the arm against gravity and cannot be reduced) gets a limit that cuts 30 % of that
+  // excess; the recording is the optimum under it (N = 40).
+  ReachingProblem free(HumanArm(40, truth));
+  const auto r0 = solvers::IpoptSolver(Tight()).Solve(free.transcription().nlp());
+  ASSERT_TRUE(r0.solved()) << r0.Summary();
+  const Motion m0 = free.Extract(r0.x.data());
+  int joint = 0;
+  double best = 0.0, limit = 0.0;
+  for (std::size_t i = 0; i < m0.tau.front().size(); ++i) {
+    double peak = 0.0;
+    for (const auto& tau : m0.tau) peak = std::max(peak, std::abs(tau[i]));
+    const double rest = std::max(std::abs(m0.tau.front()[i]), std::abs(m0.tau.back()[i]));
+    if (peak - rest > best) {
+      best = peak - rest;
+      joint = static_cast<int>(i);
+      limit = rest + 0.7 * (peak - rest);
+    }
+  }
+  ReachingSpec limited = HumanArm(40, truth);
+  limited.limits.torques = true;
+  limited.limits.torque.assign(limited.model.dof(), core::kInf);
+  limited.limits.torque[joint] = limit;
+  ReachingProblem fwd(limited);
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  std::printf("human arm: joint %d torque limited to %.3f N m\n", joint, limit);
+  const Recording data = Record(fwd, r.x);
+  for (const bool kept : {true, false}) {
+  IdentifySpec spec;
+  spec.llp = limited;
+  spec.llp.intervals = 30;
+  for (auto& t : spec.llp.terms) t.weight = 1.0 / 3;
+  spec.data = data;
+  spec.distance = Distance::kTime;
+  spec.lower_level_limits = kept;
+  IdentifyProblem problem(spec);
+  std::shared_ptr<core::BlockNlp> kkt;
+  solvers::MpccHomotopy homotopy;
+  const auto result = solvers::SolveBilevelKkt(
+      problem.reaching().transcription().nlp(),
+      [&](const solvers::SolveReport& lower) {
+        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
+        homotopy.relax = [&](double tau) {
+          core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
+        };
+        return std::static_pointer_cast<core::Nlp>(kkt);
+      },
+      Tight(), Tight(), homotopy);
+  ASSERT_EQ(result.upper.status, "solved") << result.upper.message;
+  const auto w = problem.Weights(result.upper.x);
+  const auto x = problem.LlpSolution(result.upper.x);
+  const LimitCheck check = CheckMotionLimits(problem.reaching(), x.data(), spec.llp);
+  int active = 0;
+  for (const LimitUse& u : check.limits)
+    if (u.kind == "torque" && u.active_nodes > 0) ++active;
+  std::printf("human arm, torque limit %s: w = (%.4f, %.4f, %.4f), %d iterations\n",
+              kept ? "kept" : "dropped", w[0], w[1], w[2], result.upper.iterations);
+  if (kept) {
+    EXPECT_LE(L1(w, truth), 0.05);
+    EXPECT_EQ(active, 1);
+    EXPECT_EQ(check.num_violated(), 0);
+  } else {
+    EXPECT_GT(L1(w, truth), 0.1);
+    EXPECT_EQ(check.num_violated(), 1);
+  }
+  }
+}
+
 TEST(LimitsIdentifyTest, MpccDerivativesAgreeWithFiniteDifferences) {
   // The KKT NLP with bound multipliers, sign bounds and relaxed products, at a perturbed point:
   // every Jacobian and Hessian entry (including the complementarity products' bilinear terms)
