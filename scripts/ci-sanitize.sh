@@ -28,7 +28,7 @@ TARGETS=(problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_fuzz pipeline_
 
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DINVOC_SANITIZE=ON -DINVOC_FUZZ=ON \
-  -DINVOC_BUILD_BENCHMARKS=OFF -DINVOC_WERROR=ON
+  -DINVOC_BUILD_BENCHMARKS=OFF -DINVOC_WERROR=ON -DINVOC_PYTHON=OFF
 cmake --build "$BUILD"
 
 # Leaks are findings too (LeakSanitizer; the suite needs no suppressions).
@@ -46,6 +46,8 @@ if [[ " $STEPS " == *" tests "* ]]; then
   # it; the CLI, hostile and fault tests still run every command under the sanitizers here.
   ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 \
         -E '^app\.SweepCli\.MpiRanks|^app\.Cases/GoldenCli\.'
+  # Not built here: the Python module (an instrumented extension needs the sanitizer runtime
+  # preloaded into an uninstrumented /usr/bin/python3; the main build runs its tests).
   # The whole suite took 5 min 14 s here (2 cores shared with other builds), the slowest test
   # 100 s: nothing else needs excluding.
 fi

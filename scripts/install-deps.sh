@@ -19,6 +19,8 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin          # sweeps across machines
   clang-14 libclang-rt-14-dev         # ASan/UBSan + libFuzzer build (scripts/ci-sanitize.sh)
   chromium                            # report.html in a real browser (tests/report, docs/report.md)
+  pybind11-dev python3-dev            # the Python module (python/, docs/python.md)
+  python3-numpy python3-pytest python3-matplotlib  # its arrays, its tests, its examples' plots
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
