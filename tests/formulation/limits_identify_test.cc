@@ -16,6 +16,7 @@
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
 #include "solvers/bilevel_kkt.h"
+#include "tests/formulation/planar_b1.h"
 
 namespace invoc::formulation {
 namespace {
@@ -23,18 +24,9 @@ namespace {
 const std::vector<double> kTruth = {0.6, 0.3, 0.1};
 
 ReachingSpec Planar(int n, const std::vector<double>& w, double elbow_limit) {
-  // B1 (docs/benchmarks.md): planar-2link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s.
-  ReachingSpec s;
-  s.model = dsl::LoadModel("planar-2link");
-  const auto& reg = costs::CostRegistry::Builtin();
-  const std::vector<std::string> names = {"hand_jerk", "joint_jerk", "torque_change"};
-  for (std::size_t i = 0; i < names.size(); ++i)
-    s.terms.push_back({names[i], reg.Defaults(names[i]), w[i], {}});
-  s.start.q = {0.3, 1.9};
-  s.goal.q = {0.9, 1.2};
-  s.duration = 1.0;
-  s.intervals = n;
-  s.joint_bounds = false;
+  // B1 (docs/benchmarks.md) with the elbow's speed limited (+inf: not).
+  ReachingSpec s =
+      invoc::testing::PlanarB1Spec({"hand_jerk", "joint_jerk", "torque_change"}, w, n);
   s.velocity_bounds = std::isfinite(elbow_limit);
   s.limits.velocity = {core::kInf, elbow_limit};
   return s;
