@@ -85,8 +85,12 @@ constexpr const char* kSelfCheckScript = R"JS(
     var box = svg.getBoundingClientRect();
     if (!(box.width > 0 && box.height > 0)) problems.push(name + ': empty bounding box');
     var panels = svg.querySelectorAll('g.panel');
-    if (panels.length === 0 && !fig.classList.contains('animation-figure'))
-      problems.push(name + ': no panels');
+    // A figure drawn without svg_plot's panels (the ternary weights plot): labels and a shape.
+    if (panels.length === 0 && !fig.classList.contains('animation-figure')) {
+      if (svg.querySelectorAll('text').length < 3) problems.push(name + ': no labels');
+      if (svg.querySelectorAll('polyline, polygon, circle, path').length === 0)
+        problems.push(name + ': nothing drawn');
+    }
     panels.forEach(function (g, j) {
       var b = g.getBBox();
       if (!(b.width > 0 && b.height > 0)) problems.push(name + ' panel ' + (j + 1) + ': empty');

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "report/result_files.h"
+#include "report/weight_uncertainty_result.h"
 
 namespace invoc::report {
 
@@ -103,6 +104,12 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   page->Figure("RMSD of each term alone against the identified combination (single_terms.svg)",
                SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label));
   page->Figure("identified weights", WeightsSvg(r.terms, r.weights, title));
+  // Three terms: the simplex with the estimate and its 95 % region (weights.svg).
+  const std::string ternary =
+      WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region");
+  if (!ternary.empty())
+    page->Figure("the weights on the simplex with their linearised 95 % region (weights.svg)",
+                 ternary);
   page->Figure("joints of the identified motion",
                JointFiguresSvg(r.motion, in.model.ActiveJointNames(), ModelJointLimits(in.model),
                                title));

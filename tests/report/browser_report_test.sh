@@ -7,7 +7,7 @@
 #     bounding box, axis labels and a series with data; the arm's stick figure drew; no script
 #     error caught by window.onerror) does not write "ok" into <pre id="invoc-selfcheck">,
 #   - the browser logs a console message of the page (--enable-logging=stderr: CONSOLE lines),
-#   - a page has fewer figures than its command draws (solve 4, identify 5, sweep 2, pipeline 4,
+#   - a page has fewer figures than its command draws (solve 4, identify 6, sweep 2, pipeline 4,
 #     transfer 3), or its screenshot is missing.
 # The screenshots (PNG) stay in OUT_DIR, the CI artefacts; docs/images/ holds copies of some.
 # Exits 77 (CTest: skipped) when chromium is absent.
@@ -39,13 +39,14 @@ run() {  # NAME ARGS…: the command's exit status may be 0 or 1 (solved or not)
 }
 
 check() {  # NAME PAGE MIN_FIGURES
-  local name=$1 page=$2 min=$3
+  local name=$1 page=$2 min=$3 before=$fail
   if [ ! -s "$page" ]; then
     echo "FAIL $name: no $page"
     fail=1
     return
   fi
-  if grep -Eq '(src|href)="(https?:)?//|<link |@import|url\(' "$page"; then
+  # url(#id) is a reference inside the page (a clip path); any other url( is not.
+  if grep -Eq '(src|href)="(https?:)?//|<link |@import|url\([^#]' "$page"; then
     echo "FAIL $name: $page refers to something outside itself"
     fail=1
   fi
@@ -75,7 +76,7 @@ check() {  # NAME PAGE MIN_FIGURES
     echo "FAIL $name: no screenshot"
     fail=1
   fi
-  [ $fail -eq 0 ] && echo "ok $name: $figures figures, self-check ok, screenshot $out/$name.png"
+  [ $fail -eq $before ] && echo "ok $name: $figures figures, self-check ok, screenshot $out/$name.png"
 }
 
 run solve solve examples/planar-reach.yaml --quiet
@@ -85,7 +86,7 @@ run transfer transfer examples/transfer-icub.yaml --quiet
 run pipeline pipeline examples/kitchen-pipeline.yaml --threads 2 --quiet
 
 check solve "$out/solve/report.html" 4
-check identify "$out/identify/report.html" 5
+check identify "$out/identify/report.html" 6
 check sweep "$out/sweep/report.html" 2
 check transfer "$out/transfer/report.html" 3
 check pipeline "$out/pipeline/report.html" 4
