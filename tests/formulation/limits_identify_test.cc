@@ -6,6 +6,7 @@
 // must be in the lower level.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -263,6 +264,91 @@ TEST(LimitsIdentifyTest, HumanArmWithAnActiveTorqueLimit) {
     EXPECT_GT(L1(w, truth), 0.1);
     EXPECT_EQ(check.num_violated(), 1);
   }
+  }
+}
+
+TEST(LimitsIdentifyTest, HumanArmReachEndingAtAJointRangeLimit) {
+  // B2's reach ends at a hand position, so the end posture is free in the arm's redundancy.
+  // The joint that moves furthest (and keeps the goal in reach) gets a range end 10 % of its travel short of its unconstrained end angle:
+  // the reach must end at that limit, in another posture — the reach "up into the cupboard"
+  // with a joint at the end of its range.
+  const std::vector<double> truth = {0.25, 0.45, 0.30};
+  ReachingProblem free(HumanArm(40, truth));
+  const auto r0 = solvers::IpoptSolver(Tight()).Solve(free.transcription().nlp());
+  ASSERT_TRUE(r0.solved()) << r0.Summary();
+  const Motion m0 = free.Extract(r0.x.data());
+  // Joints by how far they move; the first whose cut range still reaches the goal.
+  std::vector<int> order(m0.q.front().size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  const auto move = [&](int i) { return std::abs(m0.q.back()[i] - m0.q.front()[i]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return move(a) > move(b); });
+  ReachingSpec limited;
+  int joint = -1;
+  for (int i : order) {
+    const double q0 = m0.q.front()[i], q1 = m0.q.back()[i];
+    ReachingSpec candidate = HumanArm(40, truth);
+    models::Joint& j = candidate.model.joints[candidate.model.ActiveJoints()[i]];
+    (q1 > q0 ? j.upper : j.lower) = q1 - 0.1 * (q1 - q0);
+    candidate.joint_bounds = true;
+    try {
+      ResolveReachPostures(candidate);
+    } catch (const std::invalid_argument&) {
+      continue;  // the goal is out of reach with this joint's range cut
+    }
+    limited = candidate;
+    joint = i;
+    std::printf("human arm: joint %d moves %.4f -> %.4f rad; range end at %.4f\n", i, q0, q1,
+                q1 - 0.1 * (q1 - q0));
+    break;
+  }
+  ASSERT_GE(joint, 0) << "no joint's range can be cut with the goal still in reach";
+  limited.joint_bounds = true;
+  ReachingProblem fwd(limited);
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  const Recording data = Record(fwd, r.x);
+  for (const bool kept : {true, false}) {
+    IdentifySpec spec;
+    spec.llp = limited;
+    spec.llp.intervals = 30;
+    for (auto& t : spec.llp.terms) t.weight = 1.0 / 3;
+    spec.data = data;
+    spec.distance = Distance::kTime;
+    spec.lower_level_limits = kept;
+    IdentifyProblem problem(spec);
+    std::shared_ptr<core::BlockNlp> kkt;
+    solvers::MpccHomotopy homotopy;
+    const auto result = solvers::SolveBilevelKkt(
+        problem.reaching().transcription().nlp(),
+        [&](const solvers::SolveReport& lower) {
+          kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
+          if (problem.layout().num_complementarity() > 0)
+            homotopy.relax = [&](double tau) {
+              core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
+            };
+          return std::static_pointer_cast<core::Nlp>(kkt);
+        },
+        Tight(), Tight(), homotopy);
+    ASSERT_EQ(result.upper.status, "solved") << result.upper.message;
+    const auto w = problem.Weights(result.upper.x);
+    const auto x = problem.LlpSolution(result.upper.x);
+    const LimitCheck check = CheckMotionLimits(problem.reaching(), x.data(), spec.llp);
+    int active = 0;
+    for (const LimitUse& u : check.limits)
+      if (u.kind == "range" && u.active_nodes > 0) ++active;
+    std::printf("human arm, range %s: w = (%.4f, %.4f, %.4f), %d iterations, %d ranges at a "
+                "limit, %d violated\n",
+                kept ? "kept" : "dropped", w[0], w[1], w[2], result.upper.iterations, active,
+                check.num_violated());
+    if (kept) {
+      EXPECT_LE(L1(w, truth), 0.05);
+      EXPECT_GE(active, 1);
+      EXPECT_EQ(check.num_violated(), 0);
+    } else {
+      // Without the range the motion leaves it (measured: L1 0.07, the weights less wrong
+      // than for a speed limit: the end posture changes, the path much less).
+      EXPECT_EQ(check.num_violated(), 1);
+    }
   }
 }
 
