@@ -53,16 +53,23 @@ int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& chec
   try {
     const dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
     formulation::ReachingSpec reaching;
+    bool keeps_limits = false;  // the KKT NLP is an MPCC (core/kkt.h)
     if (spec.identify || (spec.source && !spec.source->robot)) {
       // An identify file: its lower level, with start, goal and duration from the recording
-      // exactly as `invoc identify` resolves them — the problem whose KKT conditions it solves.
-      reaching = pipeline::LoadIdentifyInput(opts.file).problem.llp;
+      // exactly as `invoc identify` resolves them — the problem whose KKT conditions it solves,
+      // with its limits when identify keeps them.
+      const formulation::IdentifySpec ispec = pipeline::LoadIdentifyInput(opts.file).problem;
+      reaching = ispec.llp;
+      keeps_limits = ispec.lower_level_limits;
     } else {
       models::ArmModel model = dsl::LoadProblemModel(spec);
       dsl::CheckAgainstModel(spec, model);
       reaching = dsl::MakeReachingSpec(spec, std::move(model));
     }
-    if (opts.kkt) reaching.joint_bounds = reaching.velocity_bounds = false;
+    if (opts.kkt && !keeps_limits) {
+      reaching.joint_bounds = reaching.velocity_bounds = false;
+      reaching.limits = formulation::MotionLimits{};
+    }
     problem = std::make_unique<formulation::ReachingProblem>(reaching);
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << '\n';
@@ -92,8 +99,13 @@ int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& chec
     std::copy(w.begin(), w.end(), y.begin() + layout.weight_offset());
     std::copy(x.begin(), x.end(), y.begin() + layout.x_offset());
     const core::DerivativeCheckReport rk = core::CheckDerivatives(*kkt, y.data(), check_options);
-    std::printf("%s KKT reformulation: %d variables, %d constraints: %s\n", opts.file.c_str(),
-                kkt->num_variables(), kkt->num_constraints(), rk.ok() ? "ok" : "FAILED");
+    std::printf("%s KKT reformulation: %d variables, %d constraints%s: %s\n",
+                opts.file.c_str(), kkt->num_variables(), kkt->num_constraints(),
+                layout.num_complementarity() > 0
+                    ? (" (an MPCC: " + std::to_string(layout.num_complementarity()) +
+                       " complementarity pairs)").c_str()
+                    : "",
+                rk.ok() ? "ok" : "FAILED");
     std::cout << rk.Summary().substr(rk.Summary().find('\n') + 1);
     ok = ok && rk.ok();
   }
