@@ -489,8 +489,9 @@ ArmModel ImportUrdfFile(const std::string& path, const UrdfImportOptions& option
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st))
-    Fail(path, ec ? "cannot read the file (" + ec.message() + ")" : std::string("no such file"));
+  if (ec == std::errc::no_such_file_or_directory || (!ec && !fs::exists(st)))
+    Fail(path, "no such file");
+  if (ec) Fail(path, "cannot read the file (" + ec.message() + ")");
   // Not a FIFO (open would block), a device (/dev/zero never ends) or a folder.
   if (!fs::is_regular_file(st)) Fail(path, "not a regular file (a URDF is a text file)");
   const std::uintmax_t size = fs::file_size(path, ec);

@@ -241,8 +241,10 @@ std::vector<Case> Catalogue() {
       {"huge_number_in_csv", "huge.csv", [] { return "t,x,y,z\n0,0.3,0.2,1e999\n"; },
        {kDtw, kIdentify}, "FILE:2: column 'z': expected a number, got '1e999'"},
       {"positions_in_mm_as_m", "mm.csv", [] { return Reach(1000.0, 50.0); }, {kDtw, kIdentify},
-       "FILE:2: hand [0-9.]+ m from the model's base: no arm reaches 20 m; are the positions in "
-       "mm or cm\\?"},
+       // identify (a model named): the reach bound at row 2; dtw (no arm: no reach bound,
+       // issue 21): the speed between rows 2 and 3.
+       "FILE:(2: hand [0-9.]+ m from the model's base: no arm reaches 20 m|3: the hand moves at "
+       "[0-9.]+ m/s from the previous row [^;]*); are the positions in mm or cm\\?"},
       {"time_in_ms_as_s", "ms.csv", [] { return Reach(1.0, 0.05); }, {kDtw, kIdentify},
        "FILE:3: 20 s after the previous row: .* is the time column in ms\\?"},
       {"ten_million_rows", "rows.csv", [] { return ManyRows(10000000); }, {kDtw},

@@ -138,7 +138,8 @@ TEST(MessageHostile, IpoptOptionsAreCheckedByValidate) {
 TEST(MessageHostile, TumKitchenSourceInAProblemFileIsReadByIdentify) {
   // Once accepted by validate and refused only by identify ("not yet available"); then refused
   // by validate too. Now every format the schema accepts is read (dsl/source_registry.h, issue
-  // 14): validate accepts the file and identify reads the poses file, whose error names it.
+  // 14), and validate reads the recording as identify does (its plausibility, issue 21): both
+  // refuse the poses file at its line.
   const std::string text =
       "model: human-arm\ndiscretization: { intervals: 10 }\n"
       "source:\n  tracking: { file: poses.csv, format: tum-kitchen }\ncosts: [hand_jerk]\n";
@@ -146,7 +147,8 @@ TEST(MessageHostile, TumKitchenSourceInAProblemFileIsReadByIdentify) {
   WriteFile(dir / "poses.csv", "t\n");
   WriteFile(dir / "case.yaml", text);
   const BoundedRun v = InvocBounded({"validate", "case.yaml"}, dir.path());
-  EXPECT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(v.status, 2) << v.err;
+  EXPECT_NE(v.err.find("poses.csv:1: "), std::string::npos) << v.err;
   const BoundedRun r = InvocBounded({"identify", "case.yaml", "--out", "out"}, dir.path());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("poses.csv:1: "), std::string::npos) << r.err;
@@ -264,8 +266,9 @@ TEST(MessageHostile, WhatValidateAcceptsTheSolvingCommandDoesNotRefuse) {
         continue;
       }
       ++accepted;
+      // Each command its own folder: a command refuses another command's results (issue 18).
       const BoundedRun r = InvocBounded(
-          {s.command, "m.yaml", "--max-iter", "1", "--out", "out"}, dir.path());
+          {s.command, "m.yaml", "--max-iter", "1", "--out", "out-" + s.command}, dir.path());
       EXPECT_EQ(r.signal, 0) << text;
       EXPECT_NE(r.status, 2) << s.command << " refused what validate accepted:\n"
                              << text << "\n" << r.err;

@@ -85,7 +85,7 @@ TEST(TrajectoryCsvTest, MalformedRowsNameTheirLine) {
   Write(f, "t,x,y,z\n");
   ExpectDataError(read, f, 1, "no data rows");
   ExpectDataError([&] { ReadTrajectoryCsv((d / "missing.csv").string()); }, d / "missing.csv",
-                  0, "cannot open");
+                  0, "no such file");
 }
 
 TEST(TrajectoryCsvTest, ColumnMapWithUnits) {
