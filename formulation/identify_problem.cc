@@ -149,6 +149,11 @@ std::array<std::vector<double>, 3> FitPathByArcLength(const Path& path, int degr
 }
 
 IdentifyProblem::IdentifyProblem(const IdentifySpec& spec) : spec_(spec) {
+  // The KKT conditions of a free-T lower level would need derivatives in T of the stationarity
+  // rows, and the fit a recording whose duration is itself unknown: not yet.
+  if (spec_.llp.free_duration)
+    throw std::invalid_argument("discretization.duration: identification with a free duration "
+                                "is not supported yet; give the duration as a number (s)");
   const Recording& d = spec_.data;
   if (d.t.size() < 4) throw std::invalid_argument("recording: at least 4 samples are needed");
   if (d.hand.size() != d.t.size())
