@@ -8,9 +8,16 @@
 // forward problem, and the KKT problem of identifying its own reference motion (the distance of
 // its identify block, else path): the patterns do not depend on the data.
 //
+// Which solver setting (pipeline/sparsity.h): each linear-solver setting (MUMPS orderings and
+// scalings; ma27/ma57 when libhsl.so is found) measured in real Ipopt solves of the user's own
+// problem, with Ipopt's timing split and MUMPS's factor size, and a recommended `solver:` block
+// printed and written to result.json. With --vary intervals=… the growth exponent of each figure
+// is fitted on log–log and plotted (growth.svg, report.html).
+//
 // Writes into DIR (default results/<FILE stem>/): result.json, sparsity.csv (one row per case and
-// problem) and spy_<problem>_N<intervals>_<scheme>.svg (Jacobian, Hessian and augmented system).
-// Exit status 0, or 2 for bad input.
+// problem), solver_settings.csv (one row per case and setting), growth.svg (with ≥ 2 N),
+// report.html and spy_<problem>_N<intervals>_<scheme>.svg (Jacobian, Hessian and augmented
+// system). Exit status 0, or 2 for bad input.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -35,6 +42,8 @@ struct SparsityCommandOptions {
   std::string out;
   std::vector<std::string> vary;
   bool no_orderings = false;
+  bool no_solves = false;
+  int repeats = 1;
   bool quiet = false;
 };
 
@@ -128,13 +137,33 @@ void PrintReport(const pipeline::SparsityCase& c, const solvers::SparsityReport&
   }
 }
 
-/// Each case's two reports as it is done.
+/// Each case's two reports as it is done, and each solver setting's solves.
 class SparsityPrinter : public pipeline::SparsityObserver {
  public:
+  void OnSolverSetting(const pipeline::SparsityCase& c,
+                       const pipeline::SolverSettingResult& s) override {
+    if (!header_) {
+      std::printf("\nsolver settings (real Ipopt solves; times wall s, Ipopt's timing statistics)"
+                  "\n%6s %-28s %-10s %5s %8s %8s %8s %8s %8s %10s %8s %s\n",
+                  "N", "setting", "status", "iter", "solve", "init", "symbolic", "numeric",
+                  "back", "factor", "MB", "same");
+      header_ = true;
+    }
+    const solvers::IpoptSolveStatistics& t = s.ipopt_stats;
+    std::printf("%6d %-28s %-10s %5d %8.4f %8.4f %8.4f %8.4f %8.4f %10ld %8.2f %s%s%s\n",
+                c.intervals, s.label.c_str(), s.status.c_str(), s.iterations, s.wall_s,
+                t.initialize_wall_s, t.symbolic_wall_s, t.numeric_wall_s, t.backsolve_wall_s,
+                t.factor_doubles, t.factor_bytes() / 1e6, s.same_solution ? "yes" : "no",
+                s.note.empty() ? "" : "  ", s.note.c_str());
+  }
   void OnSparsityCase(const pipeline::SparsityCaseResult& c) override {
+    header_ = false;
     PrintReport(c.c, c.forward);
     PrintReport(c.c, c.kkt);
   }
+
+ private:
+  bool header_ = false;
 };
 
 /// nnz(L) under ordering `name` (0 when the report has none).
@@ -159,6 +188,8 @@ void PrintTable(const pipeline::SparsityResult& result) {
 int RunSparsity(const SparsityCommandOptions& opts) {
   pipeline::SparsityOptions sparsity_options;  // its clock starts here: total_s includes loading
   sparsity_options.orderings = !opts.no_orderings;
+  sparsity_options.solves = !opts.no_solves;
+  sparsity_options.repeats = opts.repeats;
   // Input: an identify file (source) or a solve file (task).
   pipeline::SparsityInput input;
   try {
@@ -177,7 +208,8 @@ int RunSparsity(const SparsityCommandOptions& opts) {
   }
   const fs::path out = OutputPath(opts.out, opts.file);
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
-      "sparsity", out, InputFilesOf(input.input.spec), {"result.json", "sparsity.csv"});
+      "sparsity", out, InputFilesOf(input.input.spec),
+      {"result.json", "sparsity.csv", "solver_settings.csv", "growth.svg", "report.html"});
   if (!folder) return kExitBadInput;
 
   const std::size_t n = sparsity_options.cases.size();
@@ -195,6 +227,17 @@ int RunSparsity(const SparsityCommandOptions& opts) {
     return kExitBadInput;
   }
   if (!opts.quiet && n > 1) PrintTable(result);
+  if (!opts.quiet) {
+    for (const auto& g : result.growth)
+      std::printf("growth %-16s (%s): ∝ N^%.2f (R² %.3f)\n", g.figure.c_str(), g.scheme.c_str(),
+                  g.exponent, g.r2);
+    for (const std::string& u : result.unavailable) std::printf("%s\n", u.c_str());
+    if (sparsity_options.solves) {
+      std::printf("\nrecommended: %s (time ratio to the file's setting %.3f)\n%s",
+                  result.recommended_label.c_str(), result.recommended_ratio,
+                  report::SparsityRecommendedYaml(result).c_str());
+    }
+  }
   try {
     report::WriteSparsityResult(out, result, opts.file);
   } catch (const std::exception& e) {
@@ -202,7 +245,11 @@ int RunSparsity(const SparsityCommandOptions& opts) {
     return kExitBadInput;
   }
   if (!opts.quiet)
-    std::printf("\nwrote %s/{result.json, sparsity.csv, %zu spy_*.svg}\n", out.string().c_str(),
+    std::printf("\nwrote %s/{result.json, sparsity.csv, %sreport.html, %zu spy_*.svg}\n",
+                out.string().c_str(),
+                std::string(sparsity_options.solves ? "solver_settings.csv, " : "")
+                    .append(result.growth.empty() ? "" : "growth.svg, ")
+                    .c_str(),
                 2 * n);
   return kExitSuccess;
 }
@@ -214,7 +261,8 @@ void RegisterSparsityCommand(CommandRegistry& registry) {
   CLI::App* cmd = registry.Add(
       "sparsity",
       "report the non-zeros of the forward and KKT NLPs per block, the augmented system Ipopt "
-      "factorises and its fill-in under AMD, COLAMD, METIS orderings",
+      "factorises and its fill-in under AMD, COLAMD, METIS orderings; measure each linear-solver "
+      "setting in real solves and recommend a solver.ipopt block",
       [&opts] { return RunSparsity(opts); });
   cmd->add_option("FILE", opts.file, "problem file (YAML): a solve or an identify file")
       ->required();
@@ -226,9 +274,15 @@ void RegisterSparsityCommand(CommandRegistry& registry) {
                   "cases are all combinations)");
   cmd->add_flag("--no-orderings", opts.no_orderings,
                 "count non-zeros only; skip the symbolic factorisations");
+  cmd->add_flag("--no-solves", opts.no_solves,
+                "do not measure the solver settings in real Ipopt solves");
+  cmd->add_option("--repeats", opts.repeats,
+                  "solves per solver setting; the fastest is kept (default 1)")
+      ->check(CLI::Range(1, 100));
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
-      "Writes result.json, sparsity.csv and spy_<problem>_N<intervals>_<scheme>.svg into --out. "
+      "Writes result.json, sparsity.csv, solver_settings.csv, growth.svg (≥ 2 N), report.html and "
+      "spy_<problem>_N<intervals>_<scheme>.svg into --out. "
       "Exit status: 0 success, 2 bad input.");
 }
 

@@ -1,9 +1,12 @@
 #include "report/sparsity_result.h"
 
+#include <cmath>
 #include <cstdio>
 
+#include "report/html_report.h"
 #include "report/result_files.h"
 #include "report/spy_plot.h"
+#include "report/svg_plot.h"
 
 namespace invoc::report {
 namespace {
@@ -54,7 +57,118 @@ const solvers::OrderingStats* Find(const solvers::SparsityReport& r, const std::
   return nullptr;
 }
 
+nlohmann::json SettingJson(const pipeline::SolverSettingResult& s) {
+  const solvers::IpoptSolveStatistics& t = s.ipopt_stats;
+  const double it = t.iterations > 0 ? t.iterations : 1;
+  nlohmann::json j;
+  j["label"] = s.label;
+  j["ipopt"] = s.ipopt;
+  j["available"] = s.available;
+  j["note"] = s.note;
+  j["status"] = s.status;
+  j["iterations"] = s.iterations;
+  j["solves"] = s.solves;
+  j["wall_s"] = s.wall_s;
+  j["ipopt_timing_cpu_s"] = {{"overall", t.overall_cpu_s},
+                             {"initialize_iterates", t.initialize_cpu_s},
+                             {"symbolic", t.symbolic_cpu_s},
+                             {"numeric", t.numeric_cpu_s},
+                             {"backsolve", t.backsolve_cpu_s}};
+  j["ipopt_timing_wall_s"] = {{"overall", t.overall_wall_s},
+                              {"initialize_iterates", t.initialize_wall_s},
+                              {"symbolic", t.symbolic_wall_s},
+                              {"numeric", t.numeric_wall_s},
+                              {"backsolve", t.backsolve_wall_s},
+                              {"function_evaluations", t.function_wall_s}};
+  j["per_iteration_wall_s"] = {{"symbolic", t.symbolic_wall_s / it},
+                               {"numeric", t.numeric_wall_s / it},
+                               {"backsolve", t.backsolve_wall_s / it}};
+  j["symbolic_factorizations"] = t.symbolic_count;
+  j["numeric_factorizations"] = t.numeric_count;
+  j["mumps_pivot_order_used"] = t.pivot_order_used;
+  j["factor_entries"] = t.factor_doubles;
+  j["factor_integers"] = t.factor_integers;
+  j["factor_bytes"] = t.factor_bytes();
+  j["weights"] = s.weights;
+  j["max_weight_change"] = std::isfinite(s.max_weight_change) ? s.max_weight_change : -1.0;
+  j["max_x_change"] = std::isfinite(s.max_x_change) ? s.max_x_change : -1.0;
+  j["same_solution"] = s.same_solution;
+  j["eligible"] = s.eligible;
+  return j;
+}
+
+/// The recommended solver block as YAML text.
+std::string RecommendedYaml(const std::map<std::string, std::string>& file_ipopt,
+                            const std::map<std::string, std::string>& recommended) {
+  std::map<std::string, std::string> block = file_ipopt;
+  for (const auto& [k, v] : recommended) block[k] = v;
+  if (block.empty()) return "solver:\n  ipopt: {}   # invoc's defaults\n";
+  std::string y = "solver:\n  ipopt:\n";
+  for (const auto& [k, v] : block) y += "    " + k + ": " + v + "\n";
+  return y;
+}
+
 }  // namespace
+
+std::string SparsityRecommendedYaml(const pipeline::SparsityResult& result) {
+  return RecommendedYaml(result.file_ipopt, result.recommended);
+}
+
+std::string SolverSettingsCsv(const pipeline::SparsityResult& result) {
+  std::string csv =
+      "intervals,scheme,setting,available,status,iterations,solves,wall_s,overall_cpu_s,"
+      "initialize_cpu_s,symbolic_cpu_s,numeric_cpu_s,backsolve_cpu_s,symbolic_wall_s,"
+      "numeric_wall_s,backsolve_wall_s,numeric_factorizations,pivot_order_used,factor_entries,"
+      "factor_bytes,max_weight_change,max_x_change,same_solution,eligible,recommended\n";
+  for (const pipeline::SparsityCaseResult& c : result.cases)
+    for (std::size_t i = 0; i < c.settings.size(); ++i) {
+      const pipeline::SolverSettingResult& s = c.settings[i];
+      const solvers::IpoptSolveStatistics& t = s.ipopt_stats;
+      char row[1024];
+      std::snprintf(row, sizeof row,
+                    "%d,%s,\"%s\",%d,%s,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,"
+                    "%ld,%.6g,%.3g,%.3g,%d,%d,%d\n",
+                    c.c.intervals, core::SchemeName(c.c.scheme), s.label.c_str(), s.available,
+                    s.status.c_str(), s.iterations, s.solves, s.wall_s, t.overall_cpu_s,
+                    t.initialize_cpu_s, t.symbolic_cpu_s, t.numeric_cpu_s, t.backsolve_cpu_s,
+                    t.symbolic_wall_s, t.numeric_wall_s, t.backsolve_wall_s, t.numeric_count,
+                    t.pivot_order_used, t.factor_doubles, t.factor_bytes(),
+                    std::isfinite(s.max_weight_change) ? s.max_weight_change : -1.0,
+                    std::isfinite(s.max_x_change) ? s.max_x_change : -1.0, s.same_solution,
+                    s.eligible, static_cast<int>(i) == c.recommended);
+      csv += row;
+    }
+  return csv;
+}
+
+std::string GrowthSvg(const pipeline::SparsityResult& result, const std::string& label) {
+  if (result.growth.empty()) return "";
+  SvgFigure fig(2);
+  fig.set_title(label + ": growth with N (log–log; lines: least-squares fits)");
+  for (const pipeline::GrowthFit& g : result.growth) {
+    char title[160];
+    std::snprintf(title, sizeof title, "%s (%s): exponent %.2f, R² %.3f", g.figure.c_str(),
+                  g.scheme.c_str(), g.exponent, g.r2);
+    LinePlot plot(title, "log₁₀ N (intervals)", "log₁₀ " + g.figure);
+    PlotSeries measured;
+    measured.name = "measured";
+    measured.markers = true;
+    measured.line = false;
+    PlotSeries fit;
+    fit.name = "fit c·N^p";
+    fit.dashed = true;
+    for (std::size_t i = 0; i < g.n.size(); ++i) {
+      measured.x.push_back(std::log10(g.n[i]));
+      measured.y.push_back(std::log10(g.y[i]));
+      fit.x.push_back(std::log10(g.n[i]));
+      fit.y.push_back(std::log10(g.coefficient * std::pow(g.n[i], g.exponent)));
+    }
+    plot.AddSeries(std::move(measured));
+    plot.AddSeries(std::move(fit));
+    fig.Add(std::move(plot));
+  }
+  return fig.Render();
+}
 
 nlohmann::json SparsityReportJson(const solvers::SparsityReport& r) {
   nlohmann::json j;
@@ -116,6 +230,13 @@ nlohmann::json SparsityResultJson(const pipeline::SparsityResult& result, const 
     jc["scheme"] = core::SchemeName(c.c.scheme);
     jc["forward"] = SparsityReportJson(c.forward);
     jc["kkt"] = SparsityReportJson(c.kkt);
+    if (!c.settings.empty()) {
+      nlohmann::json js = nlohmann::json::array();
+      for (const auto& st : c.settings) js.push_back(SettingJson(st));
+      jc["solver_settings"] = {{"problem", c.solved_problem},
+                               {"settings", js},
+                               {"recommended", c.settings[c.recommended].label}};
+    }
     jcases.push_back(jc);
   }
   nlohmann::json first_nlp;  // the first case's forward NLP
@@ -136,6 +257,29 @@ nlohmann::json SparsityResultJson(const pipeline::SparsityResult& result, const 
   j["distance"] = formulation::DistanceName(result.distance);
   j["nlp"] = first_nlp;
   j["cases"] = jcases;
+  if (!result.cases.empty() && !result.cases.front().settings.empty()) {
+    std::map<std::string, std::string> block = result.file_ipopt;
+    for (const auto& [k, v] : result.recommended) block[k] = v;
+    j["recommended"] = {{"label", result.recommended_label},
+                        {"time_ratio_to_file_setting", result.recommended_ratio},
+                        {"solver", {{"ipopt", block}}},
+                        {"rule",
+                         "fastest setting with the file setting's converged status and the same "
+                         "solution (weights within 1e-6; forward: x within 1e-6·max(1,|x|∞)), "
+                         "geometric mean of time ratios over the cases, kept only when > 5 % "
+                         "faster"}};
+  }
+  nlohmann::json growth = nlohmann::json::array();
+  for (const auto& g : result.growth)
+    growth.push_back({{"figure", g.figure},
+                      {"scheme", g.scheme},
+                      {"intervals", g.n},
+                      {"values", g.y},
+                      {"exponent", g.exponent},
+                      {"coefficient", g.coefficient},
+                      {"r2", g.r2}});
+  j["growth"] = growth;
+  j["unavailable_solvers"] = result.unavailable;
   j["timing"] = {{"total_s", result.total_s}};
   return j;
 }
@@ -183,8 +327,62 @@ void WriteSparsityResult(const std::filesystem::path& dir, const pipeline::Spars
   // Together, result.json last (report/result_files.h).
   std::vector<std::pair<std::string, std::string>> files =
       SparsitySpyPlots(result, std::filesystem::path(file).filename().string());
+  const std::string label = std::filesystem::path(file).filename().string();
   files.emplace(files.begin(), "sparsity.csv", SparsityCsv(result));
-  WriteResultSet(dir, std::move(files), SparsityResultJson(result, file));
+  const nlohmann::json json = SparsityResultJson(result, file);
+  const bool solved = !result.cases.empty() && !result.cases.front().settings.empty();
+  if (solved) files.emplace_back("solver_settings.csv", SolverSettingsCsv(result));
+  const std::string growth = GrowthSvg(result, label);
+  if (!growth.empty()) files.emplace_back("growth.svg", growth);
+  // report.html: the settings' table per case, the recommendation and the growth figure.
+  HtmlReport page("Sparsity and solver settings: " + label, "sparsity", file);
+  page.Section("Recommended solver block");
+  if (solved) {
+    char ratio[96];
+    std::snprintf(ratio, sizeof ratio, " (time ratio to the file's setting %.3f)",
+                  result.recommended_ratio);
+    page.Paragraph("Recommended: " + result.recommended_label + ratio + "\n" +
+                   SparsityRecommendedYaml(result));
+  } else {
+    page.Paragraph("No solves were measured (--no-solves).");
+  }
+  for (const std::string& u : result.unavailable) page.Paragraph(u);
+  for (const pipeline::SparsityCaseResult& c : result.cases) {
+    page.Section("N = " + std::to_string(c.c.intervals) + ", " + core::SchemeName(c.c.scheme));
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& st : c.settings) {
+      const solvers::IpoptSolveStatistics& t = st.ipopt_stats;
+      rows.push_back({st.label, st.status, std::to_string(st.iterations), Cell(st.wall_s),
+                      Cell(t.symbolic_wall_s), Cell(t.numeric_wall_s), Cell(t.backsolve_wall_s),
+                      Cell(t.initialize_wall_s), std::to_string(t.factor_doubles),
+                      Cell(t.factor_bytes() / 1e6), st.eligible ? "yes" : "no", st.note});
+    }
+    if (!rows.empty())
+      page.Table("solver settings, " + c.solved_problem + " (wall s; Ipopt's timing statistics)",
+                 {"setting", "status", "iterations", "solve s", "symbolic s", "numeric s",
+                  "back-solve s", "initialise s", "factor entries", "factor MB", "eligible",
+                  "note"},
+                 rows);
+    std::vector<std::vector<std::string>> orows;
+    for (const solvers::SparsityReport* r : {&c.forward, &c.kkt})
+      for (const auto& o : r->kkt.orderings)
+        if (o.available)
+          orows.push_back({r->name, o.ordering, std::to_string(o.nnz_l), std::to_string(o.fill),
+                           Cell(o.flops)});
+    page.Table("fill-in of the augmented system (symbolic analysis)",
+               {"problem", "ordering", "nnz(L)", "fill", "flops"}, orows);
+  }
+  if (!growth.empty()) {
+    page.Section("Growth with N");
+    std::vector<std::vector<std::string>> grows;
+    for (const auto& g : result.growth)
+      grows.push_back({g.figure, g.scheme, Cell(g.exponent), Cell(g.coefficient), Cell(g.r2)});
+    page.Table("y ≈ c·N^p, least squares on log–log", {"figure", "scheme", "p", "c", "R²"},
+               grows);
+    page.Figure("growth (log–log)", growth);
+  }
+  files.emplace_back(kReportHtmlName, page.Render());
+  WriteResultSet(dir, std::move(files), json);
 }
 
 }  // namespace invoc::report

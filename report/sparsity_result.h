@@ -26,7 +26,15 @@ std::string SparsityCsv(const pipeline::SparsityResult& result);
 std::vector<std::pair<std::string, std::string>> SparsitySpyPlots(
     const pipeline::SparsityResult& result, const std::string& label);
 
-/// Writes sparsity.csv, the spy plots and result.json into `dir` (WriteResultSet). Throws
+/// solver_settings.csv: one row per case and solver setting (status, iterations, Ipopt's timing
+/// split, MUMPS's factor size, whether the solution is the file setting's).
+std::string SolverSettingsCsv(const pipeline::SparsityResult& result);
+/// The recommended `solver:` block (the file's solver.ipopt with the recommendation over it).
+std::string SparsityRecommendedYaml(const pipeline::SparsityResult& result);
+/// growth.svg: per figure log₁₀ y against log₁₀ N with the fitted line; "" without fits.
+std::string GrowthSvg(const pipeline::SparsityResult& result, const std::string& label);
+
+/// Writes sparsity.csv, solver_settings.csv, growth.svg, report.html, the spy plots and result.json into `dir` (WriteResultSet). Throws
 /// std::runtime_error when a file cannot be written.
 void WriteSparsityResult(const std::filesystem::path& dir, const pipeline::SparsityResult& result,
                          const std::string& file);

@@ -1,6 +1,8 @@
 #include "solvers/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpJournalist.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <dlfcn.h>
@@ -14,6 +16,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdarg>
+#include <cstdio>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -23,8 +27,61 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solvers/ipopt_statistics.h"
+
 namespace invoc::solvers {
 namespace {
+
+thread_local IpoptStatisticsRecorder* current_recorder = nullptr;
+
+/// Reads the MUMPS interface's J_DETAILED lines of J_LINEAR_ALGEBRA (ipopt_statistics.h):
+/// "MUMPS used permuting_scaling %d and pivot_order %d." after each analysis and "Number of
+/// doubles (integers) for MUMPS to hold factorization (INFO(9)) = %d" after each numeric
+/// factorisation.
+class MumpsJournal : public Ipopt::Journal {
+ public:
+  explicit MumpsJournal(IpoptSolveStatistics* out) : Ipopt::Journal("invoc-mumps", Ipopt::J_NONE),
+                                                     out_(out) {
+    SetAllPrintLevels(Ipopt::J_NONE);
+    SetPrintLevel(Ipopt::J_LINEAR_ALGEBRA, Ipopt::J_DETAILED);
+  }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    Parse(str);
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* pformat,
+                  va_list ap) override {
+    char line[512];
+    std::vsnprintf(line, sizeof line, pformat, ap);
+    Parse(line);
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  void Parse(const char* line) {
+    const std::string s(line);
+    auto value_after = [&s](const char* key, long* v) {
+      const std::size_t at = s.find(key);
+      if (at == std::string::npos) return false;
+      *v = std::strtol(s.c_str() + at + std::char_traits<char>::length(key), nullptr, 10);
+      return true;
+    };
+    long v = 0;
+    if (value_after("and pivot_order ", &v)) {
+      out_->pivot_order_used = static_cast<int>(v);
+      ++out_->symbolic_count;
+    } else if (s.find("Number of doubles for MUMPS") != std::string::npos &&
+               value_after(") = ", &v)) {
+      out_->factor_doubles = std::max(out_->factor_doubles, v);
+      ++out_->numeric_count;
+    } else if (s.find("Number of integers for MUMPS") != std::string::npos &&
+               value_after(") = ", &v)) {
+      out_->factor_integers = std::max(out_->factor_integers, v);
+    }
+  }
+  IpoptSolveStatistics* out_;
+};
 
 using Clock = std::chrono::steady_clock;
 
@@ -543,6 +600,9 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
 
   Ipopt::SmartPtr<NlpAdapter> adapter =
       new NlpAdapter(&nlp, &warm, &options_.progress, options_.max_wall_time, &report);
+  IpoptStatisticsRecorder* recorder = IpoptStatisticsRecorder::Current();
+  IpoptSolveStatistics statistics;
+  if (recorder) app->Jnlst()->AddJournal(new MumpsJournal(&statistics));
   const auto ipopt_start = Clock::now();
   Ipopt::ApplicationReturnStatus code;
   try {
@@ -625,7 +685,54 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   report.timing.function_evaluations_s = adapter->callback_seconds();
   report.timing.solver_s = std::max(0.0, ipopt_s - adapter->callback_seconds());
   report.timing.total_s = Seconds(start);
+  if (recorder) {
+    statistics.status = report.status;
+    statistics.iterations = report.iterations;
+    statistics.function_wall_s = adapter->callback_seconds();
+    Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject();
+    if (Ipopt::IsValid(data)) {
+      Ipopt::TimingStatistics& t = data->TimingStats();
+      statistics.overall_cpu_s = t.OverallAlgorithm().TotalCpuTime();
+      statistics.overall_wall_s = t.OverallAlgorithm().TotalWallclockTime();
+      statistics.initialize_cpu_s = t.InitializeIterates().TotalCpuTime();
+      statistics.initialize_wall_s = t.InitializeIterates().TotalWallclockTime();
+      statistics.symbolic_cpu_s = t.LinearSystemSymbolicFactorization().TotalCpuTime();
+      statistics.symbolic_wall_s = t.LinearSystemSymbolicFactorization().TotalWallclockTime();
+      statistics.numeric_cpu_s = t.LinearSystemFactorization().TotalCpuTime();
+      statistics.numeric_wall_s = t.LinearSystemFactorization().TotalWallclockTime();
+      statistics.backsolve_cpu_s = t.LinearSystemBackSolve().TotalCpuTime();
+      statistics.backsolve_wall_s = t.LinearSystemBackSolve().TotalWallclockTime();
+    }
+    recorder->Add(std::move(statistics));
+  }
   return report;
+}
+
+IpoptStatisticsRecorder::IpoptStatisticsRecorder() : outer_(current_recorder) {
+  current_recorder = this;
+}
+
+IpoptStatisticsRecorder::~IpoptStatisticsRecorder() { current_recorder = outer_; }
+
+IpoptStatisticsRecorder* IpoptStatisticsRecorder::Current() { return current_recorder; }
+
+IpoptSolveStatistics IpoptStatisticsRecorder::Total() const {
+  IpoptSolveStatistics t;
+  for (const IpoptSolveStatistics& s : solves_) {
+    t.status = s.status;
+    t.iterations += s.iterations;
+    t.overall_cpu_s += s.overall_cpu_s, t.overall_wall_s += s.overall_wall_s;
+    t.initialize_cpu_s += s.initialize_cpu_s, t.initialize_wall_s += s.initialize_wall_s;
+    t.symbolic_cpu_s += s.symbolic_cpu_s, t.symbolic_wall_s += s.symbolic_wall_s;
+    t.numeric_cpu_s += s.numeric_cpu_s, t.numeric_wall_s += s.numeric_wall_s;
+    t.backsolve_cpu_s += s.backsolve_cpu_s, t.backsolve_wall_s += s.backsolve_wall_s;
+    t.function_wall_s += s.function_wall_s;
+    t.symbolic_count += s.symbolic_count, t.numeric_count += s.numeric_count;
+    if (s.pivot_order_used >= 0) t.pivot_order_used = s.pivot_order_used;
+    t.factor_doubles = std::max(t.factor_doubles, s.factor_doubles);
+    t.factor_integers = std::max(t.factor_integers, s.factor_integers);
+  }
+  return t;
 }
 
 }  // namespace invoc::solvers

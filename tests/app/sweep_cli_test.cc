@@ -308,7 +308,7 @@ TEST(SparsityCli, TableCsvJsonAndSpyPlots) {
   fs::remove_all(out);
   fs::create_directories(out);
   const CliRun r = Shell(InvocCommand("sparsity \"" + kFile + "\" --vary intervals=10,20 --vary "
-                             "scheme=trapezoidal,hermite-simpson --out \"" + out.string() + "\""),
+                             "scheme=trapezoidal,hermite-simpson --no-solves --out \"" + out.string() + "\""),
                        out);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(Slurp(out / "result.json"));

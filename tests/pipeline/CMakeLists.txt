@@ -32,3 +32,10 @@ invoc_test_executable(pipeline_weight_bootstrap_test
 invoc_test_executable(pipeline_limits_test
   SOURCES limits_use_case_test.cc
   LIBS invoc::pipeline)
+
+# Which solver setting (pipeline/sparsity.h, issue 22): the log–log growth fit on synthetic data,
+# and three MUMPS orderings measured in real solves of B1-inverse at N = 20; the recommended block
+# reproduces the weights in an independent identification.
+invoc_test_executable(pipeline_sparsity_settings_test
+  SOURCES sparsity_settings_test.cc
+  LIBS invoc::pipeline)

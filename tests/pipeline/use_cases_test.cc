@@ -161,6 +161,7 @@ TEST(PipelineSparsity, ASolveFileGivesTheForwardNlpOfTheSolve) {
   EXPECT_FALSE(input.identify_file);
   SparsityOptions options;
   options.orderings = false;
+  options.solves = false;  // the solver settings: sparsity_settings_test.cc
   options.cases = {{10, core::Scheme::kTrapezoidal}, {20, core::Scheme::kTrapezoidal}};
   const SparsityResult r = Sparsity(input, options);
   ASSERT_EQ(r.cases.size(), 2u);
@@ -170,6 +171,7 @@ TEST(PipelineSparsity, ASolveFileGivesTheForwardNlpOfTheSolve) {
   const Loaded l = Load(file);
   SparsityOptions own;
   own.orderings = false;
+  own.solves = false;
   const SparsityResult mine = Sparsity(input, own);
   ASSERT_EQ(mine.cases.size(), 1u);
   const SolveResult s = Solve(l.spec, l.reaching);
