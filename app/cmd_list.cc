@@ -1,6 +1,7 @@
 // invoc list [costs|models|schemes|sources|methods|all]: the registries — cost terms with their
 // option tables, the shipped models, the transcription schemes, problem sources and
-// identification methods.
+// identification methods. `invoc list symbols FILE`: the symbols of user-defined terms and
+// constraints (dsl/node_expression.h) for a problem file's model, or a model's name or file.
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -10,6 +11,8 @@
 #include "costs/cost_registry.h"
 #include "dsl/model_catalog.h"
 #include "dsl/model_loader.h"
+#include "dsl/node_expression.h"
+#include "dsl/problem_loader.h"
 #include "dsl/source_registry.h"
 #include "pipeline/method_registry.h"
 
@@ -61,7 +64,41 @@ void PrintMethods() {
   }
 }
 
-int RunList(const std::string& what) {
+struct ListOptions {
+  std::string what = "all";
+  std::string file;  ///< for `symbols`
+};
+
+/// A problem file's model (with its parameter overrides), else a model's name or file.
+models::ArmModel ModelOf(const std::string& file) {
+  const std::string ext = file.size() > 5 ? file.substr(file.size() - 5) : "";
+  if (ext == ".yaml" || (file.size() > 4 && file.substr(file.size() - 4) == ".yml")) {
+    const YAML::Node root = dsl::LoadYamlFile(file);
+    if (root.IsMap() && root["costs"])
+      return dsl::LoadProblemModel(dsl::LoadProblemFile(file));
+  }
+  return dsl::LoadModel(file);
+}
+
+int PrintSymbols(const std::string& file) {
+  if (file.empty()) throw std::invalid_argument("list symbols: give a problem file or a model");
+  const models::ArmModel model = ModelOf(file);
+  std::cout << "symbols of expressions (costs: NAME: {expression}, bounds.expressions) for model "
+            << model.name << "\n";
+  for (const dsl::NodeSymbolInfo& s : dsl::ListNodeSymbols(model)) {
+    const std::string size = s.size == 1 ? "scalar" : "vector " + std::to_string(s.size);
+    std::printf("  %-22s %-10s %-8s %s\n", s.name.c_str(), size.c_str(),
+                s.unit.empty() ? "-" : s.unit.c_str(), s.doc.c_str());
+  }
+  std::cout << "functions: sqrt exp log sin cos tan tanh atan2(y, x) norm(v) sqnorm(v) dot(a, b) "
+               "cross(a, b) sum(v) smooth_abs(x, eps) smooth_max(a, b, eps) "
+               "smooth_min(a, b, eps); v[i], [a, b, c]\n";
+  return kExitSuccess;
+}
+
+int RunList(const ListOptions& options) {
+  const std::string& what = options.what;
+  if (what == "symbols") return PrintSymbols(options.file);
   const bool all = what == "all";
   if (all || what == "costs") PrintCosts();
   if (all || what == "models") PrintModels();
@@ -74,15 +111,18 @@ int RunList(const std::string& what) {
 }  // namespace
 
 void RegisterListCommand(CommandRegistry& registry) {
-  std::string& what = registry.Options<std::string>();
-  what = "all";
+  ListOptions& options = registry.Options<ListOptions>();
   CLI::App* cmd = registry.Add(
       "list",
       "print the registered cost terms (with their option tables), models, schemes, problem "
-      "sources and identification methods",
-      [&what] { return RunList(what); });
-  cmd->add_option("WHAT", what, "costs | models | schemes | sources | methods | all (default)")
-      ->check(CLI::IsMember({"costs", "models", "schemes", "sources", "methods", "all"}));
+      "sources and identification methods; `list symbols FILE`: the symbols of expressions",
+      [&options] { return RunList(options); });
+  cmd->add_option("WHAT", options.what,
+                  "costs | models | schemes | sources | methods | all (default) | symbols")
+      ->check(CLI::IsMember({"costs", "models", "schemes", "sources", "methods", "all",
+                             "symbols"}));
+  cmd->add_option("FILE", options.file,
+                  "with symbols: a problem file (its model) or a model's name or file");
   cmd->footer("Exit status: 0 success, 2 bad input.");
 }
 

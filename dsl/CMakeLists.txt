@@ -13,6 +13,7 @@ target_compile_definitions(invoc_dsl PRIVATE INVOC_MODEL_DIR="${INVOC_MODEL_DIR}
 
 # Problem files: schema table, parser and validation, spec -> costs::ReachingSpec + solver options.
 target_sources(invoc_dsl PRIVATE problem_spec.cc problem_schema.cc problem_loader.cc model_catalog.cc
+                                 node_expression.cc
                                  plausibility.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::formulation invoc::solvers)
 # Transfer files: the robot source block, URDF robots, identify result.json weights.

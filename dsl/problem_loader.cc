@@ -3,14 +3,17 @@
 #include "core/work_budget.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
 #include "costs/arm_symbols.h"
+#include "dsl/node_expression.h"
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_parser.h"
 #include "dsl/source_registry.h"
@@ -288,8 +291,47 @@ class ProblemParser {
     return axes;
   }
 
+  /// Where the text of a scalar begins: a quoted scalar's mark is its quote.
+  static Location TextLocation(const YAML::Node& n) {
+    Location l = LocationOf(n);
+    if (l.line > 0 && n.Tag() == "!") ++l.column;
+    return l;
+  }
+
+  /// A user-defined term, `NAME: {expression: TEXT[, weight, reference]}`; the expression is
+  /// compiled against the model in CheckAgainstModel and MakeReachingSpec.
+  CostSpec ParseUserTerm(const YAML::Node& key, const std::string& name,
+                         const YAML::Node& options) const {
+    const std::string where = "costs." + name;
+    if (registry_.Find(name))
+      throw Error(key, where + ": '" + name +
+                           "' is a built-in term; give a user-defined term a name of its own");
+    for (char c : name)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+        throw Error(key, where + ": a term's name takes letters, digits, '_' and '-'");
+    CheckMapKeys(file_, options, where, {"expression", "weight", "reference"});
+    CostSpec term;
+    term.name = name;
+    term.where = LocationOf(key);
+    const YAML::Node e = options["expression"];
+    term.expression = String(e, where + ".expression");
+    term.expression_where = TextLocation(e);
+    if (const YAML::Node v = options["weight"]) {
+      const double x = Number(v, where + ".weight");
+      if (x < 0.0) throw Error(v, where + ".weight: must be >= 0");
+      term.weight = x;
+    }
+    if (const YAML::Node v = options["reference"]; v && !(v.IsScalar() && v.Scalar() == "auto")) {
+      const double x = Number(v, where + ".reference (a positive number or 'auto')");
+      if (!(x > 0.0)) throw Error(v, where + ".reference: must be positive or 'auto'");
+      term.reference = x;
+    }
+    return term;
+  }
+
   CostSpec ParseTerm(const YAML::Node& key, const YAML::Node& options) const {
     const std::string name = key.as<std::string>();
+    if (options.IsMap() && options["expression"]) return ParseUserTerm(key, name, options);
     CheckTermName(key, name);
     CostSpec term;
     term.name = name;
@@ -380,6 +422,38 @@ class ProblemParser {
         plane.offset = Number(RequireKey(file_, pl, where, "offset"), where + ".offset");
         limits.planes.push_back(plane);
       }
+    }
+    if (const YAML::Node e = b["expressions"]) ParseExpressionConstraints(e, spec);
+  }
+
+  /// `bounds.expressions`: [{expression, lower | upper | equal, name}].
+  void ParseExpressionConstraints(const YAML::Node& list, ProblemSpec* spec) const {
+    if (!list.IsSequence())
+      throw Error(list, "bounds.expressions: expected a list of {expression, lower, upper}");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node c = list[i];
+      const std::string where = "bounds.expressions[" + std::to_string(i) + "]";
+      if (!c.IsMap()) throw Error(c, where + ": expected a map {expression, lower, upper}");
+      CheckMapKeys(file_, c, "bounds.expressions", SectionKeys("bounds.expressions"));
+      ExpressionConstraintSpec out;
+      const YAML::Node e = RequireKey(file_, c, where, "expression");
+      out.expression = String(e, where + ".expression");
+      out.expression_where = TextLocation(e);
+      out.where = LocationOf(c);
+      out.name = c["name"] ? String(c["name"], where + ".name") : where;
+      if (c["equal"]) {
+        if (c["lower"] || c["upper"])
+          throw Error(c["equal"], where + ": give either equal or lower/upper");
+        out.lower = out.upper = Number(c["equal"], where + ".equal");
+      } else {
+        if (c["lower"]) out.lower = Number(c["lower"], where + ".lower");
+        if (c["upper"]) out.upper = Number(c["upper"], where + ".upper");
+        if (!c["lower"] && !c["upper"])
+          throw Error(c, where + ": expected lower, upper or equal");
+        if (!(out.lower <= out.upper))
+          throw Error(c, where + ": lower must not exceed upper");
+      }
+      spec->constraint_expressions.push_back(out);
     }
   }
 
@@ -674,6 +748,18 @@ double EstimateNlpBytes(int intervals, const models::ArmModel& model) {
   return 32.0 * (1 << 20) + double(intervals) * (3000.0 * state + 80.0 * state * state);
 }
 
+static core::Expr CompileAt(const ProblemSpec& spec, const std::string& text, const Location& at,
+                     const std::string& where, costs::ArmSymbols& symbols) {
+  try {
+    return CompileNodeExpression(text, symbols);
+  } catch (const ExpressionError& e) {
+    // Point into the expression when it sits on one line.
+    const bool one_line = text.find('\n') == std::string::npos;
+    throw spec.ErrorAt({at.line, at.column + (one_line ? e.column() : 0)},
+                       where + ": " + e.what());
+  }
+}
+
 void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
                        const costs::CostRegistry& registry) {
   if (spec.start) CheckEndpoint(spec, *spec.start, "task.start", model);
@@ -682,6 +768,11 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
   // symbols are computed on demand, so this costs only what the terms need.
   costs::ArmSymbols symbols(model);
   for (const CostSpec& c : spec.costs) {
+    if (!c.expression.empty()) {
+      CompileAt(spec, c.expression, c.expression_where, "costs." + c.name + ".expression",
+                symbols);
+      continue;
+    }
     const costs::CostTermInfo* info = registry.Find(c.name);
     if (!info) throw spec.ErrorAt(c.where, "unknown cost term '" + c.name + "'");
     try {
@@ -690,6 +781,11 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
       throw spec.ErrorAt(c.where, "costs." + c.name + ": " + e.what());
     }
   }
+  for (const ExpressionConstraintSpec& c : spec.constraint_expressions)
+    if (CompileAt(spec, c.expression, c.expression_where, c.name + ".expression", symbols)
+            .is_constant())
+      throw spec.ErrorAt(c.where, c.name + ": the expression '" + c.expression.substr(0, 60) +
+                                      "' is a constant on this model: it constrains nothing");
   const std::string excess = core::MemoryExcess(
       EstimateNlpBytes(spec.intervals, model),
       "the NLP of " + std::to_string(spec.intervals) + " intervals of model " + model.name,
@@ -699,6 +795,23 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
                        : spec.discretization_where.line ? spec.discretization_where
                                                         : spec.root_where,
                        "discretization.intervals: " + excess);
+}
+
+/// The integrand of an expression, checked against `model` here (so that an error is an
+/// InputError at its place, not a failure inside ReachingProblem) and compiled again against the
+/// problem's own symbols when it is built.
+static std::function<core::Expr(costs::ArmSymbols&)> UserExpression(const ProblemSpec& spec,
+                                                            const std::string& text,
+                                                            const Location& at,
+                                                            const std::string& where,
+                                                            const models::ArmModel& model) {
+  costs::ArmSymbols check(model);
+  CompileAt(spec, text, at, where, check);
+  return [spec_file = spec.file, text, at, where](costs::ArmSymbols& arm) {
+    ProblemSpec context;
+    context.file = spec_file;
+    return CompileAt(context, text, at, where, arm);
+  };
 }
 
 formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {
@@ -716,6 +829,8 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
   for (std::size_t i = 0; i < spec.costs.size(); ++i) {
     const CostSpec& c = spec.costs[i];
     r.terms.push_back({c.name, c.options, w[i], c.reference});
+    if (!c.expression.empty()) r.terms.back().integrand = UserExpression(spec, c.expression,
+        c.expression_where, "costs." + c.name + ".expression", r.model);
   }
   auto endpoint = [](const EndpointSpec& e) {
     formulation::Endpoint out;
@@ -733,6 +848,15 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
   r.joint_bounds = spec.joint_bounds;
   r.velocity_bounds = spec.velocity_bounds;
   r.limits = spec.limits;
+  for (const ExpressionConstraintSpec& c : spec.constraint_expressions) {
+    formulation::ExpressionLimit limit;
+    limit.name = c.name;
+    limit.lower = c.lower;
+    limit.upper = c.upper;
+    limit.expression =
+        UserExpression(spec, c.expression, c.expression_where, c.name + ".expression", r.model);
+    r.limits.expressions.push_back(std::move(limit));
+  }
   // The postures the solve starts from (inverse kinematics of position endpoints, and of a
   // joint goal's hand for the reference motion), found here so that validate refuses an
   // unreachable goal at its key exactly where the solve would; kept in the spec, so that the

@@ -36,7 +36,8 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"task.start.position", "list of 3 numbers", "",
        "position of `point` (m, model base frame)"},
       {"costs", "map or list", "",
-       "required: cost terms, name: options (a map), or a list of names (default options)"},
+       "required: cost terms, name: options (a map), or a list of names (default options); a "
+       "user-defined term is NAME: {expression: TEXT[, weight, reference]}"},
       {"regularization", "number", "1e-4",
        "epsilon of the fixed regularisation of the modes no term sees (|jerk|^2, and with "
        "muscles |F|^2 and |dF/dt|^2), relative to each quantity's value on the reference motion; "
@@ -61,6 +62,15 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "required: the plane's normal (model base frame; normalised)"},
       {"bounds.planes.offset", "number", "",
        "required: offset (m): the point stays where normal . p >= offset"},
+      {"bounds.expressions", "list of maps", "",
+       "constraints as expressions over the node's symbols (docs/dsl.md, \"Expressions\"), at "
+       "every node: lower <= expression <= upper, or = equal"},
+      {"bounds.expressions.expression", "string", "",
+       "required: a scalar expression (invoc list symbols FILE lists the symbols)"},
+      {"bounds.expressions.lower", "number", "-inf", "lower bound of the expression"},
+      {"bounds.expressions.upper", "number", "+inf", "upper bound of the expression"},
+      {"bounds.expressions.equal", "number", "", "the value the expression keeps (an equality)"},
+      {"bounds.expressions.name", "string", "bounds.expressions[i]", "name in messages"},
       {"solver", "map", "{}", "options of the NLP solver"},
       {"solver.ipopt", "map", "{}",
        "Ipopt options, name: value; any option passes through to Ipopt (tol, "

@@ -44,6 +44,18 @@ struct CostSpec {
   std::optional<double> weight;   ///< nullopt: the default 1/n
   std::optional<double> reference;  ///< nullopt: 'auto'
   Location where;  ///< the term's key (or list entry)
+  /// A user-defined term's integrand (dsl/node_expression.h); "": the registry's term `name`.
+  std::string expression;
+  Location expression_where;  ///< the expression's first character
+};
+
+/// One `bounds.expressions` entry: lower <= expression <= upper at every node (equal: both).
+struct ExpressionConstraintSpec {
+  std::string name;
+  std::string expression;
+  double lower = -core::kInf, upper = core::kInf;
+  Location where;             ///< the entry's map
+  Location expression_where;  ///< the expression's first character
 };
 
 /// The column map of a generic CSV file (`source.tracking.columns`).
@@ -159,6 +171,7 @@ struct ProblemSpec {
   bool joint_bounds = true;
   bool velocity_bounds = true;
   formulation::MotionLimits limits;  ///< the rest of the `bounds` block
+  std::vector<ExpressionConstraintSpec> constraint_expressions;  ///< `bounds.expressions`
   bool has_bounds = false;           ///< the file has a `bounds` block (identify: keep limits)
   Location bounds_where;
   SolverSpec solver;

@@ -77,6 +77,12 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   ocp.dynamics.insert(ocp.dynamics.end(), arm.force_rates().begin(), arm.force_rates().end());
 
   for (const TermChoice& t : spec_.terms) {
+    if (t.integrand) {
+      ocp.term_names.push_back(t.name);
+      ocp.terms.push_back(t.integrand(arm));
+      ocp.weights.push_back(t.weight);
+      continue;
+    }
     const costs::CostTermInfo* info = registry.Find(t.name);
     if (!info) {
       std::string known;
@@ -213,6 +219,15 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     core::Expr side(0.0);
     for (int a = 0; a < 3; ++a) side += plane.normal[a] * p[a];
     add_inequality(side, plane.offset, core::kInf, "plane " + plane.point);
+  }
+  for (const ExpressionLimit& c : limits.expressions) {
+    const core::Expr g = c.expression(arm);
+    if (c.lower == c.upper) {
+      ocp.path.push_back(g - c.lower);
+      continue;
+    }
+    if (c.lower > -core::kInf) add_inequality(g, c.lower, core::kInf, c.name + " >= lower");
+    if (c.upper < core::kInf) add_inequality(g, -core::kInf, c.upper, c.name + " <= upper");
   }
   ocp.duration = spec_.duration;
   ocp.intervals = spec_.intervals;

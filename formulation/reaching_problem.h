@@ -18,6 +18,7 @@
 #define INVOC_FORMULATION_REACHING_PROBLEM_H_
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -38,6 +39,9 @@ struct TermChoice {
   costs::TermOptions options;
   double weight = 1.0;
   std::optional<double> reference;  ///< nullopt: 'auto' (the reference motion)
+  /// A user-defined term (docs/dsl.md, "Expressions"): its integrand, built from the node's
+  /// symbols; empty: the registry's term `name`.
+  std::function<core::Expr(costs::ArmSymbols&)> integrand = {};
 };
 
 /// Start or goal: joint angles (rad, active joints) or a position of `point` (m, base frame).
@@ -63,6 +67,15 @@ struct PlaneLimit {
   double offset = 0.0;
 };
 
+/// A constraint written as an expression (docs/dsl.md, `bounds.expressions`): at every node
+/// lower ≤ g(s, u) ≤ upper, an equality where lower == upper; each finite side is one one-sided
+/// path inequality (core/transcription.h), an equality one path constraint.
+struct ExpressionLimit {
+  std::string name;
+  std::function<core::Expr(costs::ArmSymbols&)> expression;
+  double lower = -core::kInf, upper = core::kInf;
+};
+
 /// Limits of the motion beyond the model's ranges and velocity limits. Per-joint vectors have
 /// one entry per active joint (+∞: none for that joint) or are empty.
 struct MotionLimits {
@@ -71,6 +84,7 @@ struct MotionLimits {
   bool torques = false;              ///< |τᵢ| ≤ limit as path inequalities (τ = ID(q, q̇, q̈))
   std::vector<double> torque;        ///< |τᵢ| (N m), replacing the model's; empty: the model's
   std::vector<PlaneLimit> planes;
+  std::vector<ExpressionLimit> expressions;
   /// The velocity and torque limit of joint i that applies (the override, else the model's).
   double VelocityLimit(const models::ArmModel& model, int i) const;
   double TorqueLimit(const models::ArmModel& model, int i) const;

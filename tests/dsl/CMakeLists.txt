@@ -20,3 +20,21 @@ if(TARGET invoc)
   add_test(NAME dsl.cli_model_fk_planar
            COMMAND sh -c "\"$<TARGET_FILE:invoc>\" model planar-2link --fk 0,0 | grep -qx 'hand 0.65000000000000002 0 0'")
 endif()
+
+# User-defined cost terms and constraints as expressions (dsl/node_expression.h, issue 19).
+invoc_test_executable(dsl_node_expression_test
+  SOURCES node_expression_test.cc
+  LIBS invoc::dsl)
+if(TARGET invoc)
+  # examples/dsl (issue 19) as a user runs them, each checked by an independent property:
+  # table-edge: at every row of trajectory.csv the hand is out of the table, max(x - 0.06,
+  # y - 0.50) >= -1 mm (the smooth corner's eps/2), and touches it (>= one row within 1 mm);
+  # identify-user-term: the weights of data/planar-reach.csv's truth (0.5, 0.3, 0.2) to 1e-6
+  # (a forward solve's exact data on its own grid), the user-defined term under its own name.
+  add_test(NAME dsl.example_table_edge
+           COMMAND sh -c "out=$(mktemp -d) && \"$<TARGET_FILE:invoc>\" solve \"${INVOC_ROOT}/examples/dsl/table-edge.yaml\" --out \"$out/r\" --quiet && awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i==\"hand_x\")x=i;if($i==\"hand_y\")y=i};next} {a=$x-0.06;b=$y-0.50;m=(a>b?a:b); if(m<-0.001-1e-9)bad++; if(m<0.001)touch++; rows++} END{exit !(rows>0 && bad==0 && touch>0)}' \"$out/r/trajectory.csv\"; s=$?; rm -rf \"$out\"; exit $s")
+  add_test(NAME dsl.example_identify_user_term
+           COMMAND sh -c "out=$(mktemp -d) && \"$<TARGET_FILE:invoc>\" identify \"${INVOC_ROOT}/examples/dsl/identify-user-term.yaml\" --out \"$out/r\" --quiet && awk '/^  \"weights\": [{]/{on=1;next} on&&/^  [}]/{on=0} on{gsub(/[\",:]/,\"\"); t[$1]=$2} END{d1=t[\"hand_jerk\"]-0.5; d2=t[\"my_joint_jerk\"]-0.3; d3=t[\"torque_change\"]-0.2; exit !(length(t)==3 && d1*d1<1e-12 && d2*d2<1e-12 && d3*d3<1e-12)}' \"$out/r/result.json\"; s=$?; rm -rf \"$out\"; exit $s")
+  add_test(NAME dsl.cli_list_symbols
+           COMMAND sh -c "\"$<TARGET_FILE:invoc>\" list symbols \"${INVOC_ROOT}/examples/dsl/table-edge.yaml\" | grep -q '^  qdd.elbow  *scalar  *rad/s^2 ' && \"$<TARGET_FILE:invoc>\" list symbols human-arm | grep -q '^  hand.jerk  *vector 3  *m/s^3 '")
+endif()

@@ -1,0 +1,288 @@
+// User-defined cost terms and constraints as expressions (dsl/node_expression.h, issue 19):
+//  - an expression equal to a built-in term (hand jerk, torque change) compiles to the same
+//    objective, gradient, optimum and identified weights (1e-10): sqnorm(hand.jerk) and
+//    sqnorm(taud) are, by the definition of those terms in costs/, the same functions;
+//  - the KKT NLP of an identification with user terms and an expression constraint passes the
+//    derivative checker, i.e. the user terms' third derivatives are right (the KKT Hessian holds
+//    ∇³ℓ · λ);
+//  - a path inequality written as an expression holds on the solved motion and is active;
+//  - hostile expressions give located errors.
+#include "dsl/node_expression.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "core/derivative_check.h"
+#include "dsl/model_loader.h"
+#include "dsl/problem_loader.h"
+#include "formulation/identify_problem.h"
+#include "solvers/bilevel_kkt.h"
+#include "solvers/ipopt_solver.h"
+
+namespace invoc::dsl {
+namespace {
+
+// B1 (docs/benchmarks.md): planar 2-link, q(0) = (0.3, 1.9), q(T) = (0.9, 1.2), T = 1 s, the
+// benchmark's fixed references, no regularisation, coarse grid N = 20.
+std::string B1(const std::string& costs, const std::string& bounds = "", int n = 20) {
+  return "model: planar-2link\n"
+         "discretization: {intervals: " + std::to_string(n) + ", duration: 1.0}\n"
+         "task: {start: {q: [0.3, 1.9]}, goal: {q: [0.9, 1.2]}}\n"
+         "regularization: 0\n"
+         "costs:\n" + costs +
+         "bounds:\n  joints: false\n  velocities: false\n" + bounds;
+}
+
+const char* const kBuiltin =
+    "  hand_jerk: {weight: 0.6, reference: 25.0}\n"
+    "  joint_jerk: {weight: 0.3, reference: 666.666666666666667}\n"
+    "  torque_change: {weight: 0.1, reference: 11.9047619047619048}\n";
+const char* const kUser =
+    "  my_hand_jerk: {expression: \"sqnorm(hand.jerk)\", weight: 0.6, reference: 25.0}\n"
+    "  joint_jerk: {weight: 0.3, reference: 666.666666666666667}\n"
+    "  my_torque_change: {expression: 'sqnorm(taud)', weight: 0.1, "
+    "reference: 11.9047619047619048}\n";
+
+formulation::ReachingSpec Load(const std::string& yaml) {
+  ProblemSpec spec = ParseProblem(yaml, "test.yaml", ".");
+  models::ArmModel model = LoadProblemModel(spec);
+  CheckAgainstModel(spec, model);
+  return MakeReachingSpec(spec, std::move(model));
+}
+
+solvers::IpoptSolverOptions Tight() {
+  solvers::IpoptSolverOptions o;
+  o.ipopt["tol"] = "1e-10";
+  o.max_iter = 500;
+  return o;
+}
+
+double MaxAbsDiff(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+TEST(NodeExpression, UserTermsEqualToBuiltinGiveTheSameObjectiveGradientAndOptimum) {
+  formulation::ReachingProblem builtin(Load(B1(kBuiltin)));
+  formulation::ReachingProblem user(Load(B1(kUser)));
+  core::BlockNlp& a = builtin.transcription().nlp();
+  core::BlockNlp& b = user.transcription().nlp();
+  ASSERT_EQ(a.num_variables(), b.num_variables());
+  EXPECT_NEAR(builtin.references()[2], user.references()[2], 0.0);
+  // At a point off the optimum (the initial guess, jittered).
+  std::vector<double> x(a.num_variables());
+  a.InitialGuess(x.data());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+  for (double& v : x) v += jitter(rng);
+  const double fa = a.Objective(x.data()), fb = b.Objective(x.data());
+  EXPECT_LE(std::abs(fa - fb), 1e-10 * std::max(1.0, std::abs(fa))) << fa << " vs " << fb;
+  std::vector<double> ga(x.size()), gb(x.size());
+  a.ObjectiveGradient(x.data(), ga.data());
+  b.ObjectiveGradient(x.data(), gb.data());
+  double gscale = 1.0;
+  for (double g : ga) gscale = std::max(gscale, std::abs(g));
+  EXPECT_LE(MaxAbsDiff(ga, gb), 1e-10 * gscale);
+  // The optima.
+  const auto ra = solvers::IpoptSolver(Tight()).Solve(a);
+  const auto rb = solvers::IpoptSolver(Tight()).Solve(b);
+  ASSERT_TRUE(ra.solved()) << ra.Summary();
+  ASSERT_TRUE(rb.solved()) << rb.Summary();
+  EXPECT_LE(std::abs(ra.objective - rb.objective), 1e-10);
+  EXPECT_LE(MaxAbsDiff(ra.x, rb.x), 1e-10);
+}
+
+// The KKT identification of a recording of B1's optimum at weights (0.6, 0.3, 0.1), from equal
+// initial weights, with the given candidate terms.
+std::vector<double> IdentifyKkt(const std::string& costs, const models::Recording& data) {
+  formulation::IdentifySpec spec;
+  spec.llp = Load(B1(costs));
+  for (auto& t : spec.llp.terms) t.weight = 1.0 / 3.0;
+  spec.data = data;
+  spec.distance = formulation::Distance::kTime;
+  formulation::IdentifyProblem problem(spec);
+  std::shared_ptr<core::BlockNlp> kkt;
+  const auto result = solvers::SolveBilevelKkt(
+      problem.reaching().transcription().nlp(),
+      [&](const solvers::SolveReport& lower) {
+        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
+        return std::static_pointer_cast<core::Nlp>(kkt);
+      },
+      Tight(), Tight(), solvers::MpccHomotopy{});
+  EXPECT_FALSE(result.upper.x.empty()) << result.upper.status;
+  if (result.upper.x.empty()) return {};
+  return problem.Weights(result.upper.x);
+}
+
+TEST(NodeExpression, UserTermsIdentifyTheSameWeightsAsTheBuiltinOnes) {
+  formulation::ReachingProblem truth(Load(B1(kBuiltin)));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(truth.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  const formulation::Motion m = truth.Extract(r.x.data());
+  models::Recording data;
+  data.t = m.t;
+  for (const auto& p : m.points.at("hand")) data.hand.push_back({p[0], p[1], p[2]});
+  const auto wa = IdentifyKkt(kBuiltin, data);
+  const auto wb = IdentifyKkt(kUser, data);
+  ASSERT_EQ(wa.size(), 3u);
+  ASSERT_EQ(wb.size(), 3u);
+  EXPECT_LE(MaxAbsDiff(wa, wb), 1e-10);
+  // Same grid, exact data: the truth comes back (examples/identify-planar.yaml: ~1e-5).
+  EXPECT_NEAR(wb[0], 0.6, 1e-3);
+  EXPECT_NEAR(wb[1], 0.3, 1e-3);
+  EXPECT_NEAR(wb[2], 0.1, 1e-3);
+}
+
+TEST(NodeExpression, KktOfUserTermsAndConstraintsPassesTheDerivativeCheck) {
+  // Non-polynomial user terms (sqrt, exp, smooth_max, cross, a division) and an expression
+  // constraint: the KKT NLP's Hessian holds their third derivatives contracted with the
+  // multipliers; the checker compares it with differences of the exact gradient and Jacobian.
+  const std::string costs =
+      "  wrist: {expression: \"sqrt(1 + qd.elbow^2) * exp(0.1 * q.shoulder) + "
+      "smooth_max(qdd.elbow, -qdd.shoulder, 0.1)^2\"}\n"
+      "  spin: {expression: \"sqnorm(cross(hand.vel, hand.acc)) / (2 + cos(q.elbow))\"}\n"
+      "  torque_change: {}\n";
+  const std::string bounds =
+      "  expressions:\n"
+      "    - {expression: \"hand.pos.y + 0.1 * norm(hand.vel + [0.1, 0, 0])\", lower: -2}\n";
+  formulation::IdentifySpec spec;
+  spec.llp = Load(B1(costs, bounds, 6));
+  formulation::ReachingProblem forward(spec.llp);
+  const auto r = solvers::IpoptSolver(Tight()).Solve(forward.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  const formulation::Motion m = forward.Extract(r.x.data());
+  spec.data.t = m.t;
+  for (const auto& p : m.points.at("hand")) spec.data.hand.push_back({p[0], p[1], p[2]});
+  spec.distance = formulation::Distance::kTime;
+  spec.lower_level_limits = true;
+  formulation::IdentifyProblem problem(spec);
+  core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  EXPECT_EQ(problem.reaching().transcription().num_path_inequalities(), 1);
+  const auto lower = core::CheckDerivatives(llp, r.x.data());
+  EXPECT_TRUE(lower.ok()) << lower.Summary();
+  auto kkt = problem.BuildKkt(r.x, std::vector<double>(llp.num_constraints(), 0.1),
+                              std::vector<double>(llp.num_variables(), 0.2),
+                              std::vector<double>(llp.num_variables(), 0.3));
+  std::vector<double> x(kkt->num_variables());
+  kkt->InitialGuess(x.data());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (double& v : x) v += jitter(rng);
+  const core::DerivativeCheckReport report = core::CheckDerivatives(*kkt, x.data());
+  EXPECT_TRUE(report.ok()) << report.Summary();
+}
+
+TEST(NodeExpression, TableEdgeExampleKeepsTheHandOutOfTheTable) {
+  // examples/dsl/table-edge.yaml: smooth_max(x - 0.06, y - 0.50, eps = 0.002) >= 0. Since
+  // smooth_max(a, b) <= max(a, b) + eps/2, the exact max(x - 0.06, y - 0.50) >= -1 mm at every
+  // node, checked on the hand positions from the solved joint angles through the model's forward
+  // kinematics (not the constraint's compiled function). Without the constraint the same reach
+  // cuts 15 mm into the corner: the constraint must bind.
+  const std::string file = std::string(INVOC_SOURCE_DIR) + "/examples/dsl/table-edge.yaml";
+  ProblemSpec spec = LoadProblemFile(file);
+  models::ArmModel model = LoadProblemModel(spec);
+  CheckAgainstModel(spec, model);
+  formulation::ReachingSpec reaching = MakeReachingSpec(spec, model);
+  auto deepest = [](const formulation::ReachingProblem& p, const std::vector<double>& x) {
+    double worst = 1e9;
+    for (const auto& q : p.Extract(x.data()).q) {
+      const auto h = p.arm().PointPosition("hand", q);
+      worst = std::min(worst, std::max(h[0] - 0.06, h[1] - 0.50));
+    }
+    return worst;
+  };
+  formulation::ReachingProblem p(reaching);
+  const auto r = solvers::IpoptSolver(Tight()).Solve(p.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  const double kept = deepest(p, r.x);
+  EXPECT_GE(kept, -0.001 - 1e-8);
+  EXPECT_LE(kept, 0.001);  // active: the path touches the rounded corner
+  reaching.limits.expressions.clear();
+  formulation::ReachingProblem free(reaching);
+  const auto r0 = solvers::IpoptSolver(Tight()).Solve(free.transcription().nlp());
+  ASSERT_TRUE(r0.solved());
+  EXPECT_LT(deepest(free, r0.x), -0.01);  // 15 mm into the table at N = 30
+}
+
+// The InputError of a problem whose only term is `expression`, or "" if it loads.
+std::string ErrorOf(const std::string& expression) {
+  const std::string yaml = B1("  mine: {expression: \"" + expression + "\"}\n");
+  try {
+    Load(yaml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(NodeExpression, ErrorsPointIntoTheExpression) {
+  // Line 6 of B1(): "  mine: {expression: \"...": the text starts at column 23.
+  std::string e = ErrorOf("qd.elbow^2 + qdd_elbow");
+  EXPECT_NE(e.find("test.yaml:6:36: costs.mine.expression: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown symbol 'qdd_elbow'; did you mean 'qdd.elbow'?"), std::string::npos)
+      << e;
+  e = ErrorOf("hand.pos");
+  EXPECT_NE(e.find("a vector of 3 components"), std::string::npos) << e;
+  e = ErrorOf("hand.pos + q");
+  EXPECT_NE(e.find(":6:32: "), std::string::npos) << e;
+  EXPECT_NE(e.find("'+' of a vector of 3 and a vector of 2"), std::string::npos) << e;
+  e = ErrorOf("q.elbow / (1 - 1)");
+  EXPECT_NE(e.find("division by zero"), std::string::npos) << e;
+  e = ErrorOf("dot(hand.pos)");
+  EXPECT_NE(e.find("dot takes 2 arguments, got 1"), std::string::npos) << e;
+  e = ErrorOf("smooth_max(q.elbow, 0, q.shoulder)");
+  EXPECT_NE(e.find("eps must be a positive constant"), std::string::npos) << e;
+  e = ErrorOf(std::string(300, '(') + "q.elbow" + std::string(300, ')'));
+  EXPECT_NE(e.find("nested deeper than 200 levels"), std::string::npos) << e;
+  std::string longer;
+  for (int i = 0; i < 3000; ++i) longer += "q.elbow + ";
+  e = ErrorOf(longer + "0");
+  EXPECT_NE(e.find("longer than 20000 characters"), std::string::npos) << e;
+  EXPECT_EQ(ErrorOf("q.elbow^2 + 30 deg * qd[1]^2 + sum(hand.pos)"), "");
+  // A built-in name is not a user term's.
+  try {
+    Load(B1("  hand_jerk: {expression: \"q.elbow^2\"}\n"));
+    ADD_FAILURE() << "a user term named hand_jerk was accepted";
+  } catch (const InputError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("is a built-in term"), std::string::npos) << ex.what();
+  }
+  // Constraints: located the same way.
+  try {
+    Load(B1(kBuiltin, "  expressions:\n    - {expression: \"hand.pos.w\", lower: 0}\n"));
+    ADD_FAILURE() << "hand.pos.w was accepted";
+  } catch (const InputError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("test.yaml:13:21: "), std::string::npos) << ex.what();
+  }
+}
+
+TEST(NodeExpression, DivisionByZeroAtSomeNodesEndsWithASolverStatus) {
+  // 1 / (q.elbow - 1.55) is infinite where the elbow passes 1.55 rad (between its 1.9 and 1.2):
+  // not known before the solve; the solve must end, with a status, not hang or crash.
+  formulation::ReachingProblem p(Load(B1("  joint_jerk: {}\n  pole: {expression: "
+                                         "\"1 / (q.elbow - 1.55)^2\"}\n")));
+  solvers::IpoptSolverOptions o = Tight();
+  o.max_iter = 200;
+  const auto r = solvers::IpoptSolver(o).Solve(p.transcription().nlp());
+  EXPECT_FALSE(r.status.empty());
+}
+
+TEST(NodeExpression, ListNodeSymbolsNamesEverySymbolTheCompilerResolves) {
+  const models::ArmModel model = LoadModel("planar-2link");
+  costs::ArmSymbols arm(model);
+  const auto symbols = ListNodeSymbols(model);
+  EXPECT_GT(symbols.size(), 20u);
+  for (const NodeSymbolInfo& s : symbols) {
+    const std::string text = s.size == 1 ? s.name : "sum(" + s.name + ")";
+    EXPECT_NO_THROW(CompileNodeExpression(text, arm)) << s.name;
+  }
+}
+
+}  // namespace
+}  // namespace invoc::dsl
