@@ -43,7 +43,7 @@ struct SparsityCommandOptions {
   std::vector<std::string> vary;
   bool no_orderings = false;
   bool no_solves = false;
-  int repeats = 1;
+  int repeats = 3;
   bool quiet = false;
 };
 
@@ -277,7 +277,7 @@ void RegisterSparsityCommand(CommandRegistry& registry) {
   cmd->add_flag("--no-solves", opts.no_solves,
                 "do not measure the solver settings in real Ipopt solves");
   cmd->add_option("--repeats", opts.repeats,
-                  "solves per solver setting; the fastest is kept (default 1)")
+                  "solves per solver setting; the fastest is kept (default 3: single timings on a shared machine spread by 2x)")
       ->check(CLI::Range(1, 100));
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(

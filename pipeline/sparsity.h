@@ -60,7 +60,7 @@ struct SparsityOptions {
   std::vector<SparsityCase> cases;  ///< empty: the file's own intervals and scheme
   bool orderings = true;            ///< false: count non-zeros only, no symbolic factorisations
   bool solves = true;               ///< false: no solver settings measured
-  int repeats = 1;                  ///< solves per setting; the fastest is kept
+  int repeats = 3;                  ///< solves per setting; the fastest is kept
   /// Settings to measure; empty: SolverSettings().
   std::vector<std::map<std::string, std::string>> settings;
   /// Start of the whole job (loading included), for SparsityResult::total_s.

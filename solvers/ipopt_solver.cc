@@ -22,6 +22,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <mutex>
 #include <sstream>
@@ -31,6 +32,12 @@
 
 namespace invoc::solvers {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 thread_local IpoptStatisticsRecorder* current_recorder = nullptr;
 
@@ -43,7 +50,7 @@ class MumpsJournal : public Ipopt::Journal {
   explicit MumpsJournal(IpoptSolveStatistics* out) : Ipopt::Journal("invoc-mumps", Ipopt::J_NONE),
                                                      out_(out) {
     SetAllPrintLevels(Ipopt::J_NONE);
-    SetPrintLevel(Ipopt::J_LINEAR_ALGEBRA, Ipopt::J_DETAILED);
+    SetPrintLevel(Ipopt::J_LINEAR_ALGEBRA, Ipopt::J_MOREDETAILED);
   }
 
  protected:
@@ -68,7 +75,15 @@ class MumpsJournal : public Ipopt::Journal {
       return true;
     };
     long v = 0;
-    if (value_after("and pivot_order ", &v)) {
+    // Ipopt 3.11's serial MUMPS interface does not start the LinearSystemFactorization timer;
+    // the numeric factorisation (MUMPS job 2) is timed here, between its own log lines.
+    if (s.find("Calling MUMPS-2") != std::string::npos) {
+      numeric_wall_start_ = Clock::now();
+      numeric_cpu_start_ = std::clock();
+    } else if (s.find("Done with MUMPS-2") != std::string::npos) {
+      out_->numeric_wall_s += Seconds(numeric_wall_start_);
+      out_->numeric_cpu_s += double(std::clock() - numeric_cpu_start_) / CLOCKS_PER_SEC;
+    } else if (value_after("and pivot_order ", &v)) {
       out_->pivot_order_used = static_cast<int>(v);
       ++out_->symbolic_count;
     } else if (s.find("Number of doubles for MUMPS") != std::string::npos &&
@@ -81,13 +96,9 @@ class MumpsJournal : public Ipopt::Journal {
     }
   }
   IpoptSolveStatistics* out_;
+  Clock::time_point numeric_wall_start_;
+  std::clock_t numeric_cpu_start_ = 0;
 };
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 bool AllFinite(const double* v, long n) {
   for (long i = 0; i < n; ++i)
@@ -698,8 +709,11 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
       statistics.initialize_wall_s = t.InitializeIterates().TotalWallclockTime();
       statistics.symbolic_cpu_s = t.LinearSystemSymbolicFactorization().TotalCpuTime();
       statistics.symbolic_wall_s = t.LinearSystemSymbolicFactorization().TotalWallclockTime();
-      statistics.numeric_cpu_s = t.LinearSystemFactorization().TotalCpuTime();
-      statistics.numeric_wall_s = t.LinearSystemFactorization().TotalWallclockTime();
+      // Ipopt's figure where its MUMPS interface times job 2, else the journal's (MumpsJournal).
+      if (t.LinearSystemFactorization().TotalWallclockTime() > 0) {
+        statistics.numeric_cpu_s = t.LinearSystemFactorization().TotalCpuTime();
+        statistics.numeric_wall_s = t.LinearSystemFactorization().TotalWallclockTime();
+      }
       statistics.backsolve_cpu_s = t.LinearSystemBackSolve().TotalCpuTime();
       statistics.backsolve_wall_s = t.LinearSystemBackSolve().TotalWallclockTime();
     }

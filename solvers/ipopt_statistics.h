@@ -4,7 +4,8 @@
 // figures `print_timing_statistics yes` prints); MUMPS's interface reports, at Ipopt's
 // J_DETAILED level of the J_LINEAR_ALGEBRA category, the ordering MUMPS actually used (INFOG(7):
 // it falls back when the requested one is not built in) and after every numeric factorisation
-// the space that holds the factors (INFO(9) doubles, INFO(10) integers). While an
+// the space that holds the factors (INFO(9) doubles, INFO(10) integers), and at J_MOREDETAILED
+// a line before and after each MUMPS call (numeric factorisations are timed from those). While an
 // IpoptStatisticsRecorder lives on a thread, every IpoptSolver::Solve on that thread appends
 // one IpoptSolveStatistics — through a method session, a homotopy or a bilevel loop alike —
 // and listens to that journal category (only the category: the rest of Ipopt prints nothing).
@@ -25,7 +26,10 @@ struct IpoptSolveStatistics {
   double initialize_cpu_s = 0.0, initialize_wall_s = 0.0;  ///< InitializeIterates (least-squares
                                                            ///< multipliers, first factorisation)
   double symbolic_cpu_s = 0.0, symbolic_wall_s = 0.0;      ///< LinearSystemSymbolicFactorization
-  double numeric_cpu_s = 0.0, numeric_wall_s = 0.0;        ///< LinearSystemFactorization
+  /// Numeric factorisations: LinearSystemFactorization where Ipopt times it; Ipopt 3.11's serial
+  /// MUMPS interface does not (the timer stays 0), so invoc times MUMPS's job 2 between the
+  /// interface's own J_MOREDETAILED lines "Calling/Done with MUMPS-2".
+  double numeric_cpu_s = 0.0, numeric_wall_s = 0.0;
   double backsolve_cpu_s = 0.0, backsolve_wall_s = 0.0;    ///< LinearSystemBackSolve
   double function_wall_s = 0.0;  ///< invoc's callbacks (f, ∇f, g, J_g, ∇²L), measured by invoc
   int symbolic_count = 0;       ///< MUMPS analyses (journal lines)

@@ -54,6 +54,7 @@ TEST(SparsitySolverSettings, MeasuredSplitAndTheRecommendationReproducesTheSolut
   ASSERT_TRUE(input.identify_file);
   SparsityOptions options;
   options.orderings = false;
+  options.repeats = 1;
   options.settings = {{}, {{"mumps_pivot_order", "0"}}, {{"mumps_pivot_order", "4"}}};
   const SparsityResult r = Sparsity(input, options);
   ASSERT_EQ(r.cases.size(), 1u);
@@ -70,6 +71,7 @@ TEST(SparsitySolverSettings, MeasuredSplitAndTheRecommendationReproducesTheSolut
     EXPECT_EQ(t.symbolic_count, 3) << s.label;
     EXPECT_GE(t.numeric_count, t.iterations) << s.label;
     EXPECT_GT(t.factor_doubles, 0) << s.label;
+    EXPECT_GT(t.numeric_wall_s, 0.0) << s.label;
     EXPECT_LE(t.symbolic_wall_s + t.numeric_wall_s + t.backsolve_wall_s, t.overall_wall_s + 1e-6);
     EXPECT_EQ(s.weights.size(), 3u);
   }
