@@ -41,6 +41,15 @@ void AnnounceStart(const IdentifyInput& in, const IdentifyResult& r, Observer& o
     text += line;
   }
   observer.OnStage("recording", text);
+  if (in.trimmed) {  // identify.trim: one line, the window and what was dropped
+    const problems::MotionWindow& w = in.window;
+    std::snprintf(line, sizeof line,
+                  "trim: motion from %.3f s to %.3f s (hand speed above %.3g m/s, %.0f %% of "
+                  "its peak %.3g m/s); %zu samples dropped before, %zu after",
+                  w.onset_t, w.offset_t, w.threshold, 100.0 * w.threshold / w.peak_speed,
+                  w.peak_speed, w.dropped_before(), w.dropped_after());
+    observer.OnStage("trim", line);
+  }
   text = "initial weights:";
   for (std::size_t i = 0; i < r.terms.size(); ++i) {
     std::snprintf(line, sizeof line, " %s %.4g", r.terms[i].c_str(), r.initial_weights[i]);

@@ -83,7 +83,24 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
   if (!method.empty()) in.identify.method = method;
   in.initial_weights = dsl::InitialWeights(spec);
 
-  // Smoothing first: the distance and the inverse-kinematics endpoints both use the fit.
+  // Onset and offset first (identify.trim): everything after sees the motion alone — the
+  // duration, the smoothing, the endpoints (joint columns trimmed alike) and the noise region.
+  if (in.identify.trim) {
+    try {
+      in.window = problems::DetectMotion(in.recording.t, in.recording.hand, in.identify.trim_options);
+    } catch (const std::invalid_argument& e) {
+      throw spec.ErrorAt(in.identify.trim_where,
+                         "identify.trim: " + (spec.source ? spec.source->file + ": " : std::string()) +
+                             e.what());
+    }
+    in.recording = problems::TrimRecording(in.recording, in.window);
+    in.trimmed = true;
+    auto& q = in.trajectory.q;
+    if (q.size() == in.window.samples)
+      q = std::vector<std::vector<double>>(q.begin() + static_cast<std::ptrdiff_t>(in.window.first),
+                                           q.begin() + static_cast<std::ptrdiff_t>(in.window.last) + 1);
+  }
+  // Smoothing next: the distance and the inverse-kinematics endpoints both use the fit.
   try {
     in.smoothed = formulation::SmoothRecording(
         in.recording, {in.identify.smoothing, in.identify.smoothing_rest_ends}, &in.smoothing);

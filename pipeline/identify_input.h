@@ -19,6 +19,7 @@
 #include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "models/arm_model.h"
+#include "problems/motion_onset.h"
 #include "problems/trajectory_csv.h"
 
 namespace invoc::pipeline {
@@ -34,7 +35,11 @@ struct IdentifyInput {
   dsl::ProblemSpec spec;
   models::ArmModel model;
   dsl::IdentifySpec identify;          ///< the file's identify block (defaults where absent)
-  models::Recording recording;         ///< as read (figures show it)
+  models::Recording recording;         ///< as read, trimmed to `window` (figures show it)
+  /// identify.trim: the motion's window found from the hand speed (problems/motion_onset.h);
+  /// `trimmed` false: the whole recording (window unset).
+  bool trimmed = false;
+  problems::MotionWindow window;
   models::Recording smoothed;          ///< after identify.smoothing: compared, gives start/goal
   formulation::SmoothingReport smoothing;   ///< degree used and fit residual (0: none)
   problems::Trajectory trajectory;     ///< as read (joint columns, elbow)

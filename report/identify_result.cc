@@ -112,6 +112,17 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   result["smoothing"] = {{"degree", in.smoothing.degree},
                          {"rest_ends", id.smoothing_rest_ends},
                          {"residual_mm", in.smoothing.residual_mm}};
+  if (in.trimmed) {  // identify.trim (problems/motion_onset.h); absent when off
+    const problems::MotionWindow& w = in.window;
+    result["trim"] = {{"rule", "speed"},
+                      {"onset_s", w.onset_t},
+                      {"offset_s", w.offset_t},
+                      {"samples_dropped_before", w.dropped_before()},
+                      {"samples_dropped_after", w.dropped_after()},
+                      {"samples_kept", w.last - w.first + 1},
+                      {"threshold_m_s", w.threshold},
+                      {"peak_speed_m_s", w.peak_speed}};
+  }
   result["single_term_rmsd_mm"] = TermMap(names, r.single_term_rmsd_mm);
   nlohmann::json single_status = nlohmann::json::object();
   for (std::size_t i = 0; i < names.size() && i < r.single_term_status.size(); ++i)

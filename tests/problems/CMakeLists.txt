@@ -37,3 +37,9 @@ add_executable(kitchen_diagnose kitchen_diagnose.cc)
 target_link_libraries(kitchen_diagnose PRIVATE invoc::problems invoc::dsl invoc::formulation
                       invoc::solvers invoc::models)
 target_compile_definitions(kitchen_diagnose PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
+
+# Onset and offset from the hand speed (problems/motion_onset.h, identify.trim): the minimum-jerk
+# profile's analytic crossing, the walk back to the motion's first sample, noise, malformed cases.
+invoc_test_executable(problems_motion_onset_test
+  SOURCES motion_onset_test.cc
+  LIBS invoc::problems)
