@@ -1,8 +1,8 @@
 // invoc transfer FILE [--out DIR] [--quiet]: re-solve the forward problem with (identified)
 // weights on a robot arm (iCub) for a start and goal on the robot, given directly or mapped from
-// a human reach (docs/transfer.md). The duration grows from the human one until the joint
-// velocity limits hold on the output sampled at the controller rate; the reference is then
-// executed by a simulated per-joint P controller. Writes result.json, trajectory.csv (nodes),
+// a human reach (docs/transfer.md), in one solve with the robot's limits as constraints and the
+// duration free (costed by a time weight) or fixed (--duration); the reference is then executed
+// by a simulated per-joint P controller. Writes result.json, trajectory.csv (nodes),
 // reference_<rate>hz.csv, execution.csv and transfer.svg into DIR (default
 // results/<FILE stem>/). Exit status 0 solved within the limits, 1 not (files written), 2 bad
 // input.
@@ -31,13 +31,14 @@ struct TransferOptions {
   std::string file;
   std::string out;
   bool quiet = false;
+  double duration = 0.0;      ///< --duration: T fixed (s)
+  double time_weight = -1.0;  ///< --time-weight
   SolveLimits limits;
 };
 
-/// The terminal lines of the duration search: the header (prefixed with the command and file)
-/// and a row per round, through the CLI's printer (app/progress_printer.h). No Ipopt iteration
-/// lines — a transfer has always shown its rounds only — and no warnings: the status line after
-/// the search says the same.
+/// The terminal lines of the solve: the header (prefixed with the command and file) and its
+/// row, through the CLI's printer (app/progress_printer.h). No Ipopt iteration lines and no
+/// warnings: the status line after the solve says the same.
 class TransferPrinter : public ProgressPrinter {
  public:
   explicit TransferPrinter(const std::string& file)
@@ -56,8 +57,18 @@ class TransferPrinter : public ProgressPrinter {
 void PrintSummary(const pipeline::TransferResult& r, const std::filesystem::path& out,
                   double total_s) {
   std::printf("status: %s — %s\n", r.status.c_str(), r.message.c_str());
-  std::printf("duration: %.4g s (from %.4g s, %zu rounds, %d iterations in all)\n",
-              r.search.duration, r.initial_duration, r.search.rounds.size(), r.iterations_total);
+  if (r.free_duration)
+    std::printf("duration: %.4g s, free in [%.4g, %.4g] s from %.4g s, time weight %g (%d "
+                "iterations)\n",
+                r.search.duration, r.duration_min, r.duration_max, r.initial_duration,
+                r.time_weight, r.iterations_total);
+  else
+    std::printf("duration: %.4g s, fixed (%d iterations)\n", r.search.duration,
+                r.iterations_total);
+  for (const auto& c : r.closeness)
+    if (!c.joint.empty())
+      std::printf("tightest %s limit: %s at %.4f of it%s\n", c.kind.c_str(), c.joint.c_str(),
+                  c.ratio, c.kind == r.binding.kind && c.joint == r.binding.joint ? " (binds)" : "");
   std::printf("goal error: planned %.3g mm, executed %.3g mm after %.3g s settling\n",
               1e3 * r.planned_goal_error, 1e3 * r.executed_goal_error, r.transfer.settle);
   std::printf("planned vs executed hand path: max %.2f mm, rms %.2f mm (at equal times: max "
@@ -68,7 +79,7 @@ void PrintSummary(const pipeline::TransferResult& r, const std::filesystem::path
               r.lag.delay_s, r.lag.t95_lag_s, 1 / r.transfer.kp);
   std::printf("limit margins (reference): joints %.3f deg, velocity %.3f deg/s\n",
               kDeg * r.reference_margins.min_joint(), kDeg * r.reference_margins.min_velocity());
-  std::printf("time: total %.4f s (setup %.4f s, solves %.4f s)\n", total_s, r.timing.setup_s,
+  std::printf("time: total %.4f s (setup %.4f s, solve %.4f s)\n", total_s, r.timing.setup_s,
               r.timing.rounds_s);
   std::printf("wrote %s/{result.json, trajectory.csv, %s, execution.csv, transfer.svg}\n",
               out.string().c_str(), report::TransferReferenceName(r).c_str());
@@ -97,7 +108,10 @@ int RunTransfer(const TransferOptions& opts) {
   TransferPrinter printer(opts.file);
   pipeline::TransferResult result;
   try {
-    result = pipeline::Transfer(input, pipeline::TransferOptions{},
+    pipeline::TransferOptions options;
+    options.fixed_duration = opts.duration;
+    options.time_weight = opts.time_weight;
+    result = pipeline::Transfer(input, options,
                                 opts.quiet ? pipeline::SilentObserver() : printer);
   } catch (const dsl::InputError& e) {  // the problem cannot be built (before any solve)
     std::cerr << e.what() << "\n";
@@ -127,6 +141,13 @@ void RegisterTransferCommand(CommandRegistry& registry) {
       ->required();
   cmd->add_option("--out", opts.out,
                   "output folder (default: results/<FILE stem>)");
+  cmd->add_option("--duration", opts.duration,
+                  "fix the duration T (s) instead of leaving it free (transfer.duration)")
+      ->check(CLI::Range(1e-3, 3600.0));
+  cmd->add_option("--time-weight", opts.time_weight,
+                  "weight w_T of the cost of time w_T T / T0 with a free T (default: "
+                  "transfer.time_weight, 5)")
+      ->check(CLI::Range(0.0, 1e6));
   AddSolveLimitOptions(cmd, &opts.limits, false);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(

@@ -27,3 +27,8 @@ target_compile_definitions(weight_uncertainty_benchmark PRIVATE INVOC_SOURCE_DIR
 # Limits in the lower level: the MPCC's homotopy against the unconstrained KKT NLP (issue 15).
 add_executable(limits_benchmark limits_benchmark.cc)
 target_link_libraries(limits_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers)
+
+# The transfer's whole time before (the duration search) and after (one solve, free T) issue 20.
+add_executable(transfer_benchmark transfer_benchmark.cc)
+target_link_libraries(transfer_benchmark PRIVATE invoc::pipeline)
+target_compile_definitions(transfer_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")

@@ -53,7 +53,8 @@ Transcription::Transcription(const OcpSpec& spec)
       nz_(ns_ + nu_),
       nt_(static_cast<int>(spec.terms.size())),
       nc_(static_cast<int>(spec.path.size())),
-      ni_(static_cast<int>(spec.path_inequality.size())) {
+      ni_(static_cast<int>(spec.path_inequality.size())),
+      free_(spec.free_duration) {
   if (n_ < 1) throw std::invalid_argument("transcription: intervals must be at least 1");
   if (!(spec.duration > 0.0))
     throw std::invalid_argument("transcription: duration must be positive");
@@ -77,7 +78,11 @@ Transcription::Transcription(const OcpSpec& spec)
       throw std::invalid_argument("transcription: path inequality " + std::to_string(c) +
                                   " must have exactly one finite bound");
   }
+  if (free_ && !(spec.duration_min > 0.0 && spec.duration_min <= spec.duration &&
+                 spec.duration <= spec.duration_max))
+    throw std::invalid_argument("transcription: a free duration needs 0 < min <= initial <= max");
   h_ = spec.duration / n_;
+  quad_h_ = free_ ? 1.0 / n_ : h_;
   scales_ = spec.term_scales.empty() ? std::vector<double>(nt_, 1.0) : spec.term_scales;
   const std::vector<double> weights = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
   if (static_cast<int>(scales_.size()) != nt_ || static_cast<int>(weights.size()) != nt_)
@@ -88,7 +93,16 @@ Transcription::Transcription(const OcpSpec& spec)
   const bool hs = scheme_ == Scheme::kHermiteSimpson;
   const int nb0 = static_cast<int>(spec.start.size()) + (scheme_ == Scheme::kEuler ? nu_ : 0);
   const int nbT = static_cast<int>(spec.goal.size());
-  const int num_vars = (n_ + 1) * nz_ + (hs ? n_ * nu_ : 0);
+  const int num_vars = (n_ + 1) * nz_ + (hs ? n_ * nu_ : 0) + (free_ ? 1 : 0);
+  duration_index_ = num_vars - 1;
+  // The final time: a variable (free) that scales the integrands and the step, or absent.
+  const Expr T = Expr::Symbol("T_final");
+  auto scaled = [&](const ExprVector& v) {
+    if (!free_) return v;
+    ExprVector out;
+    for (const Expr& e : v) out.push_back(T * e);
+    return out;
+  };
   const int defect_rows = n_ * ns_, path_rows = (n_ + 1) * nc_;
   const int num_cons = defect_rows + path_rows + nb0 + nbT + (n_ + 1) * ni_;
   inequality_row0_ = defect_rows + path_rows + nb0 + nbT;
@@ -96,27 +110,31 @@ Transcription::Transcription(const OcpSpec& spec)
   nlp_->SetNumWeights(nt_);
   nlp_->SetWeights(weights);
 
-  // Quadrature weights of the node integrands.
-  beta_.assign(n_ + 1, h_);
+  // Quadrature weights of the node integrands (free duration: on the normalised grid).
+  const double hq = quad_h_;
+  beta_.assign(n_ + 1, hq);
   switch (scheme_) {
-    case Scheme::kTrapezoidal: beta_.front() = beta_.back() = h_ / 2; break;
+    case Scheme::kTrapezoidal: beta_.front() = beta_.back() = hq / 2; break;
     case Scheme::kEuler: beta_.front() = 0.0; break;
     case Scheme::kHermiteSimpson:
-      beta_.assign(n_ + 1, h_ / 3);
-      beta_.front() = beta_.back() = h_ / 6;
+      beta_.assign(n_ + 1, hq / 3);
+      beta_.front() = beta_.back() = hq / 6;
       break;
   }
 
-  // Node kind: [terms…, r, path…] of (z; p).
+  // Node kind: [terms…, r, path…] of (z[, T]; p); with a free duration the integrands times T.
   {
-    ExprVector out = spec.terms;
-    out.push_back(spec.regularization);
+    ExprVector out = scaled(spec.terms);
+    out.push_back(free_ ? T * spec.regularization : spec.regularization);
     out.insert(out.end(), spec.path.begin(), spec.path.end());
     out.insert(out.end(), spec.path_inequality.begin(), spec.path_inequality.end());
-    node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", z, par, out));
+    ExprVector y = z;
+    if (free_) y.push_back(T);
+    node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", y, par, out));
     for (int k = 0; k <= n_; ++k) {
       BlockInstance in;
       for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
+      if (free_) in.vars.push_back(duration_index_);
       in.params = spec.parameter_values;
       for (int i = 0; i < nt_; ++i) {
         in.rows.push_back(BlockInstance::kObjective);
@@ -140,11 +158,12 @@ Transcription::Transcription(const OcpSpec& spec)
     }
   }
 
-  // Interval kind: defects (and Simpson midpoint integrands) of (z_k, z_{k+1}[, u_c]; h, p).
+  // Interval kind: defects (and Simpson midpoint integrands) of (z_k, z_{k+1}[, u_c]; h, p),
+  // or with a free duration of (z_k, z_{k+1}[, u_c], T; p) with h = T/N.
   {
     const ExprVector z0 = Expr::Symbols("z0", nz_), z1 = Expr::Symbols("z1", nz_);
     const ExprVector uc = hs ? Expr::Symbols("uc", nu_) : ExprVector{};
-    const Expr h = Expr::Symbol("h");
+    const Expr h = free_ ? T / static_cast<double>(n_) : Expr::Symbol("h");
     const ExprVector f0 = Substitute(spec.dynamics, z, z0);
     const ExprVector f1 = Substitute(spec.dynamics, z, z1);
     ExprVector out;
@@ -158,8 +177,9 @@ Transcription::Transcription(const OcpSpec& spec)
       const ExprVector fc = Substitute(spec.dynamics, z, zc);
       for (int i = 0; i < ns_; ++i)
         out.push_back(z1[i] - z0[i] - h / 6.0 * (f0[i] + 4.0 * fc[i] + f1[i]));
-      mid_terms = Substitute(spec.terms, z, zc);
+      mid_terms = scaled(Substitute(spec.terms, z, zc));
       mid_reg = Substitute(spec.regularization, z, zc);
+      if (free_) mid_reg = T * mid_reg;
     } else {
       for (int i = 0; i < ns_; ++i) {
         out.push_back(scheme_ == Scheme::kTrapezoidal ? z1[i] - z0[i] - h / 2.0 * (f0[i] + f1[i])
@@ -169,7 +189,12 @@ Transcription::Transcription(const OcpSpec& spec)
     out.insert(out.end(), mid_terms.begin(), mid_terms.end());
     if (hs) out.push_back(mid_reg);
     ExprVector y = Concat({&z0, &z1, &uc});
-    ExprVector p{h};
+    ExprVector p;
+    if (free_) {
+      y.push_back(T);
+    } else {
+      p.push_back(h);
+    }
     p.insert(p.end(), par.begin(), par.end());
     interval_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("interval", y, p, out));
     for (int k = 0; k < n_; ++k) {
@@ -177,7 +202,11 @@ Transcription::Transcription(const OcpSpec& spec)
       for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
       for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k + 1, i));
       for (int j = 0; hs && j < nu_; ++j) in.vars.push_back(MidpointIndex(k, j));
-      in.params.push_back(h_);
+      if (free_) {
+        in.vars.push_back(duration_index_);
+      } else {
+        in.params.push_back(h_);
+      }
       in.params.insert(in.params.end(), spec.parameter_values.begin(),
                        spec.parameter_values.end());
       for (int i = 0; i < ns_; ++i) {
@@ -188,11 +217,11 @@ Transcription::Transcription(const OcpSpec& spec)
       if (hs) {
         for (int i = 0; i < nt_; ++i) {
           in.rows.push_back(BlockInstance::kObjective);
-          in.coefs.push_back(4.0 * h_ / 6.0 * scales_[i]);
+          in.coefs.push_back(4.0 * hq / 6.0 * scales_[i]);
           in.weight_index.push_back(i);
         }
         in.rows.push_back(BlockInstance::kObjective);
-        in.coefs.push_back(4.0 * h_ / 6.0);
+        in.coefs.push_back(4.0 * hq / 6.0);
         in.weight_index.push_back(BlockInstance::kUnweighted);
       }
       nlp_->AddInstance(interval_kind_, std::move(in));
@@ -235,8 +264,14 @@ Transcription::Transcription(const OcpSpec& spec)
       if (!spec.upper.empty()) nlp_->x_upper()[g] = spec.upper[ns_ + j];
     }
   }
+  if (free_) {
+    nlp_->x_lower()[duration_index_] = spec.duration_min;
+    nlp_->x_upper()[duration_index_] = spec.duration_max;
+    nlp_->x0()[duration_index_] = spec.duration;
+  }
   auto& vn = nlp_->variable_names();
   vn.resize(num_vars);
+  if (free_) vn[duration_index_] = "T (final time)";
   for (int k = 0; k <= n_; ++k) {
     for (int i = 0; i < ns_; ++i)
       vn[NodeIndex(k, i)] = Name(spec.state_names, i, "s") + "[k=" + std::to_string(k) + "]";
@@ -307,6 +342,13 @@ std::vector<double> Transcription::Times() const {
   return t;
 }
 
+std::vector<double> Transcription::Times(const double* x) const {
+  const double T = Duration(x);
+  std::vector<double> t(n_ + 1);
+  for (int k = 0; k <= n_; ++k) t[k] = T * k / n_;
+  return t;
+}
+
 std::vector<double> Transcription::TermIntegrals(const double* x) const {
   const auto outputs = nlp_->BlockOutputs(x);
   const int no = nlp_->kind(node_kind_).num_outputs();
@@ -318,7 +360,7 @@ std::vector<double> Transcription::TermIntegrals(const double* x) const {
     const int ni = nlp_->kind(interval_kind_).num_outputs();
     for (int k = 0; k < n_; ++k)
       for (int i = 0; i < nt_; ++i)
-        integral[i] += 4.0 * h_ / 6.0 * scales_[i] * outputs[interval_kind_][k * ni + ns_ + i];
+        integral[i] += 4.0 * quad_h_ / 6.0 * scales_[i] * outputs[interval_kind_][k * ni + ns_ + i];
   }
   return integral;
 }
@@ -330,7 +372,8 @@ double Transcription::RegularizationIntegral(const double* x) const {
   for (int k = 0; k <= n_; ++k) r += beta_[k] * outputs[node_kind_][k * no + nt_];
   if (scheme_ == Scheme::kHermiteSimpson) {
     const int ni = nlp_->kind(interval_kind_).num_outputs();
-    for (int k = 0; k < n_; ++k) r += 4.0 * h_ / 6.0 * outputs[interval_kind_][k * ni + ns_ + nt_];
+    for (int k = 0; k < n_; ++k)
+      r += 4.0 * quad_h_ / 6.0 * outputs[interval_kind_][k * ni + ns_ + nt_];
   }
   return r;
 }

@@ -19,6 +19,14 @@
 //
 // Integrands, path and boundary functions are node-local and the defects interval-local, so the
 // NLP has four block kinds whatever N is: node, interval, start and goal.
+//
+// Free final time (OcpSpec::free_duration): T is one more variable, the last of X, within
+// [duration_min, duration_max]. The grid is fixed in normalised time τ = t/T ∈ [0, 1], nodes
+// τ_k = k/N; with d/dt = (1/T) d/dτ the dynamics ds/dτ = T f(s, u) and dt = T dτ, so every scheme
+// above holds with h = T/N written as an expression of the variable T (the defects) and every
+// quadrature weight βₖ = β̂ₖ T, β̂ the weights on the normalised grid (h = 1/N), the factor T in
+// the block's output (T ℓ(z_k)) and β̂ₖ its coefficient. The node and interval kinds then take
+// T as a local variable, so the first and second derivatives in T are as exact as the others.
 #ifndef INVOC_CORE_TRANSCRIPTION_H_
 #define INVOC_CORE_TRANSCRIPTION_H_
 
@@ -65,7 +73,10 @@ struct OcpSpec {
   std::vector<double> parameter_values;
   std::vector<double> lower, upper;  ///< bounds on z = (s, u) at every node; empty: none
   std::vector<std::string> state_names, control_names;  ///< for messages; optional
-  double duration = 1.0;
+  double duration = 1.0;      ///< T (s); with free_duration its initial value
+  /// T a decision variable within [duration_min, duration_max] (see above).
+  bool free_duration = false;
+  double duration_min = 0.0, duration_max = kInf;
   int intervals = 50;
   Scheme scheme = Scheme::kTrapezoidal;
 };
@@ -85,14 +96,20 @@ class Transcription {
   int num_states() const { return ns_; }
   int num_controls() const { return nu_; }
   int num_terms() const { return nt_; }
+  /// h = T/N and T; with a free duration at its initial value (use Duration(x) at a solution).
   double step() const { return h_; }
   double duration() const { return h_ * n_; }
+  bool free_duration() const { return free_; }
+  /// Global index of the variable T (free duration), else −1.
+  int DurationIndex() const { return free_ ? duration_index_ : -1; }
+  /// T at x: the variable T, or the fixed duration.
+  double Duration(const double* x) const { return free_ ? x[duration_index_] : duration(); }
   Scheme scheme() const { return scheme_; }
   /// Global index of component i of z_k.
   int NodeIndex(int k, int i) const { return k * nz_ + i; }
   /// Global index of component j of the midpoint control of interval k (hermite-simpson).
   int MidpointIndex(int k, int j) const { return (n_ + 1) * nz_ + k * nu_ + j; }
-  /// Quadrature weight βₖ of node k.
+  /// Quadrature weight βₖ of node k (free duration: β̂ₖ on the normalised grid, βₖ = β̂ₖ T).
   double NodeWeight(int k) const { return beta_[k]; }
 
   /// Sets the weights wᵢ (the objective coefficients change; nothing is recompiled).
@@ -105,8 +122,10 @@ class Transcription {
   void SetInitialGuess(const std::vector<std::vector<double>>& nodes);
   /// The node values z_k of a solution vector.
   std::vector<std::vector<double>> Nodes(const double* x) const;
-  /// Times t_k = k h.
+  /// Times t_k = k h (free duration: at its initial value).
   std::vector<double> Times() const;
+  /// Times t_k = k T(x)/N at x.
+  std::vector<double> Times(const double* x) const;
 
   /// ∫ σᵢ ℓᵢ dt under the scheme's quadrature (unweighted, scaled), per term, at x.
   std::vector<double> TermIntegrals(const double* x) const;
@@ -128,7 +147,10 @@ class Transcription {
   std::shared_ptr<BlockNlp> nlp_;
   Scheme scheme_;
   int n_, ns_, nu_, nz_, nt_, nc_, ni_ = 0, inequality_row0_ = 0;
+  bool free_ = false;
+  int duration_index_ = -1;
   double h_;
+  double quad_h_;  ///< the step in the quadrature coefficients: h, or 1/N with a free duration
   std::vector<double> beta_, scales_;
   int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;
 };

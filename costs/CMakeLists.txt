@@ -13,6 +13,7 @@ add_library(invoc_costs
   geodesic.cc
   absolute_work.cc
   elbow_jerk.cc
+  duration.cc
 )
 add_library(invoc::costs ALIAS invoc_costs)
 target_include_directories(invoc_costs PUBLIC ${INVOC_ROOT})

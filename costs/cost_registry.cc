@@ -98,6 +98,7 @@ void RegisterBuiltinCosts(CostRegistry* registry) {
   registry->Register(GeodesicTerm());
   registry->Register(AbsoluteWorkTerm());
   registry->Register(ElbowJerkTerm());
+  registry->Register(DurationTerm());
 }
 
 Expr SquaredNorm(const ExprVector& v) {

@@ -92,6 +92,7 @@ CostTermInfo MuscleForceChangeTerm();
 CostTermInfo GeodesicTerm();
 CostTermInfo AbsoluteWorkTerm();
 CostTermInfo ElbowJerkTerm();
+CostTermInfo DurationTerm();
 
 /// ‖v‖² of a vector of expressions.
 Expr SquaredNorm(const ExprVector& v);

@@ -209,7 +209,10 @@ class ProblemParser {
           Enum(d["scheme"], "discretization.scheme", core::SchemeNames());
       spec->scheme = core::ParseScheme(s);
     }
-    if (d["duration"]) {
+    if (d["duration"] && d["duration"].IsMap()) {
+      ParseFreeDuration(d["duration"], spec);
+    } else if (d["duration"]) {
+      spec->duration_where = LocationOf(d["duration"]);
       const double t = Number(d["duration"], "discretization.duration");
       if (!(t > 0.0)) throw Error(d["duration"], "discretization.duration: must be positive (s)");
       // A reach of an hour is no reach; the bound keeps the transfer's samples (T × rate) and
@@ -218,6 +221,36 @@ class ProblemParser {
         throw Error(d["duration"], "discretization.duration: at most 3600 s, got " + d["duration"].Scalar());
       spec->duration = t;
     }
+  }
+
+  // duration: {free: true, min: 0.3, max: 3.0, initial: 1.0}; free: false fixes T at initial.
+  void ParseFreeDuration(const YAML::Node& d, ProblemSpec* spec) const {
+    const std::string w = "discretization.duration";
+    Section(d, w);
+    spec->duration_where = LocationOf(d);
+    const bool free = d["free"] ? Bool(d["free"], w + ".free") : true;
+    auto positive = [&](const char* key) {
+      const YAML::Node n = RequireKey(file_, d, w, key);
+      const double t = Number(n, w + "." + key);
+      if (!(t > 0.0) || t > kMaxDuration)
+        throw Error(n, w + "." + key + ": must be in (0, 3600] s, got " + n.Scalar());
+      return t;
+    };
+    if (!free) {
+      spec->duration = positive("initial");
+      return;
+    }
+    const double lo = positive("min"), hi = positive("max");
+    if (!(lo < hi)) throw Error(d["max"], w + ".max: must exceed min (" + d["min"].Scalar() + ")");
+    // Default start: the geometric mean, the middle of [min, max] on the scale of a duration.
+    const double t0 = d["initial"] ? positive("initial") : std::sqrt(lo * hi);
+    if (t0 < lo || t0 > hi)
+      throw Error(d["initial"], w + ".initial: must lie in [min, max] = [" + d["min"].Scalar() +
+                                    ", " + d["max"].Scalar() + "]");
+    spec->duration = t0;
+    spec->duration_free = true;
+    spec->duration_min = lo;
+    spec->duration_max = hi;
   }
 
   EndpointSpec ParseEndpoint(const YAML::Node& e, const std::string& where) const {
@@ -873,6 +906,9 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
   r.start = endpoint(*spec.start);
   r.goal = endpoint(*spec.goal);
   r.duration = *spec.duration;
+  r.free_duration = spec.duration_free;
+  r.duration_min = spec.duration_min;
+  r.duration_max = spec.duration_max;
   r.intervals = spec.intervals;
   r.scheme = spec.scheme;
   r.regularization = spec.regularization;

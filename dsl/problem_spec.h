@@ -76,13 +76,14 @@ struct RobotSourceSpec {
   std::map<std::string, Location> where;  ///< option key (RobotSourceError::key) → place
 };
 
-/// The `transfer:` block: duration search, controller and safety margins.
+/// The `transfer:` block: duration, controller and safety margins.
 struct TransferSpec {
   double rate = 100.0;            ///< Hz, controller rate of the sampled reference
   double kp = 20.0;               ///< 1/s, P gain of the simulated joint controller
-  double duration_factor = 1.25;  ///< growth of T per round of the duration search
+  bool free_duration = true;      ///< `duration: free` (default) or `fixed`
+  double time_weight = 5.0;       ///< w_T of the cost of time with a free T
   double max_duration = 30.0;     ///< s
-  double velocity_margin = 0.01;  ///< accept when peak |q̇|/limit < 1 − margin
+  double velocity_margin = 0.005;  ///< the OCP's velocity bounds: limit × (1 − margin)
   double joint_margin = 0.1;      ///< deg: the OCP's joint ranges shrunk by this at both ends
   double settle = 1.0;            ///< s simulated after the reference has stopped
   Location where;
@@ -165,7 +166,11 @@ struct ProblemSpec {
 
   int intervals = 50;
   core::Scheme scheme = core::Scheme::kTrapezoidal;
-  std::optional<double> duration;  ///< s; required for solve
+  std::optional<double> duration;  ///< s; required for solve (free: the initial T)
+  /// `discretization.duration: {free: true, min, max, initial}`: T a decision variable.
+  bool duration_free = false;
+  double duration_min = 0.0, duration_max = 0.0;  ///< s, with duration_free
+  Location duration_where;
   Location discretization_where;
   Location intervals_where;  ///< the `intervals` value (unset: the default N)
 

@@ -265,10 +265,21 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
   };
   if (node["rate"]) t.rate = at_most("rate", r.Positive(node["rate"], "transfer.rate"), 10000, "Hz");
   if (node["kp"]) t.kp = r.Positive(node["kp"], "transfer.kp");
-  if (node["duration_factor"]) {
-    t.duration_factor = r.Number(node["duration_factor"], "transfer.duration_factor");
-    if (!(t.duration_factor > 1.0) || t.duration_factor > 10.0)
-      throw r.Error(node["duration_factor"], "transfer.duration_factor: must be > 1 and <= 10");
+  if (node["duration_factor"])
+    throw r.Error(node["duration_factor"],
+                  "transfer.duration_factor: no longer used — the transfer solves once with the "
+                  "limits as constraints and the duration free (transfer.duration: free) or "
+                  "fixed; remove the key");
+  if (node["duration"]) {
+    if (!node["duration"].IsScalar() ||
+        (node["duration"].Scalar() != "free" && node["duration"].Scalar() != "fixed"))
+      throw r.Error(node["duration"], "transfer.duration: expected free or fixed");
+    t.free_duration = node["duration"].Scalar() == "free";
+  }
+  if (node["time_weight"]) {
+    t.time_weight = r.Number(node["time_weight"], "transfer.time_weight");
+    if (!(t.time_weight >= 0.0) || t.time_weight > 1e6)
+      throw r.Error(node["time_weight"], "transfer.time_weight: must be in [0, 1e6]");
   }
   if (node["max_duration"])
     t.max_duration = at_most(

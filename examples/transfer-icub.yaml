@@ -2,8 +2,8 @@
 # file (an identify result would give them through `weights: path/to/result.json`), from the
 # iCub's default start posture (shoulder pitch -30, roll 30, yaw 0, elbow 45 deg; hand at
 # (-0.298, 0.211, 0.029) m in the root frame: x backward, y right, z up) to a goal in front of
-# the chest, up and to the left. The duration starts at the human 1.0 s and grows until the
-# 50 deg/s joint velocity limits hold on the 100 Hz output.
+# the chest, up and to the left. One solve: the duration free from the human 1.0 s, the
+# 50 deg/s joint velocity limits (x 0.99 at the nodes) and joint ranges as constraints.
 #
 #   invoc transfer examples/transfer-icub.yaml
 description: iCub right arm, hand and joint jerk, direct start and goal
@@ -11,7 +11,7 @@ model: icub-arm
 discretization:
   intervals: 40
   scheme: trapezoidal
-  duration: 1.0                 # s: the human duration, the search's start
+  duration: 1.0                 # s: the human duration T0, where the free T starts
 costs:
   hand_jerk:  { weight: 0.7 }
   joint_jerk: { weight: 0.3 }
@@ -23,6 +23,6 @@ source:
 transfer:
   rate: 100                     # Hz
   kp: 20                        # 1/s
-  duration_factor: 1.25
+  time_weight: 5                # the cost of time w_T T / T0 with the free duration (default)
 solver:
   ipopt: { tol: 1.0e-8 }

@@ -230,6 +230,13 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     if (c.upper < core::kInf) add_inequality(g, -core::kInf, c.upper, c.name + " <= upper");
   }
   ocp.duration = spec_.duration;
+  ocp.free_duration = spec_.free_duration;
+  ocp.duration_min = spec_.duration_min;
+  ocp.duration_max = spec_.duration_max;
+  if (spec_.free_duration && !(spec_.duration_min > 0.0 && spec_.duration_min <= spec_.duration &&
+                               spec_.duration <= spec_.duration_max))
+    throw std::invalid_argument("discretization.duration: a free duration needs 0 < min <= "
+                                "initial <= max");
   ocp.intervals = spec_.intervals;
   ocp.scheme = spec_.scheme;
   transcription_ = std::make_unique<core::Transcription>(ocp);
@@ -381,7 +388,7 @@ std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
 
 Motion ReachingProblem::Extract(const double* x) const {
   Motion motion;
-  motion.t = transcription_->Times();
+  motion.t = transcription_->Times(x);
   const int n = spec_.model.dof();
   const int m = static_cast<int>(spec_.model.muscles.size());
   for (const auto& pair : spec_.model.muscles) motion.muscle_names.push_back(pair.name);

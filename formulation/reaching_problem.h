@@ -94,7 +94,12 @@ struct ReachingSpec {
   models::ArmModel model;
   std::vector<TermChoice> terms;
   Endpoint start, goal;
-  double duration = 1.0;
+  double duration = 1.0;  ///< s; with free_duration the initial T (and the reference motion's)
+  /// The final time T a decision variable in [duration_min, duration_max] (core/transcription.h,
+  /// "Free final time"); the normalisation's references stay those of the reference motion over
+  /// `duration`, constants, so the objective's dependence on T is the terms' own.
+  bool free_duration = false;
+  double duration_min = 0.0, duration_max = core::kInf;
   int intervals = 50;
   core::Scheme scheme = core::Scheme::kTrapezoidal;
   double regularization = 1e-4;  ///< ε, relative to each regularised quantity's reference
@@ -161,6 +166,8 @@ class ReachingProblem {
   /// The motion of a solution vector x: every member of Motion at the nodes. Compiles the point
   /// velocities' function on each call (a few milliseconds): call it once per solution.
   Motion Extract(const double* x) const;
+  /// The final time at x (the variable T with a free duration, else spec().duration).
+  double Duration(const double* x) const { return transcription_->Duration(x); }
   /// Each term's normalised integral ∫ ℓᵢ dt / refᵢ at x.
   std::vector<double> NormalizedTermValues(const double* x) const;
 

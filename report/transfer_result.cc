@@ -58,7 +58,27 @@ nlohmann::json TransferResultJson(const pipeline::TransferInput& input,
                       {"iterations", round.iterations}, {"objective", round.objective},
                       {"velocity_ratio", round.velocity_ratio}, {"time_s", round.time_s},
                       {"accepted", round.accepted}});
-  j["duration_rounds"] = rounds;
+  j["duration_rounds"] = rounds;  // one: the transfer solves once (issue 20)
+  j["duration_mode"] = r.free_duration ? "free" : "fixed";
+  if (r.free_duration) {
+    j["duration_bounds"] = {r.duration_min, r.duration_max};
+    j["time_weight"] = r.time_weight;
+    j["duration_at_bound"] = r.duration_bound;
+  }
+  auto closeness = [](const pipeline::LimitCloseness& c) {
+    nlohmann::json out = {{"kind", c.kind}, {"ratio", c.ratio}};
+    if (!c.joint.empty()) {
+      out["joint"] = c.joint;
+      out["value"] = c.value;
+      out["limit"] = c.limit;
+    }
+    return out;
+  };
+  j["binding_limit"] = closeness(r.binding);
+  nlohmann::json tightest = nlohmann::json::array();
+  for (const auto& c : r.closeness)
+    if (!c.joint.empty()) tightest.push_back(closeness(c));
+  j["limit_closeness"] = tightest;
   j["iterations_total"] = r.iterations_total;
   j["timing"]["rounds_s"] = r.timing.rounds_s;
   nlohmann::json term_values = nlohmann::json::object();

@@ -145,9 +145,15 @@ TEST_F(TransferCli, ExampleRespectsTheLimitsOnTheSampledOutputAndReachesTheGoal)
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["status"], "solved");
   EXPECT_TRUE(j["within_limits"].get<bool>());
-  // At the human 1.0 s the elbow needs more than 50 deg/s: the search must have lengthened T.
+  // At the human 1.0 s the elbow needs more than 50 deg/s: the free T must be longer, and the
+  // elbow's velocity limit binds (node bounds at 0.995 of it: the samples within 1 %).
   EXPECT_GT(j["duration"].get<double>(), j["initial_duration"].get<double>());
-  EXPECT_GE(j["duration_rounds"].size(), 2u);
+  EXPECT_EQ(j["duration_rounds"].size(), 1u);  // one solve
+  EXPECT_EQ(j["duration_mode"], "free");
+  EXPECT_EQ(j["binding_limit"]["kind"], "velocity");
+  EXPECT_EQ(j["binding_limit"]["joint"], "elbow");
+  EXPECT_GE(j["binding_limit"]["ratio"].get<double>(), 0.99);
+  EXPECT_LE(j["binding_limit"]["ratio"].get<double>(), 1.0);
   for (const char* f : {"trajectory.csv", "reference_100hz.csv", "execution.csv", "transfer.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   CheckLimitsAndGoal(out, j);
@@ -162,11 +168,14 @@ TEST_F(TransferCli, HandJerkTransferIsStraighterThanJointJerk) {
   for (int c = 0; c < 2; ++c) {
     const fs::path out = dir_ / ("out" + std::to_string(c));
     const fs::path file = Write("t" + std::to_string(c) + ".yaml", costs[c], source);
-    const CliRun r = Invoc("transfer \"" + file.string() + "\" --out \"" + out.string() + "\"",
+    // A fixed 2 s, at which no limit binds (checked below): the shapes are the costs' own.
+    const CliRun r = Invoc("transfer \"" + file.string() + "\" --duration 2 --out \"" +
+                               out.string() + "\"",
                            dir_);
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     const nlohmann::json j = nlohmann::json::parse(Slurp(out / "result.json"));
     CheckLimitsAndGoal(out, j);
+    EXPECT_EQ(j["binding_limit"]["kind"], "none") << j["binding_limit"].dump();
     line_dev[c] = invoc::problems::RelativeLineDeviation(
         HandColumns(ReadCsv(out / "reference_100hz.csv")));
     std::printf("%s: T = %.3f s, max deviation from the start-goal line %.2f %% of its length\n",

@@ -39,3 +39,8 @@ invoc_test_executable(motion_test
 invoc_test_executable(limits_identify_test
   SOURCES limits_identify_test.cc
   LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# Free final time (issue 20): against a golden-section search over fixed durations, derivatives.
+invoc_test_executable(free_duration_test
+  SOURCES free_duration_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)

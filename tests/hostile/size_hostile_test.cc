@@ -60,8 +60,9 @@ TEST(SizeHostile, TransferSettleOutOfRange) {
   TestFolder dir;
   // The example: settle 3e7 s overflowed an int sample count and crashed.
   const fs::path f = WriteFile(dir / "t.yaml",
-                           Edited("examples/transfer-icub.yaml", "  duration_factor: 1.25\n",
-                                  "  duration_factor: 1.25\n  settle: 3e7\n"));
+                           Edited("examples/transfer-icub.yaml",
+                                  "  time_weight: 5                # the cost of time w_T T / T0 with the free duration (default)\n",
+                                  "  time_weight: 5                # the cost of time w_T T / T0 with the free duration (default)\n  settle: 3e7\n"));
   for (const char* cmd : {"validate", "transfer"})
     ExpectRefused(invoc::testing::InvocBounded({cmd, f.string()}, dir.path()), f,
                   "FILE:27:11: transfer.settle: at most 3600 s");

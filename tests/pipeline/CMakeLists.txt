@@ -46,3 +46,10 @@ invoc_test_executable(pipeline_sparsity_settings_test
 invoc_test_executable(pipeline_transfer_limits_test
   SOURCES transfer_limits_test.cc
   LIBS invoc::pipeline)
+
+# The transfer in one solve (issue 20): the kitchen motions at their velocity limits with a free
+# duration, no longer than the duration search made them; a fixed duration too short names the
+# limit.
+invoc_test_executable(pipeline_transfer_limits_test
+  SOURCES transfer_limits_test.cc
+  LIBS invoc::pipeline)

@@ -23,6 +23,6 @@ source:
 transfer:
   rate: 100                     # Hz
   kp: 20                        # 1/s
-  duration_factor: 1.25
+  velocity_margin: 0.01
 solver:
   ipopt: { tol: 1.0e-8 }

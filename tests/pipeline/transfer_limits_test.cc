@@ -1,0 +1,99 @@
+// The transfer in one solve (issue 20): the kitchen example's three motions and
+// examples/transfer-icub.yaml with the robot's limits as constraints and the duration free.
+//
+// Independent reasons for the expected values:
+// - "at most as long as today's": the durations the duration search of 71e21a6 accepted
+//   (cupboard 2.6855 s, table 0.9 s, drawer 1.25 s, transfer-icub 1.25 s: `invoc transfer` of
+//   that commit's binary; the issue names the cupboard's 2.69 s). Each is a duration at which a
+//   motion within the limits exists; with the time weight 5 the free optimum lies at or below
+//   the shortest feasible T when T₀ is infeasible, and at or below T₀ when no limit binds
+//   (docs/transfer.md, item 5).
+// - the tightest velocity within 1 % of its limit: where a limit binds the node bounds are the
+//   limits × (1 − 0.005) and the samples between nodes, at 100 Hz, meet them to within the
+//   Hermite output's small overshoot — so the sampled peak lies in [0.99, 1.0] of the limit.
+// - every limit holds on the sampled reference and on the executed motion: checked here
+//   against the model's own joint ranges and velocity limits, sample by sample.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "dsl/problem_loader.h"
+#include "pipeline/transfer.h"
+
+namespace invoc::pipeline {
+namespace {
+
+const std::string kSource = INVOC_SOURCE_DIR;
+
+TransferInput Load(const std::string& file) {
+  return LoadTransferInput(dsl::LoadProblemFile(kSource + "/" + file));
+}
+
+// Every sample of s within the model's ranges and velocity limits (a rounding's slack).
+void ExpectWithinLimits(const problems::SampledTrajectory& s, const models::ArmModel& model,
+                        const std::string& what) {
+  const auto lower = model.LowerLimits(), upper = model.UpperLimits();
+  const auto active = model.ActiveJoints();
+  for (std::size_t j = 0; j < s.q.size(); ++j)
+    for (int i = 0; i < model.dof(); ++i) {
+      const double v = model.joints[active[i]].velocity_limit;
+      ASSERT_GE(s.q[j][i], lower[i] - 1e-9) << what << " sample " << j << " joint " << i;
+      ASSERT_LE(s.q[j][i], upper[i] + 1e-9) << what << " sample " << j << " joint " << i;
+      ASSERT_LE(std::abs(s.qd[j][i]), v * (1 + 1e-9)) << what << " sample " << j << " joint " << i;
+    }
+}
+
+TEST(TransferLimits, KitchenMotionsInOneSolveAtTheirVelocityLimits) {
+  const struct {
+    const char* file;
+    double old_duration;  // s, accepted by the duration search of 71e21a6
+  } cases[] = {{"examples/kitchen-transfer/cupboard.yaml", 2.6855},
+               {"examples/kitchen-transfer/table.yaml", 0.9},
+               {"examples/kitchen-transfer/drawer.yaml", 1.25},
+               {"examples/transfer-icub.yaml", 1.25}};
+  for (const auto& c : cases) {
+    const TransferInput input = Load(c.file);
+    const TransferResult r = Transfer(input, {}, SilentObserver());
+    ASSERT_EQ(r.status, "solved") << c.file << ": " << r.message;
+    EXPECT_TRUE(r.ok()) << c.file;
+    EXPECT_EQ(r.search.rounds.size(), 1u) << c.file;  // one solve
+    EXPECT_TRUE(r.free_duration);
+    const double T = r.search.duration;
+    std::printf("%s: T = %.4f s (was %.4f s), binding %s %s at %.4f\n", c.file, T,
+                c.old_duration, r.binding.kind.c_str(), r.binding.joint.c_str(),
+                r.binding.ratio);
+    EXPECT_LE(T, c.old_duration) << c.file;
+    EXPECT_NEAR(r.motion.t.back(), T, 1e-12);
+    // A velocity limit binds in all four (the search of 71e21a6 met one at T₀ in each but the
+    // table, where it reached 0.95 at 0.9 s and the cost of time now shortens the motion).
+    EXPECT_EQ(r.binding.kind, "velocity") << c.file;
+    EXPECT_GE(r.binding.ratio, 0.99) << c.file;
+    EXPECT_LE(r.binding.ratio, 1.0) << c.file;
+    EXPECT_EQ(r.duration_bound, "") << c.file;  // T inside its bounds: the limit set it
+    const models::ArmModel model = dsl::LoadProblemModel(input.spec);
+    ExpectWithinLimits(r.reference, model, std::string(c.file) + " reference");
+    ExpectWithinLimits(r.executed, model, std::string(c.file) + " executed");
+    EXPECT_LT(r.planned_goal_error, 1e-3) << c.file;
+  }
+}
+
+TEST(TransferLimits, AFixedDurationTooShortNamesTheLimit) {
+  // The cupboard reach needs ~1.53 s within the shoulder's velocity limit; fixed at 0.6 s no
+  // motion within the limits exists (the mean speed of the shoulder alone would exceed it).
+  const TransferInput input = Load("examples/kitchen-transfer/cupboard.yaml");
+  TransferOptions options;
+  options.fixed_duration = 0.6;
+  TransferResult r = Transfer(input, options, SilentObserver());
+  EXPECT_FALSE(r.free_duration);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.status, "solved");
+  std::printf("%s: %s\n", r.status.c_str(), r.message.c_str());
+  EXPECT_NE(r.message.find("no motion within the limits"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("velocity limit"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("free the duration"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace invoc::pipeline
