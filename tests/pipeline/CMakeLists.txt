@@ -40,11 +40,11 @@ invoc_test_executable(pipeline_sparsity_settings_test
   SOURCES sparsity_settings_test.cc
   LIBS invoc::pipeline)
 
-# The transfer in one solve (issue 20): the kitchen motions at their velocity limits with a free
-# duration, no longer than the duration search made them; a fixed duration too short names the
-# limit.
-invoc_test_executable(pipeline_transfer_limits_test
-  SOURCES transfer_limits_test.cc
+# identify.trim (issue 20): a planar reach padded with 0.3 s of rest and 1 mm noise identifies
+# the weights of the motion alone within its 95 % interval (path distance); located errors for
+# malformed trim blocks and a recording that never moves.
+invoc_test_executable(pipeline_trim_identify_test
+  SOURCES trim_identify_test.cc
   LIBS invoc::pipeline)
 
 # The transfer in one solve (issue 20): the kitchen motions at their velocity limits with a free
