@@ -2,10 +2,20 @@
 // B2-inverse (human arm with the benchmark's task, N = 40): derivative set-up, one evaluation of
 // the KKT problem's Lagrangian Hessian, the whole identification, and a sweep run with the
 // set-up shared. Counters carry iterations and the recovered weights, to be read beside the
-// anchors (bench/README.md).
+// anchors (bench/README.md), and Ipopt's own timing split of the identification's solves
+// (solvers/ipopt_statistics.h, wall seconds summed over the lower level and the KKT NLP):
+// ipopt_init_s (InitializeIterates: the least-squares multipliers and the first factorisation),
+// symbolic_s (MUMPS's analyses), numeric_s (numeric factorisations), backsolve_s.
+//
+// Levers (issue 22), each a variant of the whole identification with other KKT-NLP options:
+// *Amd: mumps_pivot_order 0 (AMD) instead of invoc's default 3 (SCOTCH), whose analysis costs
+// 10-40x AMD's on these matrices; *NoLsq: constr_mult_init_max 0 (the KKT NLP's constraint
+// multipliers start at 0 instead of Ipopt's least-squares estimate).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <map>
+#include <string>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -15,6 +25,7 @@
 #include "dsl/model_loader.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/ipopt_statistics.h"
 
 namespace {
 
@@ -128,11 +139,22 @@ void Hessian(benchmark::State& state, bool b2) {
   state.counters["hessian_nnz"] = static_cast<double>(h.size());
 }
 
-/// One identification: lower level at w₀, then the KKT solve, through `kkt` (built by `build`).
+/// One identification: lower level at w₀, then the KKT solve, through `kkt` (built by `build`);
+/// `extra` Ipopt options for both solves.
 void Identify(benchmark::State& state, formulation::IdentifyProblem& p,
-              const solvers::KktBuilder& build, bool report) {
-  const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build, Tol(), Tol());
+              const solvers::KktBuilder& build, bool report,
+              const std::map<std::string, std::string>& extra = {}) {
+  solvers::IpoptSolverOptions o = Tol();
+  for (const auto& [k, v] : extra) o.ipopt[k] = v;
+  solvers::IpoptStatisticsRecorder recorder;
+  const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build, o, o);
   if (report) {
+    const solvers::IpoptSolveStatistics t = recorder.Total();
+    state.counters["ipopt_init_s"] = t.initialize_wall_s;
+    state.counters["symbolic_s"] = t.symbolic_wall_s;
+    state.counters["numeric_s"] = t.numeric_wall_s;
+    state.counters["backsolve_s"] = t.backsolve_wall_s;
+    state.counters["ipopt_overall_s"] = t.overall_wall_s;
     state.counters["iterations"] = r.upper.iterations;
     state.counters["lower_iterations"] = r.lower.iterations;
     state.counters["solved"] = r.upper.solved();
@@ -147,7 +169,7 @@ void Identify(benchmark::State& state, formulation::IdentifyProblem& p,
 }
 
 /// The whole process: set-up and identification.
-void Whole(benchmark::State& state, bool b2) {
+void Whole(benchmark::State& state, bool b2, const std::map<std::string, std::string>& extra = {}) {
   const int n = static_cast<int>(state.range(0));
   Data(b2);
   for (auto _ : state) {
@@ -156,7 +178,7 @@ void Whole(benchmark::State& state, bool b2) {
              [&](const std::vector<double>& x, const std::vector<double>& l) {
                return std::static_pointer_cast<core::Nlp>(problem->BuildKkt(x, l));
              },
-             true);
+             true, extra);
   }
 }
 
@@ -182,18 +204,32 @@ void BM_B1InverseSetup(benchmark::State& s) { Setup(s, false); }
 void BM_B1InverseHessian(benchmark::State& s) { Hessian(s, false); }
 void BM_B1InverseWhole(benchmark::State& s) { Whole(s, false); }
 void BM_B1InverseSweepRun(benchmark::State& s) { SweepRun(s, false); }
+void BM_B1InverseWholeAmd(benchmark::State& s) { Whole(s, false, {{"mumps_pivot_order", "0"}}); }
+void BM_B1InverseWholeNoLsq(benchmark::State& s) {
+  Whole(s, false, {{"constr_mult_init_max", "0"}});
+}
+void BM_B2InverseWholeAmd(benchmark::State& s) { Whole(s, true, {{"mumps_pivot_order", "0"}}); }
+void BM_B2InverseWholeNoLsq(benchmark::State& s) { Whole(s, true, {{"constr_mult_init_max", "0"}}); }
 void BM_B2InverseSetup(benchmark::State& s) { Setup(s, true); }
 void BM_B2InverseHessian(benchmark::State& s) { Hessian(s, true); }
 void BM_B2InverseWhole(benchmark::State& s) { Whole(s, true); }
 void BM_B2InverseSweepRun(benchmark::State& s) { SweepRun(s, true); }
 
-BENCHMARK(BM_B1InverseSetup)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+// The goal's figures (issue 22): set-up from N = 25 to 400, the Hessian at N = 100, the whole
+// identification at B1 N = 100, 400 and B2 N = 40, 100, a sweep run at B1 N = 100.
+BENCHMARK(BM_B1InverseSetup)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseHessian)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_B1InverseWhole)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseWhole)->Arg(25)->Arg(50)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseWholeAmd)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseWholeNoLsq)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseSweepRun)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_B2InverseSetup)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseSetup)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_B2InverseHessian)->Arg(40)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_B2InverseWhole)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseWhole)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseWholeAmd)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseWholeNoLsq)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK(BM_B2InverseSweepRun)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
