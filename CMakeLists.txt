@@ -16,6 +16,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# The Python module (python/) links the static layer libraries into a shared object, so with
+# INVOC_PYTHON every library is position-independent code: one build serves the programs and the
+# module. -fno-semantic-interposition lets gcc inline and call a library's own global functions
+# directly, as it does without -fPIC (nothing interposes them: the libraries are static).
+option(INVOC_PYTHON "Build the Python module invoc (python/) when pybind11 is found" ON)
+if(INVOC_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -66,7 +78,6 @@ add_subdirectory(app)
 
 # The Python module `invoc` (python/, docs/python.md), when pybind11 is found. Debian's python3
 # by default (Debian packages pybind11 and numpy for it): -DPython3_EXECUTABLE=... for another.
-option(INVOC_PYTHON "Build the Python module invoc (python/) when pybind11 is found" ON)
 if(INVOC_PYTHON)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3)

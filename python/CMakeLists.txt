@@ -6,68 +6,9 @@
 # works in the build tree; `cmake --install build --component python` copies the package to
 # INVOC_PYTHON_INSTALL_DIR.
 #
-# The invoc libraries are static and built without -fPIC (Debian's gcc makes them PIE, whose
-# code reaches other libraries' data through copy relocations and its thread-locals as
-# local-exec TLS: neither is possible in a shared object). So the module links PIC copies of
-# them, invoc_<layer>_pic, built from the same sources with the same flags, definitions and
-# per-source options; invoc::<layer> dependencies become the copies'. About as much compile
-# work as the libraries themselves; -DINVOC_PYTHON=OFF skips it.
-set(invoc_pic_layers core models costs formulation problems solvers dsl pipeline report)
-# The imported targets of the layers' folders are theirs alone (not GLOBAL): found again here.
-if(NOT TARGET PkgConfig::URDFDOM)
-  pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-endif()
-# Every dependency must be a target here (or a plain library): else the module is left out,
-# with the reason, rather than the configuration failing.
-foreach(layer ${invoc_pic_layers})
-  get_target_property(deps invoc_${layer} LINK_LIBRARIES)
-  foreach(dep ${deps})
-    if(dep MATCHES "::" AND NOT dep MATCHES "^invoc::" AND NOT TARGET ${dep})
-      message(WARNING "python/: ${dep} (of invoc_${layer}) is not known here: the Python module "
-                      "is not built; find it in python/CMakeLists.txt")
-      return()
-    endif()
-  endforeach()
-endforeach()
-foreach(layer ${invoc_pic_layers})
-  set(lib invoc_${layer})
-  get_target_property(dir ${lib} SOURCE_DIR)
-  get_target_property(srcs ${lib} SOURCES)
-  set(abs_srcs "")
-  foreach(src ${srcs})
-    if(NOT IS_ABSOLUTE "${src}")
-      set(src "${dir}/${src}")
-    endif()
-    list(APPEND abs_srcs "${src}")
-    foreach(prop COMPILE_OPTIONS COMPILE_DEFINITIONS)
-      get_source_file_property(value "${src}" DIRECTORY "${dir}" ${prop})
-      if(value)
-        set_source_files_properties("${src}" PROPERTIES ${prop} "${value}")
-      endif()
-    endforeach()
-  endforeach()
-  add_library(${lib}_pic STATIC ${abs_srcs})
-  set_target_properties(${lib}_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS INTERFACE_INCLUDE_DIRECTORIES
-               INTERFACE_COMPILE_DEFINITIONS INTERFACE_COMPILE_OPTIONS)
-    get_target_property(value ${lib} ${prop})
-    if(value)
-      set_property(TARGET ${lib}_pic PROPERTY ${prop} "${value}")
-    endif()
-  endforeach()
-  get_target_property(deps ${lib} LINK_LIBRARIES)
-  set(pic_deps "")
-  foreach(dep ${deps})
-    string(REGEX REPLACE "^invoc::(.*)$" "invoc_\\1_pic" dep "${dep}")
-    list(APPEND pic_deps "${dep}")
-  endforeach()
-  target_link_libraries(${lib}_pic PUBLIC ${pic_deps})
-  get_target_property(deps_of ${lib} MANUALLY_ADDED_DEPENDENCIES)
-  if(deps_of)
-    add_dependencies(${lib}_pic ${deps_of})
-  endif()
-endforeach()
-
+# The module links the layer libraries themselves: with INVOC_PYTHON the top-level CMakeLists.txt
+# builds them as position-independent code (a PIE's copy relocations and local-exec TLS are not
+# possible in a shared object).
 # One translation unit per area, so that a change recompiles one of them (pybind11 is heavy).
 pybind11_add_module(_invoc MODULE
   module.cc        # PYBIND11_MODULE: the areas below, in order
@@ -77,7 +18,7 @@ pybind11_add_module(_invoc MODULE
   use_cases.cc     # solve, identify, sweep, transfer, cluster, sparsity, synthesize, pipeline
   models.cc        # Model: forward kinematics, inverse dynamics, mass matrix
 )
-target_link_libraries(_invoc PRIVATE invoc_report_pic invoc_pipeline_pic invoc_dsl_pic
+target_link_libraries(_invoc PRIVATE invoc::report invoc::pipeline invoc::dsl
                                      nlohmann_json::nlohmann_json)
 # The module exports PyInit__invoc alone (invoc.map).
 target_link_options(_invoc PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/invoc.map)

@@ -26,7 +26,10 @@ STEPS=${INVOC_SANITIZE_STEPS:-tests fuzz}
 TARGETS=(problem_file_fuzz model_file_fuzz urdf_fuzz cluster_file_fuzz pipeline_file_fuzz
          synth_file_fuzz transfer_file_fuzz csv_fuzz tum_kitchen_fuzz)
 
+# -gline-tables-only: a sanitizer report needs file:line in its stack, not full debug info, which
+# only makes compiling and linking the instrumented tests slower.
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
   -DCMAKE_CXX_COMPILER=clang++-14 -DINVOC_SANITIZE=ON -DINVOC_FUZZ=ON \
   -DINVOC_BUILD_BENCHMARKS=OFF -DINVOC_WERROR=ON -DINVOC_PYTHON=OFF
 cmake --build "$BUILD"
