@@ -51,7 +51,7 @@ int RunCluster(const ClusterCommandOptions& opts) {
   std::vector<fs::path> inputs = InputFilesOf(spec.tracking);
   inputs.emplace_back(opts.file);
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
-      "cluster", out, inputs, {"clusters.csv", "distances.csv", "clusters.svg", "result.json"});
+      "cluster", out, inputs, {"clusters.csv", "distances.csv", "clusters.svg", "result.json", "report.html"});
   if (!folder) return kExitBadInput;
   pipeline::ClusterResult result;
   try {  // too few motions, a k above their number, work above the budget: before any DTW

@@ -36,6 +36,7 @@ struct IdentifyOptions {
   std::string out;
   std::string method;  ///< "" : identify.method of the file
   bool quiet = false;
+  double resample_dt = 0.0;  ///< --resample: > 0 also trajectory_uniform.csv
   SolveLimits limits;
 };
 
@@ -48,6 +49,7 @@ int RunIdentify(const IdentifyOptions& opts) {
   ro.started = std::chrono::steady_clock::now();
   ro.file = opts.file;
   ro.quiet = opts.quiet;
+  ro.resample_dt = opts.resample_dt;
   ro.out = OutputPath(opts.out, opts.file);
   std::unique_ptr<OutputFolder> folder;
   try {
@@ -58,7 +60,9 @@ int RunIdentify(const IdentifyOptions& opts) {
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
     folder = OpenOutputFolder("identify", ro.out, InputFilesOf(input.spec),
-                              {"result.json", "trajectory.csv", "paths.svg", "single_terms.svg"});
+                              {"result.json", "trajectory.csv", "trajectory_uniform.csv", "paths.svg",
+                               "single_terms.svg", "weights.svg", "convergence.svg",
+                               "report.html"});
     if (!folder) return kExitBadInput;
     const IdentifyRunSummary s = RunIdentification(input, ro);
     if (s.status == solvers::status::kInterrupted) {
@@ -97,6 +101,7 @@ void RegisterIdentifyCommand(CommandRegistry& registry) {
                   "bilevel method: kkt | nested | nested-gradient (overrides identify.method)")
       ->check(CLI::IsMember({"kkt", "nested", "nested-gradient"}));
   AddSolveLimitOptions(cmd, &opts.limits, true);
+  AddResampleOption(cmd, &opts.resample_dt);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "

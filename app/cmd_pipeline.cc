@@ -123,7 +123,7 @@ int RunPipeline(const PipelineOptions& opts) {
   inputs.emplace_back(spec.ground_truth);
   // Locked until the command ends, the clusters' folders too.
   const std::unique_ptr<OutputFolder> folder =
-      OpenOutputFolder("pipeline", out, inputs, {"clusters.csv", "summary.md", "result.json"});
+      OpenOutputFolder("pipeline", out, inputs, {"clusters.csv", "summary.md", "result.json", "report.html"});
   if (!folder) return kExitBadInput;
 
   pipeline::KitchenPipelineOptions options;

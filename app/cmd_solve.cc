@@ -27,6 +27,7 @@ struct SolveOptions {
   std::string file;
   std::string out;
   bool quiet = false;
+  double resample_dt = 0.0;  ///< --resample: > 0 also trajectory_uniform.csv
   SolveLimits limits;
 };
 
@@ -44,7 +45,8 @@ class SolvePrinter : public ProgressPrinter {
   std::string file_;
 };
 
-void PrintSummary(const pipeline::SolveResult& r, const std::filesystem::path& out) {
+void PrintSummary(const pipeline::SolveResult& r, const std::filesystem::path& out,
+                  const std::vector<std::string>& written) {
   const solvers::SolveReport& report = r.report;
   std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
               report.message.c_str());
@@ -56,7 +58,7 @@ void PrintSummary(const pipeline::SolveResult& r, const std::filesystem::path& o
   std::printf("nlp: %d variables, %d constraints, Jacobian nnz %ld, Hessian nnz %ld\n",
               report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
               report.nlp.hessian_nnz);
-  std::printf("wrote %s/{result.json, trajectory.csv, hand.svg}\n", out.string().c_str());
+  std::printf("wrote %s/{%s}\n", out.string().c_str(), JoinNames(written).c_str());
 }
 
 int RunSolve(const SolveOptions& opts) {
@@ -82,7 +84,9 @@ int RunSolve(const SolveOptions& opts) {
   // The output folder, locked until the command ends, and never over one of its inputs.
   const fs::path out = OutputPath(opts.out, opts.file);
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(
-      "solve", out, InputFilesOf(spec), {"result.json", "trajectory.csv", "hand.svg", "report.html"});
+      "solve", out, InputFilesOf(spec),
+      {"result.json", "trajectory.csv", "trajectory_uniform.csv", "hand.svg", "convergence.svg",
+       "report.html"});
   if (!folder) return kExitBadInput;
 
   SolvePrinter printer(opts.file);
@@ -95,13 +99,15 @@ int RunSolve(const SolveOptions& opts) {
     return kExitBadInput;
   }
   if (!opts.quiet) printer.Flush();  // the last iteration, if not yet printed
+  std::vector<std::string> written;
   try {
-    report::WriteSolveResult(out, result, opts.file, &reaching.model, spec.description);
+    written = report::WriteSolveResult(out, result, opts.file, &reaching.model, spec.description,
+                                       opts.resample_dt);
   } catch (const std::exception& e) {
     std::cerr << "invoc solve: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (!opts.quiet) PrintSummary(result, out);
+  if (!opts.quiet) PrintSummary(result, out, written);
   if (result.status == solvers::status::kInterrupted) {
     std::fprintf(stderr, "invoc solve: %s; the last iterate is in %s\n", result.message.c_str(),
                  out.string().c_str());
@@ -122,9 +128,10 @@ void RegisterSolveCommand(CommandRegistry& registry) {
                   "output folder for result.json, trajectory.csv and hand.svg (default: "
                   "results/<FILE stem>)");
   AddSolveLimitOptions(cmd, &opts.limits, false);
+  AddResampleOption(cmd, &opts.resample_dt);
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
-      "Writes result.json, trajectory.csv and hand.svg into --out (from the last iterate when the "
+      "Writes result.json, trajectory.csv, hand.svg, convergence.svg and report.html into --out (from the last iterate when the "
       "solver fails; result.json's status says why). Exit status: 0 solved, 1 the solver did not "
       "converge (results still written), 2 bad input or an output that cannot be written.");
 }

@@ -255,7 +255,7 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   std::unique_ptr<OutputFolder> folder;
   if (writer) {
     folder = OpenOutputFolder("sweep", out, InputFilesOf(input.spec),
-                              {"results.jsonl", "result.json", "weights.svg"});
+                              {"results.jsonl", "result.json", "weights.svg", "report.html"});
     if (!folder) return kExitBadInput;
   }
   pipeline::SweepOptions sweep;

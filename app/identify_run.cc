@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/output_folder.h"
 #include "app/progress_printer.h"
 #include "dsl/plausibility.h"
 #include "pipeline/identify.h"
@@ -50,7 +51,7 @@ void PrintLimits(const pipeline::IdentifyResult& r) {
 /// The lines after the solve: status, weights, RMSD, single terms, identifiability, warnings,
 /// counts, timing, sizes, the files written.
 void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::IdentifyResult& r,
-                  const std::filesystem::path& out) {
+                  const std::filesystem::path& out, const std::vector<std::string>& written) {
   const std::vector<std::string>& names = r.terms;
   const solvers::SolveReport& report = r.report;
   std::printf("status: %s%s%s\n", report.status.c_str(), report.message.empty() ? "" : " — ",
@@ -86,8 +87,7 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   std::printf("nlp: %d variables, %d constraints, Jacobian nnz %ld, Hessian nnz %ld\n",
               report.nlp.variables, report.nlp.constraints, report.nlp.jacobian_nnz,
               report.nlp.hessian_nnz);
-  std::printf("wrote %s/{result.json, trajectory.csv, paths.svg, single_terms.svg}\n",
-              out.string().c_str());
+  std::printf("wrote %s/{%s}\n", out.string().c_str(), JoinNames(written).c_str());
 }
 
 std::string RecordingName(const pipeline::IdentifyInput& input, const std::string& name) {
@@ -128,8 +128,9 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   if (!rmsd.empty()) plausibility.push_back(rmsd);
   r.warnings.insert(r.warnings.begin(), plausibility.begin(), plausibility.end());
   printer.Flush();  // the solve's last iteration, when it was not printed
-  report::WriteIdentifyResult(ro.out, input, r);
-  if (!ro.quiet) PrintSummary(input, r, ro.out);
+  const std::vector<std::string> written =
+      report::WriteIdentifyResult(ro.out, input, r, ro.resample_dt);
+  if (!ro.quiet) PrintSummary(input, r, ro.out, written);
 
   IdentifyRunSummary summary;
   summary.status = r.report.status;

@@ -22,6 +22,7 @@ struct IdentifyRunOptions {
   std::string recording_name;  ///< what the recording is (a file name), for messages and JSON
   std::filesystem::path out;   ///< the output folder (created)
   bool quiet = false;          ///< print nothing
+  double resample_dt = 0.0;    ///< > 0: also trajectory_uniform.csv at this step (s)
   /// Start of the command, for timing.total_s (loading included).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };

@@ -154,6 +154,12 @@ std::vector<fs::path> InputFilesOf(const problems::TrackingSourceOptions& source
   return files;
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 fs::path OutputPath(const std::string& out, const std::string& file) {
   return out.empty() ? fs::path("results") / fs::path(file).stem() : fs::path(out);
 }

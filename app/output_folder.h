@@ -85,6 +85,9 @@ std::vector<std::filesystem::path> InputFilesOf(const dsl::ProblemSpec& spec);
 /// The files and folder (TUM Kitchen) of a tracking source.
 std::vector<std::filesystem::path> InputFilesOf(const problems::TrackingSourceOptions& source);
 
+/// "a, b, c": the files a command wrote, for its "wrote OUT/{…}" line.
+std::string JoinNames(const std::vector<std::string>& names);
+
 /// `out` if given, else results/<stem of `file`> (the default of every command, docs/cli.md).
 std::filesystem::path OutputPath(const std::string& out, const std::string& file);
 

@@ -37,4 +37,12 @@ void ApplySolveLimits(const SolveLimits& limits, solvers::IpoptSolverOptions* op
   if (limits.max_time > 0) options->max_wall_time = limits.max_time;
 }
 
+void AddResampleOption(CLI::App* cmd, double* resample_dt) {
+  cmd->add_option("--resample", *resample_dt,
+                  "also write trajectory_uniform.csv: every column of trajectory.csv at t0 + j*DT "
+                  "(s), cubic Hermite between the nodes (docs/report.md)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("DT");
+}
+
 }  // namespace invoc::app

@@ -33,6 +33,10 @@ void ApplySolveLimits(const SolveLimits& limits, dsl::IdentifySpec* identify);
 /// The same for solver options built without a file (invoc check --zoo --solve).
 void ApplySolveLimits(const SolveLimits& limits, solvers::IpoptSolverOptions* options);
 
+/// --resample DT (s): the motion also on a uniform time grid, trajectory_uniform.csv
+/// (formulation/motion_resample.h); a positive number, checked by CLI11.
+void AddResampleOption(CLI::App* cmd, double* resample_dt);
+
 }  // namespace invoc::app
 
 #endif  // INVOC_APP_SOLVE_LIMITS_H_

@@ -5,6 +5,7 @@ add_library(invoc_formulation
   reaching_ik.cc
   reaching_problem.cc
   motion_limits.cc
+  motion_resample.cc
   identify_problem.cc
   identifiability.cc
   recording_smoothing.cc

@@ -209,6 +209,41 @@ std::string JointFiguresSvg(const formulation::Motion& motion,
   return fig.Render();
 }
 
+std::string ConvergenceSvg(const std::vector<solvers::IterationInfo>& history,
+                           const std::string& title) {
+  if (history.empty()) return "";
+  SvgFigure fig(2, 420, 320);
+  fig.set_title(title);
+  LinePlot objective("objective", "iteration", "f");
+  LinePlot residuals("infeasibilities and barrier parameter", "iteration", "log10");
+  PlotSeries f, pr, du, mu, restoration;
+  f.name = "objective";
+  pr.name = "primal infeasibility";
+  du.name = "dual infeasibility";
+  mu.name = "barrier parameter mu";
+  mu.dashed = true;
+  restoration.name = "restoration phase";
+  restoration.line = false;
+  // log10 of 0 (an exactly feasible iterate) has no point: non-finite points are skipped.
+  auto lg = [](double v) { return v > 0 ? std::log10(v) : NAN; };
+  for (const solvers::IterationInfo& it : history) {
+    const double k = it.iteration;
+    f.x.push_back(k), f.y.push_back(it.objective);
+    pr.x.push_back(k), pr.y.push_back(lg(it.inf_pr));
+    du.x.push_back(k), du.y.push_back(lg(it.inf_du));
+    mu.x.push_back(k), mu.y.push_back(lg(it.mu));
+    if (it.restoration) restoration.x.push_back(k), restoration.y.push_back(lg(it.inf_pr));
+  }
+  objective.AddSeries(std::move(f));
+  residuals.AddSeries(std::move(pr));
+  residuals.AddSeries(std::move(du));
+  residuals.AddSeries(std::move(mu));
+  if (!restoration.x.empty()) residuals.AddSeries(std::move(restoration));
+  fig.Add(std::move(objective));
+  fig.Add(std::move(residuals));
+  return fig.Render();
+}
+
 std::string WeightsSvg(const std::vector<std::string>& terms, const std::vector<double>& weights,
                        const std::string& title) {
   BarChart chart("weights", "w (sum 1)");

@@ -22,6 +22,7 @@
 
 #include "formulation/reaching_problem.h"
 #include "models/arm_model.h"
+#include "solvers/ipopt_solver.h"
 
 namespace invoc::report {
 
@@ -50,6 +51,12 @@ std::string JointFiguresSvg(const formulation::Motion& motion,
 /// A bar chart of weights (one bar per term).
 std::string WeightsSvg(const std::vector<std::string>& terms, const std::vector<double>& weights,
                        const std::string& title);
+
+/// convergence.svg: Ipopt's iterations of one solve — the objective, and log₁₀ of the primal and
+/// dual infeasibilities and of the barrier parameter μ (which bounds the complementarity gap)
+/// — against the iteration; restoration-phase iterations marked. "" when `history` is empty.
+std::string ConvergenceSvg(const std::vector<solvers::IterationInfo>& history,
+                           const std::string& title);
 
 /// Builds the page: sections of tables, figures and animations, in the order added.
 class HtmlReport {

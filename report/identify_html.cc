@@ -110,6 +110,9 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   if (!ternary.empty())
     page->Figure("the weights on the simplex with their linearised 95 % region (weights.svg)",
                  ternary);
+  const std::string convergence = ConvergenceSvg(r.report.history, label + ": Ipopt's iterations");
+  if (!convergence.empty())
+    page->Figure("Ipopt's convergence on the method's last solve (convergence.svg)", convergence);
   page->Figure("joints of the identified motion",
                JointFiguresSvg(r.motion, in.model.ActiveJointNames(), ModelJointLimits(in.model),
                                title));

@@ -160,24 +160,32 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   return result;
 }
 
-void WriteIdentifyResult(const fs::path& out, const pipeline::IdentifyInput& in,
-                         const pipeline::IdentifyResult& r) {
+std::vector<std::string> WriteIdentifyResult(const fs::path& out, const pipeline::IdentifyInput& in,
+                         const pipeline::IdentifyResult& r, double resample_dt) {
   const std::string label = fs::path(r.file).filename().string();
   char title[160];
   std::snprintf(title, sizeof title, "%s: recorded and identified paths (RMSD %.3g mm, %s)",
                 label.c_str(), r.rmsd_mm, r.report.status.c_str());
   // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"trajectory.csv", TrajectoryCsv(r.motion, in.model.ActiveJointNames())},
-      {"paths.svg", PathsFigureSvg(in.recording, r.motion, title)},
-      {"single_terms.svg", SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label)}};
+  std::vector<std::pair<std::string, std::string>> files =
+      TrajectoryFiles(r.motion, in.model.ActiveJointNames(), resample_dt);
+  files.emplace_back("paths.svg", PathsFigureSvg(in.recording, r.motion, title));
+  files.emplace_back("single_terms.svg",
+                     SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label));
   // Three terms: the simplex with the estimate and its confidence ellipse.
   if (std::string svg = WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region");
       !svg.empty())
     files.push_back({"weights.svg", std::move(svg)});
+  // The method's last Ipopt solve (the KKT NLP; none for the derivative-free nested method).
+  if (std::string svg = ConvergenceSvg(r.report.history, label + ": Ipopt's iterations");
+      !svg.empty())
+    files.push_back({"convergence.svg", std::move(svg)});
   nlohmann::json result = IdentifyResultJson(in, r);
   files.push_back({kReportHtmlName, IdentifyReportHtml(in, r, result)});  // html_report.h
+  std::vector<std::string> names = {"result.json"};
+  for (const auto& f : files) names.push_back(f.first);
   WriteResultSet(out, std::move(files), result);
+  return names;
 }
 
 nlohmann::json JointIdentifyResultJson(const std::vector<pipeline::IdentifyInput>& inputs,

@@ -34,8 +34,10 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& input,
                                   const pipeline::IdentifyResult& result);
 /// Writes the four files into `out` together, result.json last (report/result_files.h). Throws
 /// std::runtime_error when a file cannot be written.
-void WriteIdentifyResult(const std::filesystem::path& out, const pipeline::IdentifyInput& input,
-                         const pipeline::IdentifyResult& result);
+/// With resample_dt > 0 also trajectory_uniform.csv (TrajectoryFiles). Returns the names of the
+/// files written, result.json first.
+std::vector<std::string> WriteIdentifyResult(const std::filesystem::path& out, const pipeline::IdentifyInput& input,
+                         const pipeline::IdentifyResult& result, double resample_dt = 0.0);
 
 /// result.json of a joint identification: the contract keys plus weights, rmsd_mm (RMS over the
 /// members), members[] (name, samples, duration, rmsd_mm, start/goal, smoothing), the

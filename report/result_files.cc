@@ -18,6 +18,7 @@
 
 #include "report/svg_plot.h"
 #include "core/atomic_file.h"
+#include "formulation/motion_resample.h"
 
 namespace invoc::report {
 namespace {
@@ -251,6 +252,16 @@ std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<s
     out += '\n';
   }
   return out;
+}
+
+std::vector<std::pair<std::string, std::string>> TrajectoryFiles(
+    const formulation::Motion& motion, const std::vector<std::string>& joints, double resample_dt) {
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"trajectory.csv", TrajectoryCsv(motion, joints)}};
+  if (resample_dt > 0)
+    files.emplace_back("trajectory_uniform.csv",
+                       TrajectoryCsv(formulation::ResampleMotion(motion, resample_dt), joints));
+  return files;
 }
 
 namespace {

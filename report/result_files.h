@@ -91,6 +91,12 @@ std::string JsonText(const nlohmann::json& j);
 /// One row per node, %.17g.
 std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<std::string>& joints);
 
+/// trajectory.csv, and with resample_dt > 0 trajectory_uniform.csv: the same columns on the
+/// uniform grid t₀ + j·resample_dt (formulation/motion_resample.h, `--resample`).
+std::vector<std::pair<std::string, std::string>> TrajectoryFiles(
+    const formulation::Motion& motion, const std::vector<std::string>& joints,
+    double resample_dt = 0.0);
+
 /// Hand speed |dp/dt| (m/s) at each node of a motion, by finite differences of the hand
 /// positions (central inside, one-sided at the ends).
 std::vector<double> HandSpeed(const formulation::Motion& motion);

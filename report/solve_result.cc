@@ -60,20 +60,29 @@ std::string SolveReportHtml(const pipeline::SolveResult& r, const nlohmann::json
   page.Figure("joints", JointFiguresSvg(r.motion, r.joint_names,
                                         model ? ModelJointLimits(*model) : JointLimits{}, title));
   page.Figure("weights", WeightsSvg(r.terms, r.weights, title));
+  const std::string convergence = ConvergenceSvg(r.report.history, title + ": Ipopt's iterations");
+  if (!convergence.empty()) page.Figure("Ipopt's convergence (convergence.svg)", convergence);
   return page.Render();
 }
 
-void WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& r,
+std::vector<std::string> WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& r,
                       const std::string& file, const models::ArmModel* model,
-                      const std::string& description) {
+                      const std::string& description, double resample_dt) {
   // Together, result.json last (report/result_files.h): a failed write leaves the previous set.
   const std::string title = ProblemTitle(description, file);
   nlohmann::json result = SolveResultJson(r, file);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"trajectory.csv", TrajectoryCsv(r.motion, r.joint_names)},
-      {"hand.svg", HandFigureSvg({{"computed", r.motion}}, title + " (" + r.status + ")")},
-      {kReportHtmlName, SolveReportHtml(r, result, file, model, description)}};
+  std::vector<std::pair<std::string, std::string>> files =
+      TrajectoryFiles(r.motion, r.joint_names, resample_dt);
+  files.emplace_back("hand.svg",
+                     HandFigureSvg({{"computed", r.motion}}, title + " (" + r.status + ")"));
+  files.emplace_back(kReportHtmlName, SolveReportHtml(r, result, file, model, description));
+  if (std::string svg = ConvergenceSvg(r.report.history, title + ": Ipopt's iterations");
+      !svg.empty())
+    files.push_back({"convergence.svg", std::move(svg)});
+  std::vector<std::string> names = {"result.json"};
+  for (const auto& f : files) names.push_back(f.first);
   WriteResultSet(dir, std::move(files), result);
+  return names;
 }
 
 }  // namespace invoc::report

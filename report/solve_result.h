@@ -23,11 +23,13 @@ std::string SolveReportHtml(const pipeline::SolveResult& result, const nlohmann:
                             const std::string& file, const models::ArmModel* model = nullptr,
                             const std::string& description = "");
 
-/// Writes result.json, trajectory.csv, hand.svg and report.html into `dir` (WriteResultSet).
-/// Throws std::runtime_error when a file cannot be written.
-void WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& result,
+/// Writes result.json, trajectory.csv, hand.svg, convergence.svg and report.html into `dir`
+/// (WriteResultSet), and with resample_dt > 0 trajectory_uniform.csv (TrajectoryFiles).
+/// Throws std::runtime_error when a file cannot be written. Returns the names of the files
+/// written, result.json first.
+std::vector<std::string> WriteSolveResult(const std::filesystem::path& dir, const pipeline::SolveResult& result,
                       const std::string& file, const models::ArmModel* model = nullptr,
-                      const std::string& description = "");
+                      const std::string& description = "", double resample_dt = 0.0);
 
 }  // namespace invoc::report
 

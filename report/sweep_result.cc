@@ -1,6 +1,7 @@
 #include "report/sweep_result.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "report/html_report.h"
 #include "report/identify_html.h"
@@ -83,17 +84,47 @@ nlohmann::json SweepResultJson(const pipeline::IdentifyInput& input,
 
 std::string SweepWeightsSvg(const std::vector<solvers::SweepRun>& runs,
                             const std::vector<std::string>& names, const std::string& title) {
-  SvgFigure fig(std::min<int>(3, std::max<std::size_t>(1, names.size())), 360, 320);
+  // The runs coloured by their upper-level objective D relative to the best successful run's
+  // D*: a start that ends at another local solution shows as its own colour on every panel.
+  double best = INFINITY;
+  for (const solvers::SweepRun& r : runs)
+    if (r.success && std::isfinite(r.objective)) best = std::min(best, r.objective);
+  struct Group {
+    const char* label;
+    const char* color;
+  };
+  const Group groups[] = {{"D within 0.1 % of the best", "#1f77b4"},
+                          {"D within 10 % of the best", "#ff7f0e"},
+                          {"D more than 10 % above the best", "#9467bd"},
+                          {"failed", "#d62728"}};
+  auto group_of = [&](const solvers::SweepRun& r) {
+    if (!r.success || !std::isfinite(r.objective)) return 3;
+    // Relative to |D*| with a floor (D* can be ~0 on noise-free data: 1e-9 mm²).
+    const double excess = (r.objective - best) / std::max(std::abs(best), 1e-9);
+    return excess <= 1e-3 ? 0 : excess <= 0.1 ? 1 : 2;
+  };
+  int counts[4] = {0, 0, 0, 0};
+  for (const solvers::SweepRun& r : runs)
+    if (!r.final_weights.empty()) ++counts[group_of(r)];
+  SvgFigure fig(std::min<int>(3, std::max<std::size_t>(1, names.size())), 360, 340);
   fig.set_title(title);
   for (std::size_t j = 0; j < names.size(); ++j) {
     LinePlot plot(names[j], "initial weight", "final weight");
     PlotSeries diag{"final = initial", {0.0, 1.0}, {0.0, 1.0}, "#999999", true, false};
     plot.AddSeries(diag);
-    for (const solvers::SweepRun& r : runs) {
-      if (r.final_weights.size() <= j || r.initial_weights.size() <= j) continue;
-      PlotSeries p{"", {r.initial_weights[j]}, {r.final_weights[j]},
-                   r.success ? "#1f77b4" : "#d62728", false, true};
-      plot.AddSeries(p);
+    for (int g = 0; g < 4; ++g) {
+      if (counts[g] == 0) continue;
+      PlotSeries p;
+      p.name = std::string(groups[g].label) + " (" + std::to_string(counts[g]) + ")";
+      p.color = groups[g].color;
+      p.line = false;
+      for (const solvers::SweepRun& r : runs) {
+        if (r.final_weights.size() <= j || r.initial_weights.size() <= j || group_of(r) != g)
+          continue;
+        p.x.push_back(r.initial_weights[j]);
+        p.y.push_back(r.final_weights[j]);
+      }
+      plot.AddSeries(std::move(p));
     }
     fig.Add(plot);
   }

@@ -117,6 +117,7 @@ class NlpAdapter : public Ipopt::TNLP {
 
   double callback_seconds() const { return callback_s_; }
   int last_iteration() const { return last_iteration_; }
+  std::vector<IterationInfo> TakeHistory() { return std::move(history_); }
   const std::string& callback_error() const { return callback_error_; }
   bool wall_time_exceeded() const { return wall_time_exceeded_; }
   bool interrupted() const { return interrupted_; }
@@ -217,11 +218,19 @@ class NlpAdapter : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
-                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                              Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     last_iteration_ = iter;
+    IterationInfo info;
+    info.iteration = iter;
+    info.objective = obj_value;
+    info.inf_pr = inf_pr;
+    info.inf_du = inf_du;
+    info.mu = mu;
+    info.restoration = mode == Ipopt::RestorationPhaseMode;
+    history_.push_back(info);
     // Ctrl-C or SIGTERM (solvers/solve_status.h): stop here, with this iterate.
     if (Interrupted()) {
       interrupted_ = true;
@@ -232,12 +241,6 @@ class NlpAdapter : public Ipopt::TNLP {
       return false;
     }
     if (!progress_ || !*progress_) return true;
-    IterationInfo info;
-    info.iteration = iter;
-    info.objective = obj_value;
-    info.inf_pr = inf_pr;
-    info.inf_du = inf_du;
-    info.restoration = mode == Ipopt::RestorationPhaseMode;
     // An exception must not unwind through Ipopt's frames: record it and stop the solve.
     try {
       return (*progress_)(info);
@@ -293,6 +296,7 @@ class NlpAdapter : public Ipopt::TNLP {
   SolveReport* report_;
   double callback_s_ = 0.0;
   int last_iteration_ = 0;
+  std::vector<IterationInfo> history_;
   bool finalized_ = false;
   std::string callback_error_;
 };
@@ -650,6 +654,7 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   report.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : adapter->last_iteration();
   report.last_iterate = adapter->finalized();
+  report.history = adapter->TakeHistory();
   if (!adapter->finalized()) {
     // Ipopt stopped before having a point (e.g. NaN at the initial guess): report the start.
     report.x.assign(n, 0.0);

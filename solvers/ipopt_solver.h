@@ -37,6 +37,16 @@ struct NlpSize {
   long hessian_nnz = 0;  ///< lower triangle
 };
 
+/// One line of Ipopt's iteration log, handed to a progress callback.
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0.0;    ///< (unscaled) f at the current iterate
+  double inf_pr = 0.0;       ///< primal infeasibility (max constraint violation, scaled problem)
+  double inf_du = 0.0;       ///< dual infeasibility (max of the Lagrangian gradient, scaled)
+  double mu = 0.0;           ///< the barrier parameter μ (bounds the complementarity gap)
+  bool restoration = false;  ///< in Ipopt's feasibility-restoration phase
+};
+
 /// The outcome of one solve.
 struct SolveReport {
   /// A word of the status vocabulary (solvers/solve_status.h): "solved", "acceptable",
@@ -61,6 +71,9 @@ struct SolveReport {
   double constraint_violation = 0.0;
   SolveTiming timing;
   NlpSize nlp;
+  /// Every iteration's line of Ipopt's log (objective, infeasibilities, μ), in order: the
+  /// convergence figure of the reports.
+  std::vector<IterationInfo> history;
 
   bool solved() const { return status == status::kSolved; }
   /// solved or acceptable (Converged in solvers/solve_status.h).
@@ -69,14 +82,6 @@ struct SolveReport {
   std::string Summary() const;
 };
 
-/// One line of Ipopt's iteration log, handed to a progress callback.
-struct IterationInfo {
-  int iteration = 0;
-  double objective = 0.0;    ///< (unscaled) f at the current iterate
-  double inf_pr = 0.0;       ///< primal infeasibility (max constraint violation, scaled problem)
-  double inf_du = 0.0;       ///< dual infeasibility (max of the Lagrangian gradient, scaled)
-  bool restoration = false;  ///< in Ipopt's feasibility-restoration phase
-};
 
 /// Called once per iteration; return false to stop the solve (status "user_stop"). An exception
 /// thrown from it stops the solve too, with status "evaluation_error" and its text in message.

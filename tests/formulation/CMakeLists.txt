@@ -44,3 +44,8 @@ invoc_test_executable(limits_identify_test
 invoc_test_executable(free_duration_test
   SOURCES free_duration_test.cc
   LIBS invoc::formulation invoc::dsl invoc::solvers)
+
+# The motion on a uniform time grid (formulation/motion_resample.h, `--resample`).
+invoc_test_executable(motion_resample_test
+  SOURCES motion_resample_test.cc
+  LIBS invoc::formulation invoc::dsl)
