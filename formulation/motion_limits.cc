@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/function.h"
+
 namespace invoc::formulation {
 namespace {
 
@@ -157,6 +159,43 @@ LimitCheck CheckMotionLimits(const ReachingProblem& problem, const double* x,
                     plane.point.c_str(), plane.offset, u.first_violated, u.last_violated,
                     u.worst_violation);
       check.warnings.push_back(buf);
+    }
+  }
+  // Expressions (bounds.expressions): lower <= g(s, u) <= upper, each finite side one limit, its
+  // margin in the expression's own units.
+  if (!spec.limits.expressions.empty()) {
+    costs::ArmSymbols symbols(model);
+    core::ExprVector z = symbols.State();
+    const core::ExprVector controls = symbols.Control();
+    z.insert(z.end(), controls.begin(), controls.end());
+    for (const ExpressionLimit& c : spec.limits.expressions) {
+      const core::Function g("expression_limit", {z}, {core::ExprVector{c.expression(symbols)}});
+      std::vector<double> value(count);
+      for (int k = 0; k < count; ++k) value[k] = g({nodes[k]})[0][0];
+      bool in_lower_level = false;
+      for (const ExpressionLimit& e : kept.limits.expressions) in_lower_level |= e.name == c.name;
+      for (int side = 0; side < 2; ++side) {
+        const double bound = side == 0 ? c.lower : c.upper;
+        if (!std::isfinite(bound)) continue;
+        LimitUse u;
+        u.kind = "expression";
+        u.name = c.name + (side == 0 ? " >= lower" : " <= upper");
+        u.limit = bound;
+        u.in_lower_level = in_lower_level;
+        const auto margin = [&](int k) {
+          return side == 0 ? value[k] - bound : bound - value[k];
+        };
+        u = Scan(u, count, kActive, kViolation, margin, margin, false);
+        u.ratio = std::nan("");
+        check.limits.push_back(u);
+        if (u.violated_nodes > 0) {
+          char buf[320];
+          std::snprintf(buf, sizeof buf, "%s: %s %.4g at nodes %d-%d (by up to %.3g)",
+                        c.name.c_str(), side == 0 ? "below its lower bound" : "above its upper",
+                        bound, u.first_violated, u.last_violated, u.worst_violation);
+          check.warnings.push_back(buf);
+        }
+      }
     }
   }
   return check;

@@ -15,7 +15,7 @@ namespace invoc::formulation {
 
 /// One limit over a motion's nodes.
 struct LimitUse {
-  std::string kind;   ///< "range", "velocity", "acceleration", "torque", "plane"
+  std::string kind;   ///< "range", "velocity", "acceleration", "torque", "plane", "expression"
   std::string name;   ///< joint name, or the point of a plane
   double limit = 0.0; ///< |·| bound (range: the nearer end reached; plane: the offset)
   std::string unit;   ///< rad, rad/s, rad/s^2, N m, m

@@ -21,6 +21,7 @@
 #include "dsl/model_loader.h"
 #include "dsl/problem_loader.h"
 #include "formulation/identify_problem.h"
+#include "formulation/motion_limits.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
@@ -204,11 +205,34 @@ TEST(NodeExpression, TableEdgeExampleKeepsTheHandOutOfTheTable) {
   const double kept = deepest(p, r.x);
   EXPECT_GE(kept, -0.001 - 1e-8);
   EXPECT_LE(kept, 0.001);  // active: the path touches the rounded corner
+  // The limits report (formulation/motion_limits.h) names the constraint, active, not broken.
+  auto use_of = [](const formulation::LimitCheck& check) {
+    for (const formulation::LimitUse& u : check.limits)
+      if (u.kind == "expression") return u;
+    ADD_FAILURE() << "no expression limit in the check";
+    return formulation::LimitUse{};
+  };
+  const formulation::LimitUse used =
+      use_of(formulation::CheckMotionLimits(p, r.x.data(), reaching));
+  EXPECT_EQ(used.name, "out of the table >= lower");
+  EXPECT_TRUE(used.in_lower_level);
+  EXPECT_GT(used.active_nodes, 0);
+  EXPECT_EQ(used.violated_nodes, 0);
+  const formulation::ReachingSpec with_table = reaching;
   reaching.limits.expressions.clear();
   formulation::ReachingProblem free(reaching);
   const auto r0 = solvers::IpoptSolver(Tight()).Solve(free.transcription().nlp());
   ASSERT_TRUE(r0.solved());
   EXPECT_LT(deepest(free, r0.x), -0.01);  // 15 mm into the table at N = 30
+  // Checked against the file's limits, the free motion breaks the constraint, and it is said.
+  const formulation::LimitCheck broken =
+      formulation::CheckMotionLimits(free, r0.x.data(), with_table);
+  const formulation::LimitUse crossed = use_of(broken);
+  EXPECT_FALSE(crossed.in_lower_level);
+  EXPECT_GT(crossed.violated_nodes, 0);
+  ASSERT_FALSE(broken.warnings.empty());
+  EXPECT_NE(broken.warnings.back().find("out of the table: below its lower bound 0"),
+            std::string::npos) << broken.warnings.back();
 }
 
 // The InputError of a problem whose only term is `expression`, or "" if it loads.
