@@ -143,15 +143,16 @@ class SparsityPrinter : public pipeline::SparsityObserver {
   void OnSolverSetting(const pipeline::SparsityCase& c,
                        const pipeline::SolverSettingResult& s) override {
     if (!header_) {
-      std::printf("\nsolver settings (real Ipopt solves; times wall s, Ipopt's timing statistics)"
-                  "\n%6s %-28s %-10s %5s %8s %8s %8s %8s %8s %10s %8s %s\n",
-                  "N", "setting", "status", "iter", "solve", "init", "symbolic", "numeric",
+      std::printf("\nsolver settings (real Ipopt solves; cpu: the solve's CPU s, best of the "
+                  "repeats; the rest wall s from Ipopt's timing statistics)"
+                  "\n%6s %-28s %-10s %5s %8s %8s %8s %8s %8s %8s %10s %8s %s\n",
+                  "N", "setting", "status", "iter", "cpu", "wall", "init", "symbolic", "numeric",
                   "back", "factor", "MB", "same");
       header_ = true;
     }
     const solvers::IpoptSolveStatistics& t = s.ipopt_stats;
-    std::printf("%6d %-28s %-10s %5d %8.4f %8.4f %8.4f %8.4f %8.4f %10ld %8.2f %s%s%s\n",
-                c.intervals, s.label.c_str(), s.status.c_str(), s.iterations, s.wall_s,
+    std::printf("%6d %-28s %-10s %5d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %10ld %8.2f %s%s%s\n",
+                c.intervals, s.label.c_str(), s.status.c_str(), s.iterations, s.cpu_s, s.wall_s,
                 t.initialize_wall_s, t.symbolic_wall_s, t.numeric_wall_s, t.backsolve_wall_s,
                 t.factor_doubles, t.factor_bytes() / 1e6, s.same_solution ? "yes" : "no",
                 s.note.empty() ? "" : "  ", s.note.c_str());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -140,6 +141,7 @@ SolverSettingResult SolveSetting(const SparsityInput& s, const SparsityCase& c,
   in.problem.llp.scheme = c.scheme;
   solvers::IpoptStatisticsRecorder recorder;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   if (s.identify_file) {
     const std::unique_ptr<formulation::IdentifyProblem> problem = MakeIdentifyProblem(in);
     const std::string method = in.identify.method;
@@ -159,6 +161,7 @@ SolverSettingResult SolveSetting(const SparsityInput& s, const SparsityCase& c,
     r.status = report.status;
     r.x = report.x;
   }
+  r.cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   r.ipopt_stats = recorder.Total();
   r.iterations = r.ipopt_stats.iterations;
   r.solves = static_cast<int>(recorder.solves().size());
@@ -194,7 +197,7 @@ void MeasureSettings(const SparsityInput& s, const SparsityOptions& options,
     SolverSettingResult best;
     for (int k = 0; k < std::max(1, options.repeats); ++k) {
       SolverSettingResult one = SolveSetting(s, r.c, setting);
-      if (k == 0 || one.wall_s < best.wall_s) best = std::move(one);
+      if (k == 0 || one.cpu_s < best.cpu_s) best = std::move(one);
     }
     const SolverSettingResult* base = r.settings.empty() ? &best : &r.settings.front();
     best.max_weight_change = MaxChange(best.weights, base->weights);
@@ -211,8 +214,8 @@ void MeasureSettings(const SparsityInput& s, const SparsityOptions& options,
   // The file's setting unless an eligible one is more than 5 % faster.
   r.recommended = 0;
   for (std::size_t i = 1; i < r.settings.size(); ++i)
-    if (r.settings[i].eligible && r.settings[i].wall_s < 0.95 * r.settings[0].wall_s &&
-        r.settings[i].wall_s < r.settings[r.recommended].wall_s)
+    if (r.settings[i].eligible && r.settings[i].cpu_s < 0.95 * r.settings[0].cpu_s &&
+        r.settings[i].cpu_s < r.settings[r.recommended].cpu_s)
       r.recommended = static_cast<int>(i);
 }
 
@@ -230,7 +233,7 @@ void Summarise(SparsityResult& result) {
           ok = false;
           break;
         }
-        log_sum += std::log(c.settings[i].wall_s / c.settings[0].wall_s);
+        log_sum += std::log(c.settings[i].cpu_s / c.settings[0].cpu_s);
       }
       const double ratio = std::exp(log_sum / static_cast<double>(result.cases.size()));
       if (ok && ratio < 0.95 && ratio < best_ratio) best_ratio = ratio, best = i;
@@ -252,7 +255,7 @@ void Summarise(SparsityResult& result) {
         if (y > 0) series[figure].first.push_back(c.c.intervals), series[figure].second.push_back(y);
       };
       if (!c.settings.empty()) {
-        add("solve_s", c.settings[0].wall_s);
+        add("solve_cpu_s", c.settings[0].cpu_s);
         add("factor_entries", static_cast<double>(c.settings[0].ipopt_stats.factor_doubles));
         add("factor_bytes", c.settings[0].ipopt_stats.factor_bytes());
       }

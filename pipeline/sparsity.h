@@ -14,7 +14,8 @@
 // solves of the user's problem — the identification as `invoc identify` solves it for an
 // identify file (its method; every Ipopt solve of it summed), the forward problem for a solve
 // file — with Ipopt's own timing split (solvers/ipopt_statistics.h) and MUMPS's factor size.
-// The recommendation: the fastest setting (wall time of the solve, best of `repeats`) whose
+// The recommendation: the fastest setting (CPU time of the solve, best of `repeats`: on a shared
+// machine wall time follows the load) whose
 // status is the file's setting's and whose solution is the same (weights within 1e-6 for an
 // identify file, the primal point within 1e-6·max(1, ‖x‖∞) for a solve file); the file's own
 // setting unless another is more than 5 % faster (the spread of repeated timings on a shared
@@ -22,7 +23,7 @@
 // of its time ratio to the file's setting.
 //
 // Growth: over the cases of one scheme with ≥ 2 distinct N, each figure y (the file's setting's
-// solve time, MUMPS's factor entries and bytes, nnz(L) under AMD) is fitted as y = c·N^p by
+// solve CPU time, MUMPS's factor entries and bytes, nnz(L) under AMD) is fitted as y = c·N^p by
 // least squares on log y = log c + p log N (FitGrowth).
 #ifndef INVOC_PIPELINE_SPARSITY_H_
 #define INVOC_PIPELINE_SPARSITY_H_
@@ -76,7 +77,8 @@ struct SolverSettingResult {
   std::string status;
   int iterations = 0;  ///< summed over the Ipopt solves of the problem
   int solves = 0;      ///< Ipopt solves (identify's kkt: the lower level and the KKT steps)
-  double wall_s = 0.0; ///< the problem's solve, wall clock (best of the repeats)
+  double wall_s = 0.0; ///< the problem's solve, wall clock (of the kept repeat)
+  double cpu_s = 0.0;  ///< the process's CPU time over the solve; the repeats' least is kept
   solvers::IpoptSolveStatistics ipopt_stats;  ///< summed over the solves, of that repeat
   std::vector<double> weights;  ///< identify files: the identified weights
   std::vector<double> x;        ///< the solution (identify: the lower level's)
@@ -97,7 +99,7 @@ struct SparsityCaseResult {
 
 /// y ≈ c·N^exponent, fitted on log–log (see the file comment).
 struct GrowthFit {
-  std::string figure;  ///< "solve_s", "factor_entries", "factor_bytes", "amd_nnz_l"
+  std::string figure;  ///< "solve_cpu_s", "factor_entries", "factor_bytes", "kkt_amd_nnz_l"
   std::string scheme;
   std::vector<double> n, y;
   double exponent = 0.0;

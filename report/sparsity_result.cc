@@ -69,6 +69,7 @@ nlohmann::json SettingJson(const pipeline::SolverSettingResult& s) {
   j["iterations"] = s.iterations;
   j["solves"] = s.solves;
   j["wall_s"] = s.wall_s;
+  j["cpu_s"] = s.cpu_s;
   j["ipopt_timing_cpu_s"] = {{"overall", t.overall_cpu_s},
                              {"initialize_iterates", t.initialize_cpu_s},
                              {"symbolic", t.symbolic_cpu_s},
@@ -116,7 +117,7 @@ std::string SparsityRecommendedYaml(const pipeline::SparsityResult& result) {
 
 std::string SolverSettingsCsv(const pipeline::SparsityResult& result) {
   std::string csv =
-      "intervals,scheme,setting,available,status,iterations,solves,wall_s,overall_cpu_s,"
+      "intervals,scheme,setting,available,status,iterations,solves,wall_s,cpu_s,overall_cpu_s,"
       "initialize_cpu_s,symbolic_cpu_s,numeric_cpu_s,backsolve_cpu_s,symbolic_wall_s,"
       "numeric_wall_s,backsolve_wall_s,numeric_factorizations,pivot_order_used,factor_entries,"
       "factor_bytes,max_weight_change,max_x_change,same_solution,eligible,recommended\n";
@@ -126,10 +127,10 @@ std::string SolverSettingsCsv(const pipeline::SparsityResult& result) {
       const solvers::IpoptSolveStatistics& t = s.ipopt_stats;
       char row[1024];
       std::snprintf(row, sizeof row,
-                    "%d,%s,\"%s\",%d,%s,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,"
+                    "%d,%s,\"%s\",%d,%s,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,"
                     "%ld,%.6g,%.3g,%.3g,%d,%d,%d\n",
                     c.c.intervals, core::SchemeName(c.c.scheme), s.label.c_str(), s.available,
-                    s.status.c_str(), s.iterations, s.solves, s.wall_s, t.overall_cpu_s,
+                    s.status.c_str(), s.iterations, s.solves, s.wall_s, s.cpu_s, t.overall_cpu_s,
                     t.initialize_cpu_s, t.symbolic_cpu_s, t.numeric_cpu_s, t.backsolve_cpu_s,
                     t.symbolic_wall_s, t.numeric_wall_s, t.backsolve_wall_s, t.numeric_count,
                     t.pivot_order_used, t.factor_doubles, t.factor_bytes(),
@@ -264,7 +265,7 @@ nlohmann::json SparsityResultJson(const pipeline::SparsityResult& result, const 
                         {"time_ratio_to_file_setting", result.recommended_ratio},
                         {"solver", {{"ipopt", block}}},
                         {"rule",
-                         "fastest setting with the file setting's converged status and the same "
+                         "least CPU time (best of the repeats) with the file setting's converged status and the same "
                          "solution (weights within 1e-6; forward: x within 1e-6·max(1,|x|∞)), "
                          "geometric mean of time ratios over the cases, kept only when > 5 % "
                          "faster"}};
@@ -352,14 +353,14 @@ void WriteSparsityResult(const std::filesystem::path& dir, const pipeline::Spars
     std::vector<std::vector<std::string>> rows;
     for (const auto& st : c.settings) {
       const solvers::IpoptSolveStatistics& t = st.ipopt_stats;
-      rows.push_back({st.label, st.status, std::to_string(st.iterations), Cell(st.wall_s),
+      rows.push_back({st.label, st.status, std::to_string(st.iterations), Cell(st.cpu_s),
                       Cell(t.symbolic_wall_s), Cell(t.numeric_wall_s), Cell(t.backsolve_wall_s),
                       Cell(t.initialize_wall_s), std::to_string(t.factor_doubles),
                       Cell(t.factor_bytes() / 1e6), st.eligible ? "yes" : "no", st.note});
     }
     if (!rows.empty())
       page.Table("solver settings, " + c.solved_problem + " (wall s; Ipopt's timing statistics)",
-                 {"setting", "status", "iterations", "solve s", "symbolic s", "numeric s",
+                 {"setting", "status", "iterations", "solve CPU s", "symbolic s", "numeric s",
                   "back-solve s", "initialise s", "factor entries", "factor MB", "eligible",
                   "note"},
                  rows);
