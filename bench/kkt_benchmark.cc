@@ -10,7 +10,8 @@
 // Levers (issue 22), each a variant of the whole identification with other KKT-NLP options:
 // *Amd: mumps_pivot_order 0 (AMD) instead of invoc's default 3 (SCOTCH), whose analysis costs
 // 10-40x AMD's on these matrices; *NoLsq: constr_mult_init_max 0 (the KKT NLP's constraint
-// multipliers start at 0 instead of Ipopt's least-squares estimate).
+// multipliers start at 0 instead of Ipopt's least-squares estimate), in both solves; *NoLsqKkt:
+// the same in the KKT NLP's solve alone.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -143,11 +144,12 @@ void Hessian(benchmark::State& state, bool b2) {
 /// `extra` Ipopt options for both solves.
 void Identify(benchmark::State& state, formulation::IdentifyProblem& p,
               const solvers::KktBuilder& build, bool report,
-              const std::map<std::string, std::string>& extra = {}) {
+              const std::map<std::string, std::string>& extra = {}, bool upper_only = false) {
   solvers::IpoptSolverOptions o = Tol();
   for (const auto& [k, v] : extra) o.ipopt[k] = v;
   solvers::IpoptStatisticsRecorder recorder;
-  const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build, o, o);
+  const auto r = solvers::SolveBilevelKkt(p.reaching().transcription().nlp(), build,
+                                          upper_only ? Tol() : o, o);
   if (report) {
     const solvers::IpoptSolveStatistics t = recorder.Total();
     state.counters["ipopt_init_s"] = t.initialize_wall_s;
@@ -169,7 +171,8 @@ void Identify(benchmark::State& state, formulation::IdentifyProblem& p,
 }
 
 /// The whole process: set-up and identification.
-void Whole(benchmark::State& state, bool b2, const std::map<std::string, std::string>& extra = {}) {
+void Whole(benchmark::State& state, bool b2, const std::map<std::string, std::string>& extra = {},
+           bool upper_only = false) {
   const int n = static_cast<int>(state.range(0));
   Data(b2);
   for (auto _ : state) {
@@ -178,7 +181,7 @@ void Whole(benchmark::State& state, bool b2, const std::map<std::string, std::st
              [&](const std::vector<double>& x, const std::vector<double>& l) {
                return std::static_pointer_cast<core::Nlp>(problem->BuildKkt(x, l));
              },
-             true, extra);
+             true, extra, upper_only);
   }
 }
 
@@ -208,6 +211,12 @@ void BM_B1InverseWholeAmd(benchmark::State& s) { Whole(s, false, {{"mumps_pivot_
 void BM_B1InverseWholeNoLsq(benchmark::State& s) {
   Whole(s, false, {{"constr_mult_init_max", "0"}});
 }
+void BM_B1InverseWholeNoLsqKkt(benchmark::State& s) {
+  Whole(s, false, {{"constr_mult_init_max", "0"}}, true);
+}
+void BM_B2InverseWholeNoLsqKkt(benchmark::State& s) {
+  Whole(s, true, {{"constr_mult_init_max", "0"}}, true);
+}
 void BM_B2InverseWholeAmd(benchmark::State& s) { Whole(s, true, {{"mumps_pivot_order", "0"}}); }
 void BM_B2InverseWholeNoLsq(benchmark::State& s) { Whole(s, true, {{"constr_mult_init_max", "0"}}); }
 void BM_B2InverseSetup(benchmark::State& s) { Setup(s, true); }
@@ -223,12 +232,15 @@ BENCHMARK(BM_B1InverseHessian)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMic
 BENCHMARK(BM_B1InverseWhole)->Arg(25)->Arg(50)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseWholeAmd)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseWholeNoLsq)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseWholeNoLsqKkt)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseSweepRun)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B2InverseSetup)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_B2InverseHessian)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_B2InverseWhole)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_B2InverseWholeAmd)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_B2InverseWholeNoLsq)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK(BM_B2InverseWholeNoLsqKkt)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 BENCHMARK(BM_B2InverseSweepRun)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
 
