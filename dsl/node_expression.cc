@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/expression_scanner.h"
 #include "dsl/yaml_error.h"
 
 namespace invoc::dsl {
@@ -95,9 +96,9 @@ class SymbolTable {
   costs::ArmSymbols& arm_;
 };
 
-class Parser {
+class Parser : ExpressionScanner {
  public:
-  Parser(const std::string& text, SymbolTable& table) : s_(text), table_(table) {}
+  Parser(const std::string& text, SymbolTable& table) : ExpressionScanner(text), table_(table) {}
 
   Expr Parse() {
     if (s_.size() > kMaxExpressionLength)
@@ -117,32 +118,9 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void Fail(const std::string& msg) const {
-    const std::string quoted = s_.size() <= 60 ? s_ : s_.substr(0, 57) + "...";
-    throw ExpressionError("in expression '" + quoted + "': " + msg,
-                          static_cast<int>(std::min(pos_, s_.size())));
-  }
   [[noreturn]] void FailAt(std::size_t at, const std::string& msg) {
     pos_ = at;
     Fail(msg);
-  }
-  void Skip() {
-    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
-  }
-  bool Eat(char c) {
-    Skip();
-    if (pos_ < s_.size() && s_[pos_] == c) {
-      ++pos_;
-      return true;
-    }
-    return false;
-  }
-  bool AtPrimary() {
-    Skip();
-    if (pos_ >= s_.size()) return false;
-    const char c = s_[pos_];
-    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '(' ||
-           std::isdigit(static_cast<unsigned char>(c)) || c == '.';
   }
   static std::string Size(const ExprVector& v) {
     return v.size() == 1 ? "a scalar" : "a vector of " + std::to_string(v.size());
@@ -385,9 +363,7 @@ class Parser {
   }
 
   static constexpr int kMaxDepth = 200;
-  const std::string& s_;
   SymbolTable& table_;
-  std::size_t pos_ = 0;
   int depth_ = 0;
 };
 

@@ -6,15 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "dsl/expression_scanner.h"
 #include "dsl/yaml_error.h"
 
 namespace invoc::dsl {
 namespace {
 
-class Parser {
+class Parser : ExpressionScanner {
  public:
   Parser(const std::string& text, const std::map<std::string, double>& vars)
-      : s_(text), vars_(vars) {}
+      : ExpressionScanner(text), vars_(vars) {}
 
   double Parse() {
     const double v = Expr();
@@ -24,30 +25,6 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void Fail(const std::string& msg) const {
-    // A hostile expression may be megabytes long: quote at most 60 characters of it.
-    const std::string quoted = s_.size() <= 60 ? s_ : s_.substr(0, 57) + "...";
-    throw ExpressionError("in expression '" + quoted + "': " + msg, static_cast<int>(pos_));
-  }
-  void Skip() {
-    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
-  }
-  bool Eat(char c) {
-    Skip();
-    if (pos_ < s_.size() && s_[pos_] == c) {
-      ++pos_;
-      return true;
-    }
-    return false;
-  }
-  bool AtPrimary() {
-    Skip();
-    if (pos_ >= s_.size()) return false;
-    const char c = s_[pos_];
-    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '(' ||
-           std::isdigit(static_cast<unsigned char>(c)) || c == '.';
-  }
-
   double Expr() {
     double v = Term();
     for (;;) {
@@ -123,9 +100,7 @@ class Parser {
   }
 
   static constexpr int kMaxDepth = 200;
-  const std::string& s_;
   const std::map<std::string, double>& vars_;
-  std::size_t pos_ = 0;
   int depth_ = 0;
 };
 
