@@ -10,12 +10,14 @@
 // stationarity residual and the lower-level range check), trajectory.csv of the identified
 // motion, paths.svg (recorded vs computed paths, Fig. 6) and single_terms.svg (Fig. 7).
 // Exit status 0 solved, 1 not converged (files written, from the last iterate), 2 bad input.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "app/command.h"
 #include "pipeline/identify_input.h"
@@ -37,6 +39,10 @@ struct IdentifyOptions {
   std::string method;  ///< "" : identify.method of the file
   bool quiet = false;
   double resample_dt = 0.0;  ///< --resample: > 0 also trajectory_uniform.csv
+  int bootstrap = 0;         ///< --bootstrap R (0: none)
+  unsigned long long bootstrap_seed = 1;
+  int bootstrap_jobs = 0;  ///< 0: the machine's hardware threads
+  bool bootstrap_resume = false;
   SolveLimits limits;
 };
 
@@ -51,6 +57,17 @@ int RunIdentify(const IdentifyOptions& opts) {
   ro.quiet = opts.quiet;
   ro.resample_dt = opts.resample_dt;
   ro.out = OutputPath(opts.out, opts.file);
+  if (opts.bootstrap > 0) {
+    pipeline::BootstrapOptions b;
+    b.replicas = opts.bootstrap;
+    b.seed = opts.bootstrap_seed;
+    b.jobs = opts.bootstrap_jobs > 0
+                    ? opts.bootstrap_jobs
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    b.journal = (ro.out / "bootstrap.jsonl").string();
+    b.resume = opts.bootstrap_resume;
+    ro.bootstrap = b;
+  }
   std::unique_ptr<OutputFolder> folder;
   try {
     pipeline::IdentifyInput input = pipeline::LoadIdentifyInput(opts.file, opts.method);
@@ -62,7 +79,7 @@ int RunIdentify(const IdentifyOptions& opts) {
     folder = OpenOutputFolder("identify", ro.out, InputFilesOf(input.spec),
                               {"result.json", "trajectory.csv", "trajectory_uniform.csv", "paths.svg",
                                "single_terms.svg", "weights.svg", "convergence.svg",
-                               "report.html"});
+                               "report.html", "bootstrap.jsonl"});
     if (!folder) return kExitBadInput;
     const IdentifyRunSummary s = RunIdentification(input, ro);
     if (s.status == solvers::status::kInterrupted) {
@@ -102,6 +119,20 @@ void RegisterIdentifyCommand(CommandRegistry& registry) {
       ->check(CLI::IsMember({"kkt", "nested", "nested-gradient"}));
   AddSolveLimitOptions(cmd, &opts.limits, true);
   AddResampleOption(cmd, &opts.resample_dt);
+  cmd->add_option("--bootstrap", opts.bootstrap,
+                  "after the identification, re-identify R replicas of the identified motion "
+                  "with fresh tracker noise and report their spread beside the linearised "
+                  "region (result.json weight_bootstrap; docs/method.md)")
+      ->check(CLI::Range(2, 100000))
+      ->type_name("R");
+  cmd->add_option("--bootstrap-seed", opts.bootstrap_seed,
+                  "replica r draws its noise from seed + r (default 1)");
+  cmd->add_option("--bootstrap-jobs", opts.bootstrap_jobs,
+                  "worker processes for the replicas (default: the machine's hardware threads)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--bootstrap-resume", opts.bootstrap_resume,
+                "keep the replicas of OUT/bootstrap.jsonl (an interrupted bootstrap of the same "
+                "identification) and run the rest");
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "

@@ -77,6 +77,17 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   for (std::size_t i = 0; i < r.identifiability.weak_direction.size(); ++i)
     std::printf(" %s %+.3f", names[i].c_str(), r.identifiability.weak_direction[i]);
   std::printf("\n");
+  const pipeline::WeightUncertainty& u = r.weight_uncertainty;
+  if (u.ok)
+    for (const pipeline::WeightDirection& d : u.directions)
+      std::printf("weights: %s%s\n", d.text.c_str(), d.identifiable ? "" : "  (not identifiable)");
+  if (r.bootstrap) {
+    const pipeline::WeightBootstrap& b = *r.bootstrap;
+    std::printf("bootstrap: %d/%d replicas converged in %.2f s; sd bootstrap/linearised:",
+                b.converged, b.replicas, b.total_s);
+    for (double ratio : b.sd_ratio) std::printf(" %.2f", ratio);
+    std::printf("\n");
+  }
   PrintLimits(r);
   for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
   std::printf("%s: %d   objective: %.10g\n", r.count_word.c_str(), report.iterations,
@@ -114,6 +125,7 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   options.file = ro.file;
   options.recording_name = ro.recording_name;
   options.started = ro.started;
+  options.bootstrap = ro.bootstrap;
   // Warnings are printed by the summary, after the identifiability line.
   ProgressPrinter::Options po;
   po.print_warnings = false;
@@ -128,8 +140,10 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   if (!rmsd.empty()) plausibility.push_back(rmsd);
   r.warnings.insert(r.warnings.begin(), plausibility.begin(), plausibility.end());
   printer.Flush();  // the solve's last iteration, when it was not printed
-  const std::vector<std::string> written =
+  std::vector<std::string> written =
       report::WriteIdentifyResult(ro.out, input, r, ro.resample_dt);
+  if (r.bootstrap && ro.bootstrap && !ro.bootstrap->journal.empty())
+    written.push_back("bootstrap.jsonl");
   if (!ro.quiet) PrintSummary(input, r, ro.out, written);
 
   IdentifyRunSummary summary;

@@ -8,12 +8,14 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "pipeline/identify_input.h"
+#include "pipeline/weight_uncertainty.h"
 
 namespace invoc::app {
 
@@ -23,6 +25,8 @@ struct IdentifyRunOptions {
   std::filesystem::path out;   ///< the output folder (created)
   bool quiet = false;          ///< print nothing
   double resample_dt = 0.0;    ///< > 0: also trajectory_uniform.csv at this step (s)
+  /// --bootstrap R: the parametric bootstrap after the identification.
+  std::optional<pipeline::BootstrapOptions> bootstrap;
   /// Start of the command, for timing.total_s (loading included).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };

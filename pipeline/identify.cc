@@ -11,6 +11,7 @@
 
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
+#include "pipeline/weight_bootstrap.h"
 #include "solvers/solve_status.h"
 
 namespace invoc::pipeline {
@@ -189,6 +190,28 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   SingleTerms(*problem, solver_options, &r);
   r.timing.single_terms_s = Seconds(t_single, Clock::now());
 
+  // The parametric bootstrap, when asked for: the check of the linearised region.
+  std::vector<std::string> bootstrap_warnings;
+  if (options.bootstrap) {
+    const Clock::time_point t_boot = Clock::now();
+    if (r.weight_uncertainty.ok) {
+      char line[160];
+      std::snprintf(line, sizeof line,
+                    "%d replicas of the identified motion with fresh noise (hand %.3g mm), "
+                    "%d worker%s",
+                    options.bootstrap->replicas, r.weight_uncertainty.hand_noise_mm,
+                    options.bootstrap->jobs, options.bootstrap->jobs == 1 ? "" : "s");
+      observer.OnStage("bootstrap", line);
+      r.bootstrap = BootstrapWeights(in, r, *options.bootstrap, observer);
+      bootstrap_warnings = BootstrapWarnings(*r.bootstrap, r.weight_uncertainty);
+    } else {
+      r.bootstrap_error = "the linearised region is not available (" +
+                          r.weight_uncertainty.error + ")";
+      bootstrap_warnings.push_back("bootstrap not run: " + r.bootstrap_error);
+    }
+    r.timing.bootstrap_s = Seconds(t_boot, Clock::now());
+  }
+
   r.term_values = reaching.NormalizedTermValues(r.x.data());
   r.references = reaching.references();
   r.start_q = reaching.start_q();
@@ -203,6 +226,7 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
                     r.identifiability.warnings.end());
   r.warnings.insert(r.warnings.end(), r.weight_uncertainty.warnings.begin(),
                     r.weight_uncertainty.warnings.end());
+  r.warnings.insert(r.warnings.end(), bootstrap_warnings.begin(), bootstrap_warnings.end());
   for (const std::string& w : r.warnings) observer.OnWarning(w);
   r.timing.total_s = Seconds(options.started, Clock::now());
   return r;

@@ -12,6 +12,7 @@
 #define INVOC_PIPELINE_IDENTIFY_H_
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct IdentifyOptions {
   /// against the method's table (an unknown option or a value out of range throws
   /// std::invalid_argument).
   MethodOptions method_options;
+  /// A parametric bootstrap of the weights after the identification (pipeline/weight_bootstrap.h;
+  /// needs the linearised region); none when empty.
+  std::optional<BootstrapOptions> bootstrap;
   /// When the command began, for timing.total_s (loading included).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
@@ -47,6 +51,7 @@ struct IdentifyTiming {
   double identifiability_s = 0.0;
   double single_terms_s = 0.0;
   double weight_uncertainty_s = 0.0;   ///< the weights' confidence region
+  double bootstrap_s = 0.0;            ///< the parametric bootstrap (when asked for)
 };
 
 struct IdentifyResult {
@@ -88,6 +93,10 @@ struct IdentifyResult {
   /// The weights' linearised confidence region under the tracker noise (identify.noise, or
   /// estimated): ok = false with its reason when it could not be computed.
   WeightUncertainty weight_uncertainty;
+  /// The bootstrap cloud when IdentifyOptions::bootstrap asked for one and the region was
+  /// available (else bootstrap_error says why not).
+  std::optional<WeightBootstrap> bootstrap;
+  std::string bootstrap_error;
   /// range_warnings, then the identifiability report's warnings (each also sent to
   /// Observer::OnWarning).
   std::vector<std::string> warnings;

@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <random>
 #include <stdexcept>
 
 #include "formulation/recording_smoothing.h"
+#include "solvers/sweep.h"
 
 namespace invoc::pipeline {
 namespace {
@@ -27,50 +30,161 @@ std::array<double, 3> MotionAt(const formulation::Motion& m, const std::string& 
   return out;
 }
 
+// One replica: the identified motion at the recording's times with fresh noise, identified again.
+struct Replica {
+  bool converged = false;
+  std::string status;
+  double objective = std::nan("");
+  std::vector<double> weights;
+  double seconds = 0.0;
+};
+
+Replica RunReplica(const IdentifyInput& in, const IdentifyResult& r, std::uint64_t seed,
+                   const solvers::IpoptSolverOptions& solver_options,
+                   const MethodOptions& method_options) {
+  const auto started = std::chrono::steady_clock::now();
+  const WeightUncertainty& u = r.weight_uncertainty;
+  const auto& t = in.recording.t;
+  const double t0 = t.front(), span = t.back() - t.front();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> hand(0.0, 1e-3 * u.hand_noise_mm);
+  std::normal_distribution<double> elbow(0.0, 1e-3 * u.elbow_noise_mm);
+  IdentifyInput replica = in;
+  models::Recording& rec = replica.recording;
+  rec.hand_before.clear();
+  rec.hand_after.clear();
+  rec.elbow_before.clear();
+  rec.elbow_after.clear();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = (t[i] - t0) / span;
+    rec.hand[i] = MotionAt(r.motion, "hand", s);
+    for (double& v : rec.hand[i]) v += hand(rng);
+    if (in.problem.use_elbow) {
+      rec.elbow[i] = MotionAt(r.motion, "elbow", s);
+      for (double& v : rec.elbow[i]) v += elbow(rng);
+    }
+  }
+  replica.smoothed = formulation::SmoothRecording(
+      rec, {in.identify.smoothing, in.identify.smoothing_rest_ends});
+  replica.problem.data = replica.smoothed;
+  std::unique_ptr<formulation::IdentifyProblem> problem = MakeIdentifyProblem(replica);
+  std::unique_ptr<MethodSession> session =
+      MakeMethodSession(r.method, *problem, solver_options, method_options);
+  const MethodResult m = session->Solve(in.initial_weights, SilentObserver());
+  Replica out;
+  out.converged = m.converged && m.weights.size() == r.weights.size();
+  out.status = m.report.status;
+  out.objective = m.report.objective;
+  if (out.converged) out.weights = m.weights;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
 }  // namespace
 
 WeightBootstrap BootstrapWeights(const IdentifyInput& in, const IdentifyResult& r,
-                                 const BootstrapOptions& options) {
+                                 const BootstrapOptions& options, Observer& observer) {
   const WeightUncertainty& u = r.weight_uncertainty;
   if (!u.ok) throw std::invalid_argument("bootstrap: the linearised region is not available (" +
                                          u.error + ")");
+  if (options.replicas < 2)
+    throw std::invalid_argument("bootstrap: needs at least 2 replicas, not " +
+                                std::to_string(options.replicas));
+  if (options.jobs < 1)
+    throw std::invalid_argument("bootstrap: needs at least 1 worker, not " +
+                                std::to_string(options.jobs));
   const auto started = std::chrono::steady_clock::now();
   const int k = static_cast<int>(r.weights.size());
   WeightBootstrap b;
   b.replicas = options.replicas;
-  const auto& t = in.recording.t;
-  const double t0 = t.front(), span = t.back() - t.front();
+  b.seed = options.seed;
+  b.jobs = std::min(options.jobs, options.replicas);
   const solvers::IpoptSolverOptions solver_options = dsl::MakeSolverOptions(in.spec);
   const MethodOptions method_options = MethodOptionsFromSpec(r.method, in.identify);
-  for (int rep = 0; rep < options.replicas; ++rep) {
-    std::mt19937_64 rng(options.seed + static_cast<std::uint64_t>(rep));
-    std::normal_distribution<double> hand(0.0, 1e-3 * u.hand_noise_mm);
-    std::normal_distribution<double> elbow(0.0, 1e-3 * u.elbow_noise_mm);
-    IdentifyInput replica = in;
-    models::Recording& rec = replica.recording;
-    rec.hand_before.clear();
-    rec.hand_after.clear();
-    rec.elbow_before.clear();
-    rec.elbow_after.clear();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double s = (t[i] - t0) / span;
-      rec.hand[i] = MotionAt(r.motion, "hand", s);
-      for (double& v : rec.hand[i]) v += hand(rng);
-      if (in.problem.use_elbow) {
-        rec.elbow[i] = MotionAt(r.motion, "elbow", s);
-        for (double& v : rec.elbow[i]) v += elbow(rng);
-      }
+
+  // The replicas as the runs of a sweep (solvers/sweep.h): every run starts from the input's
+  // initial weights, run i identifies replica i. Forked worker processes, not threads: Debian's
+  // sequential MUMPS cannot factorise in two threads at once.
+  class Worker : public solvers::SweepWorker {
+   public:
+    Worker(const IdentifyInput& in, const IdentifyResult& r, std::uint64_t seed,
+           const solvers::IpoptSolverOptions& so, const MethodOptions& mo)
+        : in_(in), r_(r), seed_(seed), so_(so), mo_(mo) {}
+    solvers::SweepRun Run(int index, const std::vector<double>&) override {
+      const Replica one =
+          RunReplica(in_, r_, seed_ + static_cast<std::uint64_t>(index), so_, mo_);
+      solvers::SweepRun run;
+      run.index = index;
+      run.status = one.status;
+      run.success = one.converged;
+      run.objective = one.objective;
+      run.final_weights = one.weights;
+      run.seconds = one.seconds;
+      return run;
     }
-    replica.smoothed = formulation::SmoothRecording(
-        rec, {in.identify.smoothing, in.identify.smoothing_rest_ends});
-    replica.problem.data = replica.smoothed;
-    std::unique_ptr<formulation::IdentifyProblem> problem = MakeIdentifyProblem(replica);
-    std::unique_ptr<MethodSession> session =
-        MakeMethodSession(r.method, *problem, solver_options, method_options);
-    const MethodResult m = session->Solve(in.initial_weights, SilentObserver());
-    if (!m.converged || static_cast<int>(m.weights.size()) != k) continue;
+
+   private:
+    const IdentifyInput& in_;
+    const IdentifyResult& r_;
+    std::uint64_t seed_;
+    solvers::IpoptSolverOptions so_;
+    MethodOptions mo_;
+  };
+  const std::vector<std::vector<double>> starts(options.replicas, in.initial_weights);
+  solvers::SweepOptions sweep;
+  sweep.jobs = b.jobs;
+  sweep.parallelism = solvers::SweepParallelism::kProcesses;
+  sweep.results_path = options.journal;
+  sweep.resume = options.resume && !options.journal.empty();
+  sweep.overwrite = !sweep.resume;
+  // The journal belongs to this bootstrap: the identified weights (the replicas are of their
+  // motion), the noise, the seed and the method.
+  char identity[512];
+  std::snprintf(identity, sizeof identity,
+                "{\"bootstrap_seed\": %llu, \"hand_noise_mm\": %.17g, \"elbow_noise_mm\": %.17g, "
+                "\"method\": \"%s\", \"weights\": [",
+                static_cast<unsigned long long>(options.seed), u.hand_noise_mm, u.elbow_noise_mm,
+                r.method.c_str());
+  sweep.identity = identity;
+  for (int i = 0; i < k; ++i) {
+    char w[32];
+    std::snprintf(w, sizeof w, "%s%.17g", i ? ", " : "", r.weights[i]);
+    sweep.identity += w;
+  }
+  sweep.identity += "]}";
+  sweep.on_finished = [&](const solvers::SweepRun& run) {
+    RunEvent ev;
+    ev.index = run.index;
+    ev.total = options.replicas;
+    ev.status = run.status;
+    ev.objective = run.objective;
+    ev.seconds = run.seconds;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "bootstrap replica %d/%d: %s", run.index + 1,
+                  options.replicas, run.status.c_str());
+    ev.detail = buf;
+    if (run.success) {
+      ev.detail += ", w =";
+      for (double w : run.final_weights)
+        std::snprintf(buf, sizeof buf, " %.4f", w), ev.detail += buf;
+    }
+    std::snprintf(buf, sizeof buf, " (%.2f s)", run.seconds);
+    ev.detail += buf;
+    observer.OnRun(ev);
+  };
+  const solvers::SweepOutcome outcome = solvers::RunSweep(
+      starts,
+      [&](int) {
+        return std::make_unique<Worker>(in, r, options.seed, solver_options, method_options);
+      },
+      sweep);
+  b.interrupted = outcome.interrupt_signal != 0;
+  b.resumed = outcome.resumed;
+  // The cloud in replica order (the same for any number of workers).
+  for (const solvers::SweepRun& run : outcome.runs) {
+    if (!run.success || static_cast<int>(run.final_weights.size()) != k) continue;
     ++b.converged;
-    b.weights.push_back(m.weights);
+    b.weights.push_back(run.final_weights);
   }
   b.mean.assign(k, 0.0);
   b.covariance.assign(k, std::vector<double>(k, 0.0));
@@ -90,6 +204,29 @@ WeightBootstrap BootstrapWeights(const IdentifyInput& in, const IdentifyResult& 
   }
   b.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return b;
+}
+
+std::vector<std::string> BootstrapWarnings(const WeightBootstrap& b, const WeightUncertainty& u) {
+  std::vector<std::string> out;
+  char line[320];
+  if (b.converged < 0.9 * b.replicas) {
+    std::snprintf(line, sizeof line,
+                  "bootstrap: only %d of %d replicas converged%s; the cloud is of those",
+                  b.converged, b.replicas, b.interrupted ? " (interrupted)" : "");
+    out.push_back(line);
+  }
+  for (std::size_t d = 0; d < b.sd_ratio.size() && d < u.directions.size(); ++d) {
+    const double ratio = b.sd_ratio[d];
+    if (!std::isfinite(ratio) || (ratio >= 0.5 && ratio <= 2.0)) continue;
+    std::snprintf(line, sizeof line,
+                  "bootstrap: along direction %zu (%s) the replicas spread %.3g (sd), %.2f x the "
+                  "linearised %.3g: the linearisation does not describe this identification; "
+                  "read the bootstrap's interval",
+                  d + 1, u.directions[d].text.c_str(), b.direction_sd[d], ratio,
+                  u.directions[d].sd);
+    out.push_back(line);
+  }
+  return out;
 }
 
 }  // namespace invoc::pipeline

@@ -4,8 +4,13 @@
 // says and identified again with the input's method from the same initial weights; the cloud's
 // covariance next to the linearised one, along the region's own directions.
 //
-// Sequential, in-process: each replica builds its own identify problem (the recording is part of
-// it), so R replicas cost R set-ups and R identifications. Never prints, never writes files.
+// The replicas are the runs of a sweep (solvers/sweep.h): `threads` forked worker processes, a
+// journal that a later call resumes, Ctrl-C handled as a sweep handles it (the finished replicas
+// kept, `interrupted`). Each replica builds its own identify problem (the recording is part of
+// it), so R replicas cost R set-ups and R identifications, shared among the workers. Replica r
+// draws its noise from its own generator (seed + r), so the cloud is the same for any number of
+// workers. Never prints, never writes files but the journal; each finished replica is an OnRun
+// event on the calling thread.
 #ifndef INVOC_PIPELINE_WEIGHT_BOOTSTRAP_H_
 #define INVOC_PIPELINE_WEIGHT_BOOTSTRAP_H_
 
@@ -14,31 +19,25 @@
 #include <vector>
 
 #include "pipeline/identify.h"
+#include "pipeline/observer.h"
 
 namespace invoc::pipeline {
 
-struct BootstrapOptions {
-  int replicas = 100;
-  std::uint64_t seed = 1;  ///< replica r draws from std::mt19937_64(seed + r)
-};
-
-struct WeightBootstrap {
-  int replicas = 0;
-  int converged = 0;                         ///< replicas whose identification converged
-  std::vector<std::vector<double>> weights;  ///< per converged replica
-  std::vector<double> mean;
-  std::vector<std::vector<double>> covariance;  ///< k × k, of the converged replicas
-  /// Per direction of the linearised region (IdentifyResult::weight_uncertainty.directions):
-  /// the cloud's standard deviation along it, and its ratio to the linearised sd.
-  std::vector<double> direction_sd;
-  std::vector<double> sd_ratio;
-  double total_s = 0.0;
-};
+// BootstrapOptions and WeightBootstrap are in pipeline/weight_uncertainty.h (IdentifyResult
+// carries the bootstrap when IdentifyOptions::bootstrap asks for one).
 
 /// The bootstrap around an identification `r` of `in` (r.weight_uncertainty must be ok: its σ
 /// and directions are used). Throws std::invalid_argument when it is not.
+/// Throws std::invalid_argument too for replicas < 2 or jobs < 1.
 WeightBootstrap BootstrapWeights(const IdentifyInput& in, const IdentifyResult& r,
-                                 const BootstrapOptions& options);
+                                 const BootstrapOptions& options,
+                                 Observer& observer = SilentObserver());
+
+/// Warnings where the cloud contradicts the linearised region: fewer than 90 % of the replicas
+/// converged, or a direction's bootstrap sd outside [0.5, 2] × the linearised one (beyond the
+/// sampling error of an sd from R ≥ 20 draws, ±32 % at 2 standard errors, and the
+/// linearisation's own 1.2× measured on synthetic data: docs/method.md).
+std::vector<std::string> BootstrapWarnings(const WeightBootstrap& b, const WeightUncertainty& u);
 
 }  // namespace invoc::pipeline
 

@@ -20,6 +20,7 @@
 #ifndef INVOC_PIPELINE_WEIGHT_UNCERTAINTY_H_
 #define INVOC_PIPELINE_WEIGHT_UNCERTAINTY_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,34 @@ WeightUncertainty AnalyzeWeightUncertainty(formulation::IdentifyProblem& problem
                                            const std::vector<double>& x,
                                            const WeightUncertaintyOptions& options,
                                            const std::vector<double>& weak_direction = {});
+
+/// The parametric bootstrap's options and cloud (pipeline/weight_bootstrap.h).
+struct BootstrapOptions {
+  int replicas = 100;
+  std::uint64_t seed = 1;  ///< replica r draws from std::mt19937_64(seed + r)
+  int jobs = 1;            ///< worker processes (1: the replicas run in this process)
+  /// The replicas' journal (a sweep's results.jsonl, solvers/sweep.h); "" for none. With
+  /// `resume`, the replicas it holds are kept and the rest run.
+  std::string journal;
+  bool resume = false;
+};
+
+struct WeightBootstrap {
+  int replicas = 0;
+  int converged = 0;                         ///< replicas whose identification converged
+  std::vector<std::vector<double>> weights;  ///< per converged replica
+  std::vector<double> mean;
+  std::vector<std::vector<double>> covariance;  ///< k × k, of the converged replicas
+  /// Per direction of the linearised region (IdentifyResult::weight_uncertainty.directions):
+  /// the cloud's standard deviation along it, and its ratio to the linearised sd.
+  std::vector<double> direction_sd;
+  std::vector<double> sd_ratio;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  bool interrupted = false;  ///< Ctrl-C stopped it before every replica ran
+  int resumed = 0;           ///< replicas read back from the journal
+  double total_s = 0.0;
+};
 
 }  // namespace invoc::pipeline
 

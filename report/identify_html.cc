@@ -106,7 +106,8 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   page->Figure("identified weights", WeightsSvg(r.terms, r.weights, title));
   // Three terms: the simplex with the estimate and its 95 % region (weights.svg).
   const std::string ternary =
-      WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region");
+      WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region",
+                        r.bootstrap ? &*r.bootstrap : nullptr);
   if (!ternary.empty())
     page->Figure("the weights on the simplex with their linearised 95 % region (weights.svg)",
                  ternary);
@@ -119,6 +120,8 @@ void AddIdentifySections(HtmlReport* page, const pipeline::IdentifyInput& in,
   // The analyses last: long tables, read after the figures.
   if (uncertainty.is_object() && !uncertainty.empty())
     page->KeyValues("weight uncertainty", JsonRows(uncertainty));
+  if (result.contains("weight_bootstrap"))
+    page->KeyValues("parametric bootstrap", JsonRows(result["weight_bootstrap"]));
   if (result.contains("identifiability"))
     page->KeyValues("identifiability", JsonRows(result["identifiability"]));
 }

@@ -143,6 +143,12 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   result["identifiability"] = IdentifiabilityJson(r.identifiability);
   if (!r.identifiability_ok) result["identifiability"]["status"] = "failed";
   result["weight_uncertainty"] = WeightUncertaintyJson(r.weight_uncertainty);
+  if (r.bootstrap) {
+    result["weight_bootstrap"] = WeightBootstrapJson(*r.bootstrap, r.weight_uncertainty);
+    result["timing"]["bootstrap_s"] = r.timing.bootstrap_s;
+  } else if (!r.bootstrap_error.empty()) {
+    result["weight_bootstrap"] = {{"status", "not run"}, {"reason", r.bootstrap_error}};
+  }
   result["warnings"] = r.warnings;
   result["model"] = in.model.name;
   result["scheme"] = core::SchemeName(ispec.llp.scheme);
@@ -173,7 +179,8 @@ std::vector<std::string> WriteIdentifyResult(const fs::path& out, const pipeline
   files.emplace_back("single_terms.svg",
                      SingleTermsSvg(r.terms, r.single_term_rmsd_mm, r.rmsd_mm, label));
   // Three terms: the simplex with the estimate and its confidence ellipse.
-  if (std::string svg = WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region");
+  if (std::string svg = WeightsTernarySvg(r.weight_uncertainty, label + ": weights and their 95 % region",
+                                          r.bootstrap ? &*r.bootstrap : nullptr);
       !svg.empty())
     files.push_back({"weights.svg", std::move(svg)});
   // The method's last Ipopt solve (the KKT NLP; none for the derivative-free nested method).

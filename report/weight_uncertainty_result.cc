@@ -52,7 +52,37 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
   return j;
 }
 
-std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title) {
+nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
+                                   const pipeline::WeightUncertainty& u) {
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json j;
+  j["replicas"] = b.replicas;
+  j["converged"] = b.converged;
+  j["seed"] = b.seed;
+  j["jobs"] = b.jobs;
+  j["interrupted"] = b.interrupted;
+  j["resumed"] = b.resumed;
+  nlohmann::json mean = nlohmann::json::object(), half = nlohmann::json::object();
+  for (std::size_t i = 0; i < u.terms.size() && i < b.mean.size(); ++i) {
+    mean[u.terms[i]] = number(b.mean[i]);
+    half[u.terms[i]] = number(u.z * std::sqrt(std::max(0.0, b.covariance[i][i])));
+  }
+  j["mean"] = mean;
+  j["half_width"] = half;
+  j["covariance"] = b.covariance;
+  nlohmann::json dirs = nlohmann::json::array();
+  for (std::size_t d = 0; d < u.directions.size() && d < b.direction_sd.size(); ++d)
+    dirs.push_back({{"combination", u.directions[d].text},
+                    {"linearised_sd", number(u.directions[d].sd)},
+                    {"bootstrap_sd", number(b.direction_sd[d])},
+                    {"ratio", number(b.sd_ratio[d])}});
+  j["directions"] = dirs;
+  j["total_s"] = b.total_s;
+  return j;
+}
+
+std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title,
+                              const pipeline::WeightBootstrap* cloud) {
   if (!u.ok || u.terms.size() != 3 || u.covariance.size() != 3) return "";
   // Vertices (px): term 0 bottom left, term 1 bottom right, term 2 top; p(w) = Σ wᵢ Vᵢ = M w.
   const double side = 400.0, x0 = 120.0, y0 = 470.0;
@@ -102,15 +132,37 @@ std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::s
                 "fill-opacity=\"0.25\" stroke=\"#3b7dd8\" data-chi2=\"%.6f\" points=\"",
                 chi2);
   svg += buf + points + "\"/>\n";
+  // The bootstrap's replicas under the estimate, each at p = M w_r.
+  int shown = 0;
+  if (cloud)
+    for (const std::vector<double>& wr : cloud->weights) {
+      if (wr.size() != 3) continue;
+      const Eigen::Vector2d p = M * Eigen::Vector3d(wr[0], wr[1], wr[2]);
+      std::snprintf(buf, sizeof buf,
+                    "<circle class=\"replica\" cx=\"%.3f\" cy=\"%.3f\" r=\"2\" "
+                    "fill=\"#555\" fill-opacity=\"0.6\"/>\n",
+                    p[0], p[1]);
+      svg += buf;
+      ++shown;
+    }
   std::snprintf(buf, sizeof buf,
                 "<circle class=\"estimate\" cx=\"%.3f\" cy=\"%.3f\" r=\"4\" fill=\"#c0392b\"/>\n",
                 c[0], c[1]);
   svg += buf;
   std::snprintf(buf, sizeof buf,
                 "<text x=\"320\" y=\"520\" text-anchor=\"middle\">estimate (%.3f, %.3f, %.3f) "
-                "and its linearised 95 %% region (noise %.3g mm, %s)</text>\n</svg>\n",
-                w[0], w[1], w[2], u.hand_noise_mm, u.noise_source.c_str());
+                "and its linearised 95 %% region (noise %.3g mm, %s)%s</text>\n",
+                w[0], w[1], w[2], u.hand_noise_mm, u.noise_source.c_str(),
+                shown ? "; grey: the bootstrap's replicas" : "");
   svg += buf;
+  if (shown) {
+    std::snprintf(buf, sizeof buf,
+                  "<text x=\"320\" y=\"537\" text-anchor=\"middle\" font-size=\"11\">%d "
+                  "replicas identified again from the identified motion with fresh noise</text>\n",
+                  shown);
+    svg += buf;
+  }
+  svg += "</svg>\n";
   return svg;
 }
 

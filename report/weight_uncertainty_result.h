@@ -17,12 +17,21 @@ namespace invoc::report {
 /// {status: "failed", reason} when it could not be computed.
 nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u);
 
+/// result.json's `weight_bootstrap`: {replicas, converged, seed, jobs, interrupted, resumed, mean and
+/// half_width (z × sd) per term, covariance, directions[{combination, linearised_sd,
+/// bootstrap_sd, ratio}], total_s}.
+nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
+                                   const pipeline::WeightUncertainty& u);
+
 /// weights.svg: for three terms, the simplex as a ternary plot (term i at vertex i: bottom left,
 /// bottom right, top) with the estimate and its linearised 95 % confidence ellipse (χ²₂ = 5.991
 /// in the plane of the triangle, clipped to it); "" for any other number of terms or a region
 /// that could not be computed. The ellipse is one <polyline class="ellipse"> in the pixel
 /// coordinates of the triangle, the first <polygon> after the clip path.
-std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title);
+/// With `cloud` (the bootstrap's replicas), each replica's weights a small dot
+/// (<circle class="replica">) and the legend says how many.
+std::string WeightsTernarySvg(const pipeline::WeightUncertainty& u, const std::string& title,
+                              const pipeline::WeightBootstrap* cloud = nullptr);
 
 }  // namespace invoc::report
 

@@ -172,4 +172,48 @@ TEST_F(IdentifyCli, BadInputExitsWithStatusTwoAndFileLineCol) {
   EXPECT_NE(r.err.find("broken.csv:3"), std::string::npos) << r.err;
 }
 
+// --bootstrap R on two worker processes with a journal, resumed; --resample DT; the convergence
+// figure. The noise is given (1 mm), so that the replicas spread.
+TEST_F(IdentifyCli, BootstrapResampleAndConvergenceFiles) {
+  std::string file = IdentifyFile("kkt");
+  file.replace(file.find("  smoothing: 0\n"), 14, "  smoothing: 0\n  noise: { hand_mm: 1.0 }\n");
+  file.replace(file.find("intervals: 50"), 13, "intervals: 50");
+  Write(dir_ / "identify.yaml", file);
+  const fs::path out = dir_ / "out";
+  const std::string cmd = "identify \"" + (dir_ / "identify.yaml").string() + "\" --out \"" +
+                          out.string() + "\" --bootstrap 4 --bootstrap-jobs 2 --resample 0.004";
+  const CliRun r = Invoc(cmd, dir_);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  for (int k = 1; k <= 4; ++k)
+    EXPECT_NE(r.out.find("bootstrap replica " + std::to_string(k) + "/4: solved"),
+              std::string::npos)
+        << r.out;
+  EXPECT_NE(r.out.find("bootstrap: 4/4 replicas converged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("trajectory_uniform.csv"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(out / "result.json"));
+  const nlohmann::json& b = j["weight_bootstrap"];
+  EXPECT_EQ(b["replicas"], 4);
+  EXPECT_EQ(b["converged"], 4);
+  EXPECT_EQ(b["jobs"], 2);
+  EXPECT_EQ(b["resumed"], 0);
+  ASSERT_EQ(b["directions"].size(), j["weight_uncertainty"]["directions"].size());
+  // The journal: a header line and one line per replica.
+  const std::string journal = Slurp(out / "bootstrap.jsonl");
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 5) << journal;
+  // 1.0 s at 4 ms: 251 rows after the header, the last at t = 1.
+  const std::string uniform = Slurp(out / "trajectory_uniform.csv");
+  EXPECT_EQ(std::count(uniform.begin(), uniform.end(), '\n'), 252);
+  EXPECT_EQ(uniform.substr(0, uniform.find('\n')),
+            Slurp(out / "trajectory.csv").substr(0, uniform.find('\n')));
+  EXPECT_NE(Slurp(out / "convergence.svg").find("dual infeasibility"), std::string::npos);
+  EXPECT_NE(Slurp(out / "weights.svg").find("class=\"replica\""), std::string::npos);
+  // Resumed: every replica read back from the journal, nothing run again, the same cloud.
+  const CliRun again = Invoc(cmd + " --bootstrap-resume", dir_);
+  ASSERT_EQ(again.status, 0) << again.out << again.err;
+  EXPECT_EQ(again.out.find("bootstrap replica"), std::string::npos) << again.out;
+  const nlohmann::json j2 = nlohmann::json::parse(Slurp(out / "result.json"));
+  EXPECT_EQ(j2["weight_bootstrap"]["resumed"], 4);
+  EXPECT_EQ(j2["weight_bootstrap"]["mean"], b["mean"]);
+}
+
 }  // namespace
