@@ -102,7 +102,8 @@ int RunTransfer(const TransferOptions& opts) {
   const auto& human = input.spec.source->robot->options.human;
   if (human) inputs.emplace_back(human->file);
   const std::unique_ptr<OutputFolder> folder = OpenOutputFolder(  // locked until the end
-      "transfer", out, inputs, {"result.json", "trajectory.csv", "execution.csv", "transfer.svg"});
+      "transfer", out, inputs,
+      {"result.json", "trajectory.csv", "execution.csv", "transfer.svg", "report.html"});
   if (!folder) return kExitBadInput;
 
   TransferPrinter printer(opts.file);

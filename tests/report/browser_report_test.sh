@@ -1,14 +1,15 @@
 #!/bin/bash
 # The reports in a real browser (issue 18): runs a solve, an identify, a sweep, the kitchen
-# pipeline and a transfer with the built `invoc`, opens each report.html in headless Chromium
+# pipeline, a transfer and a sparsity benchmark with the built `invoc`, opens each report.html in headless Chromium
 # (Debian's `chromium`) and fails when
 #   - a page is missing, or refers to anything outside itself (it must open without network),
 #   - the page's self-check (report/html_report.h: every figure's panels have a non-empty
 #     bounding box, axis labels and a series with data; the arm's stick figure drew; no script
 #     error caught by window.onerror) does not write "ok" into <pre id="invoc-selfcheck">,
 #   - the browser logs a console message of the page (--enable-logging=stderr: CONSOLE lines),
-#   - a page has fewer figures than its command draws (solve 4, identify 6, sweep 2, pipeline 4,
-#     transfer 3), or its screenshot is missing.
+#   - a page has fewer figures than its command draws (solve 5, identify 7 — both with Ipopt's
+#     convergence —, sweep 2, pipeline 4, transfer 3, sparsity 1: the growth fits), or its
+#     screenshot is missing.
 # The screenshots (PNG) stay in OUT_DIR, the CI artefacts; docs/images/ holds copies of some.
 # Exits 77 (CTest: skipped) when chromium is absent.
 #
@@ -84,11 +85,13 @@ run identify identify examples/identify-planar.yaml --quiet
 run sweep sweep examples/identify-planar.yaml --inits 3 --seed 3 --jobs 2 --quiet
 run transfer transfer examples/transfer-icub.yaml --quiet
 run pipeline pipeline examples/kitchen-pipeline.yaml --threads 2 --quiet
+run sparsity sparsity examples/planar-reach.yaml --vary intervals=20,40 --repeats 1 --quiet
 
-check solve "$out/solve/report.html" 4
-check identify "$out/identify/report.html" 6
+check solve "$out/solve/report.html" 5
+check identify "$out/identify/report.html" 7
 check sweep "$out/sweep/report.html" 2
 check transfer "$out/transfer/report.html" 3
 check pipeline "$out/pipeline/report.html" 4
 check pipeline-cluster0 "$out/pipeline/cluster_0/report.html" 4
+check sparsity "$out/sparsity/report.html" 1
 exit $fail
