@@ -15,6 +15,8 @@
 #include "report/sparsity_result.h"
 #include "report/synth_result.h"
 #include "report/transfer_result.h"
+#include "report/weight_uncertainty_result.h"
+#include "formulation/motion_resample.h"
 #include "solvers/sweep.h"
 
 namespace invoc::python {
@@ -45,6 +47,12 @@ py::dict IdentifiabilityDict(const formulation::IdentifiabilityReport& r) {
                   py::arg("projected_norms") = Vector(r.projected_norms),
                   py::arg("cosines") = Matrix(r.cosines, static_cast<py::ssize_t>(r.terms.size())),
                   py::arg("warnings") = r.warnings);
+}
+
+/// A result.json object as Python dicts and lists (through the json module: the same keys and
+/// numbers as the file, null as None).
+py::object JsonObject(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
 }
 
 py::dict MethodFiguresDict(const pipeline::MethodFigures& figures) {
@@ -197,6 +205,14 @@ void RegisterResults(py::module_& m) {
                                return d;
                              },
                              "point name -> (N, 3) velocities (m/s)")
+      .def("resample",
+           [](const MotionOut& o, double dt) {
+             return MotionObject(formulation::ResampleMotion(o.motion, dt), o.joints);
+           },
+           py::arg("dt"),
+           "The motion at t0 + j*dt (s): each quantity cubic Hermite between the nodes with its "
+           "derivative where the motion has it, else linear (trajectory_uniform.csv, "
+           "docs/report.md). ValueError for a bad dt.")
       .def("__len__", [](const MotionOut& o) { return o.motion.t.size(); });
 
   py::class_<SolveOut> solve(m, "SolveResult", "The result of invoc.solve (pipeline::Solve).");
@@ -268,6 +284,25 @@ void RegisterResults(py::module_& m) {
                              [](const IdentifyOut& o) { return IdentifiabilityDict(o.r.identifiability); })
       .def_property_readonly("method_figures",
                              [](const IdentifyOut& o) { return MethodFiguresDict(o.r.method_figures); })
+      .def_property_readonly("weight_uncertainty",
+                             [](const IdentifyOut& o) {
+                               return JsonObject(report::WeightUncertaintyJson(o.r.weight_uncertainty));
+                             },
+                             "result.json's weight_uncertainty: the linearised 95 % region")
+      .def_property_readonly("weight_bootstrap",
+                             [](const IdentifyOut& o) -> py::object {
+                               if (!o.r.bootstrap) return py::none();
+                               return JsonObject(report::WeightBootstrapJson(*o.r.bootstrap,
+                                                                             o.r.weight_uncertainty));
+                             },
+                             "result.json's weight_bootstrap (identify(bootstrap=R)), or None")
+      .def_property_readonly("bootstrap_weights",
+                             [](const IdentifyOut& o) -> py::object {
+                               if (!o.r.bootstrap || o.r.bootstrap->weights.empty()) return py::none();
+                               return Matrix(o.r.bootstrap->weights,
+                                             static_cast<py::ssize_t>(o.r.weights.size()));
+                             },
+                             "(converged replicas, terms) the bootstrap's cloud, or None")
       .def_property_readonly("range_warnings", [](const IdentifyOut& o) { return o.r.range_warnings; })
       .def_property_readonly("timing", [](const IdentifyOut& o) {
         const pipeline::IdentifyTiming& t = o.r.timing;

@@ -100,7 +100,8 @@ py::object Solve(const py::object& problem, const py::object& progress) {
 
 py::object Identify(const py::object& problem, const py::object& recording,
                     const py::object& method, const py::object& method_options,
-                    const py::object& progress) {
+                    const py::object& bootstrap, int bootstrap_workers,
+                    std::uint64_t bootstrap_seed, const py::object& progress) {
   const Clock::time_point started = Clock::now();
   const std::shared_ptr<Problem> p = ToProblem(problem);
   const std::optional<models::Recording> given = ToRecording(recording);
@@ -109,6 +110,13 @@ py::object Identify(const py::object& problem, const py::object& recording,
   options.file = p->label;
   options.started = started;
   options.method_options = ToMethodOptions(method_options);
+  if (!bootstrap.is_none()) {
+    pipeline::BootstrapOptions b;
+    b.replicas = bootstrap.cast<int>();
+    b.jobs = bootstrap_workers;
+    b.seed = bootstrap_seed;
+    options.bootstrap = b;
+  }
   return RunObserved<PyObserver<pipeline::Observer>>(
       std::make_unique<IdentifyOut>(), progress,
       [&](IdentifyOut& o, pipeline::Observer& observer) {
@@ -262,14 +270,19 @@ void RegisterUseCases(py::module_& m) {
          kProgressDoc).c_str());
   m.def("identify", &Identify, py::arg("problem"), py::kw_only(),
         py::arg("recording") = py::none(), py::arg("method") = py::none(),
-        py::arg("method_options") = py::none(), py::arg("progress") = py::none(),
+        py::arg("method_options") = py::none(), py::arg("bootstrap") = py::none(),
+        py::arg("bootstrap_workers") = 1, py::arg("bootstrap_seed") = 1,
+        py::arg("progress") = py::none(),
         (std::string("identify(problem, *, recording=None, method=None, method_options=None,\n"
+                     "         bootstrap=None, bootstrap_workers=1, bootstrap_seed=1,\n"
                      "         progress=None) -> IdentifyResult\n\n"
                      "The convex combination of the problem's cost terms whose optimal motion\n"
                      "reproduces a recording best (`invoc identify`). recording: an\n"
                      "invoc.Recording in place of the problem's `source:`. method: 'kkt',\n"
                      "'nested', 'nested-gradient' (default: identify.method of the problem).\n"
-                     "method_options: {name: value} on top of the identify block's.\n") +
+                     "method_options: {name: value} on top of the identify block's.\n"
+                     "bootstrap: R replicas of the identified motion with fresh noise identified\n"
+                     "again on bootstrap_workers forked processes (--bootstrap R).\n") +
          kProgressDoc).c_str());
   m.def("sweep", &Sweep, py::arg("problem"), py::kw_only(), py::arg("recording") = py::none(),
         py::arg("inits") = 8, py::arg("init") = "vertices", py::arg("seed") = 1,

@@ -45,6 +45,7 @@ class Motion:
     points: Dict[str, Array]   # name -> (N, 3) m
     hand: Optional[Array]      # (N, 3) m
     elbow: Optional[Array]     # (N, 3) m
+    def resample(self, dt: float) -> "Motion": ...
     def __len__(self) -> int: ...
 
 class SolveResult:
@@ -94,6 +95,9 @@ class IdentifyResult:
     recording: Recording
     smoothed: Recording
     identifiability: Dict[str, Any]
+    weight_uncertainty: Dict[str, Any]
+    weight_bootstrap: Optional[Dict[str, Any]]
+    bootstrap_weights: Optional[Array]   # (replicas, terms)
     method_figures: Dict[str, Any]
     range_warnings: List[str]
     timing: Dict[str, float]
@@ -212,6 +216,8 @@ class Model:
 def solve(problem: ProblemLike, *, progress: Progress = ...) -> SolveResult: ...
 def identify(problem: ProblemLike, *, recording: Optional[Recording] = ..., method: Optional[str] = ...,
              method_options: Optional[Dict[str, Union[float, str]]] = ...,
+             bootstrap: Optional[int] = ..., bootstrap_workers: int = ...,
+             bootstrap_seed: int = ...,
              progress: Progress = ...) -> IdentifyResult: ...
 def sweep(problem: ProblemLike, *, recording: Optional[Recording] = ..., inits: int = ...,
           init: str = ..., seed: int = ..., starts: Optional[npt.ArrayLike] = ..., workers: int = ...,

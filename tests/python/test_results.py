@@ -79,3 +79,25 @@ def test_sparsity_cases(examples):
         for key in ("variables", "constraints"):
             v = [c[problem][key] for c in r.cases]
             assert v[2] - v[1] == v[1] - v[0] > 0, (problem, key, v)
+
+
+def test_resample_matches_the_nodes_and_refuses_a_bad_step(planar):
+    # 1 s at 5 ms: 201 samples; every 4th is a node (20 ms spacing), where the interpolant is
+    # the node's value.
+    u = planar.motion.resample(0.005)
+    assert u.time.shape == (201,) and u.q.shape == (201, 2) and u.qd.shape == (201, 2)
+    np.testing.assert_allclose(u.q[::4], planar.motion.q, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(u.hand[::4], planar.motion.hand, rtol=0, atol=1e-12)
+    with pytest.raises(ValueError):
+        planar.motion.resample(0.0)
+
+
+def test_identify_uncertainty_and_bootstrap(examples):
+    r = invoc.identify(examples / "identify-planar.yaml", bootstrap=3, bootstrap_workers=2)
+    assert r.weight_uncertainty["status"] == "ok"
+    b = r.weight_bootstrap
+    assert b["replicas"] == 3 and b["converged"] == 3 and b["jobs"] == 2
+    assert r.bootstrap_weights.shape == (3, len(r.terms))
+    # Each replica's weights are on the simplex.
+    np.testing.assert_allclose(r.bootstrap_weights.sum(axis=1), 1.0, atol=1e-9)
+    assert invoc.identify(examples / "identify-planar.yaml").weight_bootstrap is None
