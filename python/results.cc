@@ -387,7 +387,23 @@ void RegisterResults(py::module_& m) {
                              "the last round's solver report")
       .def_property_readonly("duration", [](const TransferOut& o) { return o.r.search.duration; })
       .def_property_readonly("initial_duration", [](const TransferOut& o) { return o.r.initial_duration; })
-      .def_property_readonly("rounds", [](const TransferOut& o) { return o.r.search.rounds.size(); })
+      .def_property_readonly("rounds", [](const TransferOut& o) { return o.r.search.rounds.size(); },
+                             "1: the transfer solves once, the duration free or fixed")
+      .def_property_readonly("duration_mode",
+                             [](const TransferOut& o) { return o.r.free_duration ? "free" : "fixed"; })
+      .def_property_readonly("time_weight", [](const TransferOut& o) { return o.r.time_weight; },
+                             "the cost of time's weight (free duration)")
+      .def_property_readonly("binding_limit",
+                             [](const TransferOut& o) {
+                               const pipeline::LimitCloseness& c = o.r.binding;
+                               return py::dict(py::arg("kind") = c.kind, py::arg("ratio") = c.ratio,
+                                               py::arg("joint") = c.joint,
+                                               py::arg("value") = c.value,
+                                               py::arg("limit") = c.limit);
+                             },
+                             "the limit that binds (result.json binding_limit): kind "
+                             "('velocity', 'position', 'torque' or 'none'), joint, value / limit "
+                             "= ratio")
       .def_property_readonly("iterations", [](const TransferOut& o) { return o.r.iterations_total; })
       .def_property_readonly("robot", [](const TransferOut& o) { return o.r.robot; })
       .def_property_readonly("joint_names", [](const TransferOut& o) { return o.r.joints; })

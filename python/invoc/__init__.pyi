@@ -134,6 +134,9 @@ class TransferResult:
     duration: float
     initial_duration: float
     rounds: int
+    duration_mode: str
+    time_weight: float
+    binding_limit: Dict[str, Any]
     iterations: int
     robot: str
     joint_names: List[str]

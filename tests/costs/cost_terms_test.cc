@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -209,7 +210,9 @@ TEST(MuscleTermTest, MuscleTermsAreSquaredForcesAndRates) {
 TEST(CostRegistryTest, BuiltinTermsOptionsAndDefaults) {
   const auto& r = CostRegistry::Builtin();
   const std::vector<std::string> names = r.Names();
-  EXPECT_EQ(names.size(), 11u);
+  // The eleven motion terms and `duration`, the cost of time of a free final time.
+  EXPECT_EQ(names.size(), 12u);
+  EXPECT_NE(std::find(names.begin(), names.end(), "duration"), names.end());
   for (const std::string& name : names) {
     ASSERT_NE(r.Find(name), nullptr) << name;
     EXPECT_FALSE(r.Find(name)->doc.empty()) << name;

@@ -109,6 +109,9 @@ def test_transfer_matches_cli(cli_result, examples, tmp_path):
     assert r.duration == pytest.approx(cli["duration"], rel=REL)
     assert r.report["objective"] == pytest.approx(cli["objective"], rel=REL)
     assert weights_of(r) == pytest.approx(cli["weights"], rel=REL)
+    assert r.rounds == 1 and r.duration_mode == cli["duration_mode"]
+    assert r.binding_limit["kind"] == cli["binding_limit"]["kind"]
+    assert r.binding_limit["ratio"] == pytest.approx(cli["binding_limit"]["ratio"], rel=REL)
     # Reference samples at the controller rate (its file name says the rate, in Hz).
     rate = int(next(n for n in cli_result.files("transfer", f) if n.startswith("reference_"))
                .removeprefix("reference_").removesuffix("hz.csv"))
