@@ -43,6 +43,7 @@ struct IdentifyOptions {
   unsigned long long bootstrap_seed = 1;
   int bootstrap_jobs = 0;  ///< 0: the machine's hardware threads
   bool bootstrap_resume = false;
+  bool no_single_terms = false;  ///< --no-single-terms
   SolveLimits limits;
 };
 
@@ -73,6 +74,7 @@ int RunIdentify(const IdentifyOptions& opts) {
     pipeline::IdentifyInput input = pipeline::LoadIdentifyInput(opts.file, opts.method);
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
+    if (opts.no_single_terms) input.identify.single_terms = false;
     ro.recording_name = input.spec.source->file;
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
@@ -133,6 +135,9 @@ void RegisterIdentifyCommand(CommandRegistry& registry) {
   cmd->add_flag("--bootstrap-resume", opts.bootstrap_resume,
                 "keep the replicas of OUT/bootstrap.jsonl (an interrupted bootstrap of the same "
                 "identification) and run the rest");
+  cmd->add_flag("--no-single-terms", opts.no_single_terms,
+                "skip the single-term forward solves (identify.single_terms: false): no "
+                "single-term RMSDs, K forward solves fewer");
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "

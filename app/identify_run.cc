@@ -69,9 +69,13 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   const pipeline::MethodFigure* residual = r.method_figures.Find("stationarity_residual");
   if (residual && residual->kind == pipeline::MethodFigure::Kind::kNumber)
     std::printf("   stationarity residual: %.2e", residual->number);
-  std::printf("\nsingle terms (RMSD mm):");
-  for (std::size_t i = 0; i < names.size(); ++i)
-    std::printf(" %s %.4g", names[i].c_str(), r.single_term_rmsd_mm[i]);
+  if (input.identify.single_terms) {
+    std::printf("\nsingle terms (RMSD mm):");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      std::printf(" %s %.4g", names[i].c_str(), r.single_term_rmsd_mm[i]);
+  } else {
+    std::printf("\nsingle terms: not solved (identify.single_terms: false)");
+  }
   std::printf("\nidentifiability: condition number on the simplex %.3g, weakest direction",
               r.identifiability.condition_number);
   for (std::size_t i = 0; i < r.identifiability.weak_direction.size(); ++i)

@@ -671,6 +671,7 @@ class ProblemParser {
     }
     if (i["smoothing_rest_ends"])
       id.smoothing_rest_ends = Bool(i["smoothing_rest_ends"], "identify.smoothing_rest_ends");
+    if (i["single_terms"]) id.single_terms = Bool(i["single_terms"], "identify.single_terms");
     if (const YAML::Node noise = i["noise"]) {
       Section(noise, "identify.noise");
       for (const char* key : {"hand_mm", "elbow_mm"}) {

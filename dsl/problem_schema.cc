@@ -213,6 +213,9 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"identify.smoothing_rest_ends", "bool", "true",
        "constrain the smoothing fit to zero velocity and acceleration at both ends (the lower "
        "level's own boundary conditions)"},
+      {"identify.single_terms", "bool", "true",
+       "solve each candidate term alone for the single-term RMSDs (single_terms.svg); false "
+       "skips those forward solves"},
       {"identify.noise", "map", "",
        "tracker noise for the weights' confidence region (weight_uncertainty in result.json); "
        "absent: estimated from the smoothing residual (or the identification's residual)"},

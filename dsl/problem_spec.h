@@ -129,6 +129,9 @@ struct IdentifySpec {
   /// taken from it (formulation/recording_smoothing.h): degree d (0: none), rest ends.
   int smoothing = 10;
   bool smoothing_rest_ends = true;
+  /// identify.single_terms: solve each candidate term alone for the single-term RMSDs (Fig. 7 of
+  /// the paper, single_terms.svg); false skips those K forward solves.
+  bool single_terms = true;
   /// identify.noise: tracker noise σ per coordinate (mm) for the weights' confidence region
   /// (pipeline/weight_uncertainty.h); 0: not given (estimated).
   double noise_hand_mm = 0.0;

@@ -187,7 +187,12 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   r.timing.weight_uncertainty_s = Seconds(t_unc, Clock::now());
 
   const Clock::time_point t_single = Clock::now();
-  SingleTerms(*problem, solver_options, &r);
+  if (in.identify.single_terms) {
+    SingleTerms(*problem, solver_options, &r);
+  } else {
+    r.single_term_rmsd_mm.assign(r.terms.size(), std::nan(""));
+    r.single_term_status.assign(r.terms.size(), "skipped");
+  }
   r.timing.single_terms_s = Seconds(t_single, Clock::now());
 
   // The parametric bootstrap, when asked for: the check of the linearised region.

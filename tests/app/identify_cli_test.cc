@@ -216,4 +216,35 @@ TEST_F(IdentifyCli, BootstrapResampleAndConvergenceFiles) {
   EXPECT_EQ(j2["weight_bootstrap"]["mean"], b["mean"]);
 }
 
+// identify.single_terms: false (or --no-single-terms) skips the K single-term solves: the same
+// weights to round-off (the identification does not depend on them), the RMSDs null with status
+// "skipped", and the terminal says so.
+TEST_F(IdentifyCli, SingleTermsCanBeSkipped) {
+  Write(dir_ / "identify.yaml", IdentifyFile("kkt"));
+  std::string skip = IdentifyFile("kkt");
+  skip.replace(skip.find("  smoothing: 0\n"), 14, "  smoothing: 0\n  single_terms: false\n");
+  Write(dir_ / "skip.yaml", skip);
+  auto run = [&](const std::string& file, const std::string& extra, const std::string& out) {
+    const CliRun r = Invoc("identify \"" + (dir_ / file).string() + "\" --out \"" +
+                               (dir_ / out).string() + "\"" + extra,
+                           dir_);
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    return std::make_pair(r.out, nlohmann::json::parse(Slurp(dir_ / out / "result.json")));
+  };
+  const auto all = run("identify.yaml", "", "all");
+  const auto flag = run("identify.yaml", " --no-single-terms", "flag");
+  const auto key = run("skip.yaml", "", "key");
+  for (const auto* skipped : {&flag, &key}) {
+    EXPECT_NE(skipped->first.find("single terms: not solved"), std::string::npos) << skipped->first;
+    for (const char* t : {"hand_jerk", "joint_jerk", "torque_change"}) {
+      EXPECT_TRUE(skipped->second["single_term_rmsd_mm"][t].is_null()) << t;
+      EXPECT_EQ(skipped->second["single_term_status"][t], "skipped") << t;
+      EXPECT_NEAR(skipped->second["weights"][t].get<double>(),
+                  all.second["weights"][t].get<double>(), 1e-12)
+          << t;
+    }
+  }
+  EXPECT_GT(all.second["single_term_rmsd_mm"]["hand_jerk"].get<double>(), 0.0);
+}
+
 }  // namespace
