@@ -29,10 +29,9 @@ void AppendNumber(std::string* out, double v) {
   *out += buf;
 }
 
-/// nlohmann-json writes NaN and inf as null; keep that explicit for values that may be NaN.
-nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
-
 }  // namespace
+
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
 namespace {
 

@@ -80,6 +80,10 @@ nlohmann::json ResultJson(const solvers::SolveReport& report,
                           const std::vector<std::string>& term_names,
                           const std::vector<double>& weights, const ResultTiming& timing);
 
+/// v, or null where it is NaN or infinite (nlohmann-json writes those as null anyway; this
+/// keeps it explicit for values that may be NaN).
+nlohmann::json Finite(double v);
+
 /// JSON text with 2-space indentation and full double precision, ending in a newline.
 std::string JsonText(const nlohmann::json& j);
 

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "report/identify_result.h"
+#include "report/result_files.h"
 #include "report/svg_plot.h"
 
 namespace invoc::report {
@@ -18,7 +19,6 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
     j["reason"] = u.error;
     return j;
   }
-  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   j["status"] = "ok";
   j["noise"] = {{"source", u.noise_source},
                 {"hand_mm", u.hand_noise_mm},
@@ -41,8 +41,8 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
                     {"simplex_width", d.simplex_width},
                     {"identifiable", d.identifiable}});
   j["directions"] = dirs;
-  j["condition_number_mm"] = number(u.condition_number);
-  j["weak_direction_rmsd_mm_per_unit_weight"] = number(u.weak_direction_rmsd_mm_per_unit);
+  j["condition_number_mm"] = Finite(u.condition_number);
+  j["weak_direction_rmsd_mm_per_unit_weight"] = Finite(u.weak_direction_rmsd_mm_per_unit);
   j["active_set"] = u.sensitivity_message;
   j["one_sided"] = u.one_sided;
   j["residuals"] = u.residuals;
@@ -54,7 +54,6 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
 
 nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
                                    const pipeline::WeightUncertainty& u) {
-  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
   j["replicas"] = b.replicas;
   j["converged"] = b.converged;
@@ -64,8 +63,8 @@ nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
   j["resumed"] = b.resumed;
   nlohmann::json mean = nlohmann::json::object(), half = nlohmann::json::object();
   for (std::size_t i = 0; i < u.terms.size() && i < b.mean.size(); ++i) {
-    mean[u.terms[i]] = number(b.mean[i]);
-    half[u.terms[i]] = number(u.z * std::sqrt(std::max(0.0, b.covariance[i][i])));
+    mean[u.terms[i]] = Finite(b.mean[i]);
+    half[u.terms[i]] = Finite(u.z * std::sqrt(std::max(0.0, b.covariance[i][i])));
   }
   j["mean"] = mean;
   j["half_width"] = half;
@@ -73,9 +72,9 @@ nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
   nlohmann::json dirs = nlohmann::json::array();
   for (std::size_t d = 0; d < u.directions.size() && d < b.direction_sd.size(); ++d)
     dirs.push_back({{"combination", u.directions[d].text},
-                    {"linearised_sd", number(u.directions[d].sd)},
-                    {"bootstrap_sd", number(b.direction_sd[d])},
-                    {"ratio", number(b.sd_ratio[d])}});
+                    {"linearised_sd", Finite(u.directions[d].sd)},
+                    {"bootstrap_sd", Finite(b.direction_sd[d])},
+                    {"ratio", Finite(b.sd_ratio[d])}});
   j["directions"] = dirs;
   j["total_s"] = b.total_s;
   return j;
