@@ -30,18 +30,11 @@ std::array<double, 3> MotionAt(const formulation::Motion& m, const std::string& 
   return out;
 }
 
-// One replica: the identified motion at the recording's times with fresh noise, identified again.
-struct Replica {
-  bool converged = false;
-  std::string status;
-  double objective = std::nan("");
-  std::vector<double> weights;
-  double seconds = 0.0;
-};
-
-Replica RunReplica(const IdentifyInput& in, const IdentifyResult& r, std::uint64_t seed,
-                   const solvers::IpoptSolverOptions& solver_options,
-                   const MethodOptions& method_options) {
+// One replica: the identified motion at the recording's times with fresh noise, identified again;
+// its record as a sweep's run (success: converged with a weight per term; final_weights only then).
+solvers::SweepRun RunReplica(const IdentifyInput& in, const IdentifyResult& r, int index,
+                             std::uint64_t seed, const solvers::IpoptSolverOptions& solver_options,
+                             const MethodOptions& method_options) {
   const auto started = std::chrono::steady_clock::now();
   const WeightUncertainty& u = r.weight_uncertainty;
   const auto& t = in.recording.t;
@@ -71,13 +64,14 @@ Replica RunReplica(const IdentifyInput& in, const IdentifyResult& r, std::uint64
   std::unique_ptr<MethodSession> session =
       MakeMethodSession(r.method, *problem, solver_options, method_options);
   const MethodResult m = session->Solve(in.initial_weights, SilentObserver());
-  Replica out;
-  out.converged = m.converged && m.weights.size() == r.weights.size();
-  out.status = m.report.status;
-  out.objective = m.report.objective;
-  if (out.converged) out.weights = m.weights;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return out;
+  solvers::SweepRun run;
+  run.index = index;
+  run.success = m.converged && m.weights.size() == r.weights.size();
+  run.status = m.report.status;
+  run.objective = m.report.objective;
+  if (run.success) run.final_weights = m.weights;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return run;
 }
 
 }  // namespace
@@ -111,16 +105,7 @@ WeightBootstrap BootstrapWeights(const IdentifyInput& in, const IdentifyResult& 
            const solvers::IpoptSolverOptions& so, const MethodOptions& mo)
         : in_(in), r_(r), seed_(seed), so_(so), mo_(mo) {}
     solvers::SweepRun Run(int index, const std::vector<double>&) override {
-      const Replica one =
-          RunReplica(in_, r_, seed_ + static_cast<std::uint64_t>(index), so_, mo_);
-      solvers::SweepRun run;
-      run.index = index;
-      run.status = one.status;
-      run.success = one.converged;
-      run.objective = one.objective;
-      run.final_weights = one.weights;
-      run.seconds = one.seconds;
-      return run;
+      return RunReplica(in_, r_, index, seed_ + static_cast<std::uint64_t>(index), so_, mo_);
     }
 
    private:
