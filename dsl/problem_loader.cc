@@ -719,6 +719,22 @@ class ProblemParser {
       const std::string key = e.substr(0, e.find(':'));
       throw Error(trim[key] ? trim[key] : trim, "identify.trim." + e);
     }
+    if (const YAML::Node f = i["free_ends"]) {
+      // identify.free_ends: off | {tolerance: rad}.
+      id.free_ends_where = LocationOf(f);
+      if (f.IsScalar()) {
+        if (f.Scalar() != "off" && f.Scalar() != "false")
+          throw Error(f, "identify.free_ends: expected off or a map {tolerance: rad}, got '" +
+                             f.Scalar() + "'");
+      } else {
+        Section(f, "identify.free_ends");
+        if (!f["tolerance"])
+          throw Error(f, "identify.free_ends: needs tolerance (rad, per joint)");
+        id.free_ends_tolerance = Number(f["tolerance"], "identify.free_ends.tolerance");
+        if (!(id.free_ends_tolerance > 0.0 && id.free_ends_tolerance <= 0.5))
+          throw Error(f["tolerance"], "identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
+      }
+    }
   }
 
   std::string file_, directory_;

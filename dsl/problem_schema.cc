@@ -245,6 +245,11 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"transfer.time_weight", "number", "5",
        "weight w_T of the cost of time w_T T / T0 added to the file's terms with a free T, >= 0"},
       {"transfer.duration_factor", "number", "",
+      {"identify.free_ends", "off or map", "off",
+       "start and goal postures chosen by the upper level within a tolerance of those stated "
+       "(docs/method.md, \"Free end postures\"); kkt only"},
+      {"identify.free_ends.tolerance", "number", "",
+       "the largest offset of each joint's start and goal angle (rad), > 0 and <= 0.5"},
        "no longer used (the duration search gave way to one solve, issue 20): an error"},
       {"transfer.max_duration", "number", "30", "longest duration allowed (s), > 0 and <= 3600"},
       {"transfer.velocity_margin", "number", "0.005",

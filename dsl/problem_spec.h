@@ -146,6 +146,10 @@ struct IdentifySpec {
 /// The `solver:` block.
 struct SolverSpec {
   std::map<std::string, std::string> ipopt;  ///< passed through as text
+  /// identify.free_ends: {tolerance: rad}: start and goal postures chosen by the upper level
+  /// within ± tolerance of those stated (formulation::IdentifySpec::free_ends_tolerance); 0: fixed.
+  double free_ends_tolerance = 0.0;
+  Location free_ends_where;
   int max_iter = -1;                         ///< < 0: Ipopt's default
   double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
   double max_wall_time = -1.0;               ///< s, per solve; < 0: none

@@ -172,6 +172,14 @@ IdentifyProblem::IdentifyProblem(const IdentifySpec& spec) : spec_(spec) {
     spec_.llp.limits = MotionLimits{};
   }
   reaching_ = std::make_unique<ReachingProblem>(spec_.llp);
+  const double tol = spec_.free_ends_tolerance;
+  if (!(tol >= 0.0 && tol <= 0.5))
+    throw std::invalid_argument("identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
+  if (tol > 0.0) {
+    free_end_rows_ = reaching_->StartPostureRows();
+    const std::vector<int> goal = reaching_->GoalPostureRows();
+    free_end_rows_.insert(free_end_rows_.end(), goal.begin(), goal.end());
+  }
   if (spec_.use_elbow && spec_.llp.model.PointIndex("elbow") < 0)
     throw std::invalid_argument("identify: model " + spec_.llp.model.name +
                                 " has no 'elbow' point to match");
@@ -287,9 +295,36 @@ std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<doub
                                                          const std::vector<double>& z_lower,
                                                          const std::vector<double>& z_upper) {
   core::Transcription& t = reaching_->transcription();
-  auto kkt = core::BuildKktNlp(t.nlp(), &layout_, num_extra_variables(), num_extra_constraints());
+  // The KKT NLP holds the resolved end postures; the offsets δ are relative to them.
+  ResetEndPostures();
+  const int nd = num_free_end_offsets();
+  auto kkt = core::BuildKktNlp(t.nlp(), &layout_, num_extra_variables() + nd,
+                               num_extra_constraints());
   AddDistanceBlocks(kkt.get(), layout_.x_offset(), layout_.extra_offset(), layout_.extra_row(),
                     1.0);
+  // Free end postures: −δ_j added to the primal row q_k,i − q_ref,i = 0, so that it reads
+  // q_k,i = q_ref,i + δ_j with |δ_j| ≤ tolerance a bound of the upper level's own variable. The
+  // stationarity rows ∇ₓL = 0 do not involve δ: the lower level still sees its ends as given
+  // (by the upper level), no multiplier and no complementarity arise.
+  free_end_offset_ = layout_.extra_offset() + num_extra_variables();
+  if (nd > 0) {
+    const core::Expr d = core::Expr::Symbol("delta_end");
+    const int kind = kkt->AddKind(std::make_shared<core::BlockKind>(
+        "free_end", core::ExprVector{d}, core::ExprVector{}, core::ExprVector{d}));
+    const int n = spec_.llp.model.dof();
+    const auto joints = spec_.llp.model.ActiveJointNames();
+    for (int j = 0; j < nd; ++j) {
+      core::BlockInstance in;
+      in.vars = {free_end_offset_ + j};
+      in.rows = {layout_.constraint_row() + free_end_rows_[j]};
+      in.coefs = {-1.0};
+      kkt->AddInstance(kind, std::move(in));
+      kkt->x_lower()[free_end_offset_ + j] = -spec_.free_ends_tolerance;
+      kkt->x_upper()[free_end_offset_ + j] = spec_.free_ends_tolerance;
+      kkt->variable_names()[free_end_offset_ + j] =
+          std::string(j < n ? "free_end.start[" : "free_end.goal[") + joints[j % n] + "]";
+    }
+  }
   auto& x0 = kkt->x0();
   const auto& w = t.weights();
   std::copy(w.begin(), w.end(), x0.begin() + layout_.weight_offset());
@@ -297,8 +332,30 @@ std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<doub
   std::copy(llp_lambda.begin(), llp_lambda.end(), x0.begin() + layout_.lambda_offset());
   core::InitBoundMultipliers(kkt.get(), layout_, z_lower, z_upper);
   InitExtraVariables(kkt.get(), llp_x, layout_.extra_offset());
+  for (int j = 0; j < nd; ++j) x0[free_end_offset_ + j] = 0.0;
   kkt->Finalize();
   return kkt;
+}
+
+std::vector<double> IdentifyProblem::EndOffsets(const std::vector<double>& kkt_x) const {
+  if (free_end_rows_.empty() || free_end_offset_ < 0) return {};
+  return std::vector<double>(kkt_x.begin() + free_end_offset_,
+                             kkt_x.begin() + free_end_offset_ + num_free_end_offsets());
+}
+
+void IdentifyProblem::SetEndPostures(const std::vector<double>& kkt_x) {
+  const std::vector<double> d = EndOffsets(kkt_x);
+  if (d.empty()) return;
+  const int n = spec_.llp.model.dof();
+  std::vector<double> start = reaching_->start_q(), goal = reaching_->goal_q();
+  for (int i = 0; i < n; ++i) start[i] += d[i];
+  if (static_cast<int>(d.size()) == 2 * n)
+    for (int i = 0; i < n; ++i) goal[i] += d[n + i];
+  reaching_->SetEndPostures(start, goal);
+}
+
+void IdentifyProblem::ResetEndPostures() {
+  if (!free_end_rows_.empty()) reaching_->SetEndPostures(reaching_->start_q(), reaching_->goal_q());
 }
 
 int IdentifyProblem::num_extra_variables() const {

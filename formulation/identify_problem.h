@@ -42,6 +42,11 @@ struct IdentifySpec {
   /// then an MPCC (core/kkt.h). false: every limit is dropped, the paper's problem, and the
   /// identified motion is only checked against the model's limits afterwards.
   bool lower_level_limits = false;
+  /// Free end postures (docs/method.md, "Free end postures"): > 0, the start posture and a
+  /// joint-angle goal are not fixed at those of llp but chosen by the upper level within
+  /// ± this tolerance (rad) per joint: KKT upper-level offsets δ in the start and goal rows,
+  /// q_0 = q_start + δ_0, q_N = q_goal + δ_N. 0: fixed. The kkt method only.
+  double free_ends_tolerance = 0.0;
 };
 
 class IdentifyProblem {
@@ -74,6 +79,15 @@ class IdentifyProblem {
                          double scale);
   void InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
                           int extra_offset) const;
+
+  /// Free end postures: the number of offsets δ (start joints, then a joint goal's; 0 when
+  /// fixed), the offsets at a KKT solution vector, and the lower level's end postures set to
+  /// those of a KKT solution (the lower level whose KKT conditions it meets: the re-solve,
+  /// limits and reports then see them) or back to the resolved ones (BuildKkt does this first).
+  int num_free_end_offsets() const { return static_cast<int>(free_end_rows_.size()); }
+  std::vector<double> EndOffsets(const std::vector<double>& kkt_x) const;
+  void SetEndPostures(const std::vector<double>& kkt_x);
+  void ResetEndPostures();
 
   /// Weights from a KKT solution vector.
   std::vector<double> Weights(const std::vector<double>& kkt_x) const;
@@ -118,6 +132,8 @@ class IdentifyProblem {
 std::array<std::vector<double>, 3> FitPathByArcLength(
     const std::vector<std::array<double, 3>>& path, int degree, double* residual_mm);
 /// Normalised cumulative chord lengths of a path (0 … 1).
+  std::vector<int> free_end_rows_;  ///< llp rows of q_0 − q_start, then q_N − q_goal
+  int free_end_offset_ = -1;        ///< KKT variable of the first δ
 std::vector<double> NormalizedArcLength(const std::vector<std::array<double, 3>>& path);
 
 }  // namespace invoc::formulation

@@ -11,6 +11,9 @@ JointIdentifyProblem::JointIdentifyProblem(const std::vector<IdentifySpec>& memb
   if (members.empty()) throw std::invalid_argument("joint identification: no recordings");
   std::vector<const core::BlockNlp*> parts;
   for (std::size_t j = 0; j < members.size(); ++j) {
+    if (members[j].free_ends_tolerance > 0.0)
+      throw std::invalid_argument("identify.free_ends: not supported by joint identification "
+                                  "(the single identification's kkt method only)");
     members_.push_back(std::make_unique<IdentifyProblem>(members[j]));
     if (members_[j]->reaching().term_names() != members_[0]->reaching().term_names() ||
         members[j].llp.model.name != members[0].llp.model.name)

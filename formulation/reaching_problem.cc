@@ -287,6 +287,50 @@ ReachPostures ResolveReachPostures(const ReachingSpec& spec) {
                             "task.goal");
     p.reference_goal_q = p.goal_q;
   } else {
+namespace {
+// The first `count` rows of the llp's boundary kind `name` ("start", "goal"): q − q_start and
+// q − q_goal come first in ocp.start and ocp.goal.
+std::vector<int> BoundaryRows(const core::BlockNlp& nlp, const char* name, int count) {
+  for (int k = 0; k < nlp.num_kinds(); ++k) {
+    if (nlp.kind(k).name() != name) continue;
+    const std::vector<int>& rows = nlp.instance(k, 0).rows;
+    return std::vector<int>(rows.begin(), rows.begin() + count);
+  }
+  return {};
+}
+}  // namespace
+
+std::vector<int> ReachingProblem::StartPostureRows() const {
+  return BoundaryRows(transcription_->nlp(), "start", spec_.model.dof());
+}
+
+std::vector<int> ReachingProblem::GoalPostureRows() const {
+  if (spec_.goal.is_position()) return {};
+  return BoundaryRows(transcription_->nlp(), "goal", spec_.model.dof());
+}
+
+void ReachingProblem::SetEndPostures(const std::vector<double>& start_q,
+                                     const std::vector<double>& goal_q) {
+  // Parameters (q_start, q_goal | p_goal) end every kind's parameter vector (the interval kind
+  // puts h before them with a fixed duration).
+  const int n = spec_.model.dof();
+  const int np = n + (spec_.goal.is_position() ? 3 : n);
+  if (static_cast<int>(start_q.size()) != n ||
+      (!spec_.goal.is_position() && static_cast<int>(goal_q.size()) != n))
+    throw std::invalid_argument("SetEndPostures: expected " + std::to_string(n) +
+                                " joint angles per posture");
+  core::BlockNlp& nlp = transcription_->nlp();
+  for (int k = 0; k < nlp.num_kinds(); ++k) {
+    for (int i = 0; i < nlp.num_instances(k); ++i) {
+      std::vector<double>& p = nlp.instance(k, i).params;
+      if (static_cast<int>(p.size()) < np) continue;
+      const std::size_t at = p.size() - np;
+      std::copy(start_q.begin(), start_q.end(), p.begin() + at);
+      if (!spec_.goal.is_position()) std::copy(goal_q.begin(), goal_q.end(), p.begin() + at + n);
+    }
+  }
+}
+
     check_q(spec.goal, "task.goal");
     p.goal_q = spec.goal.q;
     // Reference end posture: for a joint goal, the IK posture of its point's position.

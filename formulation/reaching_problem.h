@@ -185,6 +185,15 @@ class ReachingProblem {
   std::unique_ptr<core::Transcription> transcription_;
   std::vector<double> start_q_, goal_q_, reference_goal_q_, references_;
   std::vector<std::vector<double>> reference_nodes_, guess_nodes_;
+  /// The lower level's rows q_0,i − q_start,i = 0, one per active joint, and for a joint-angle
+  /// goal q_N,i − q_goal,i = 0 (empty for a position goal): the rows that free end postures
+  /// (formulation/identify_problem.h) relax.
+  std::vector<int> StartPostureRows() const;
+  std::vector<int> GoalPostureRows() const;
+  /// Sets the start posture and, for a joint-angle goal, the goal posture of the lower level
+  /// (parameters of its blocks: nothing is recompiled); start_q() and goal_q() keep the
+  /// resolved ones. `goal_q` is ignored for a position goal.
+  void SetEndPostures(const std::vector<double>& start_q, const std::vector<double>& goal_q);
 };
 
 }  // namespace invoc::formulation

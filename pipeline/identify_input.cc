@@ -132,6 +132,12 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
   ispec.use_elbow = in.identify.match_elbow;
   ispec.fit_degree = in.identify.path_fit_degree;
   ispec.lower_level_limits = in.identify.lower_level_limits.value_or(spec.has_bounds);
+  ispec.free_ends_tolerance = in.identify.free_ends_tolerance;
+  if (ispec.free_ends_tolerance > 0.0 && in.identify.method != "kkt")
+    throw spec.ErrorAt(in.identify.free_ends_where,
+                       "identify.free_ends: needs method kkt (the end postures are variables of "
+                       "its one NLP; the nested methods search the weights only), not " +
+                           in.identify.method);
   if (in.identify.match_elbow && in.recording.elbow.empty())
     throw spec.ErrorAt(in.identify.where, "identify.match_elbow: the recording " +
                                               (spec.source ? spec.source->file : "") +

@@ -45,6 +45,11 @@ invoc_test_executable(free_duration_test
   SOURCES free_duration_test.cc
   LIBS invoc::formulation invoc::dsl invoc::solvers)
 
+# Free end postures (issue 20): identify.free_ends recovers weights from offset postures.
+invoc_test_executable(free_ends_test
+  SOURCES free_ends_test.cc
+  LIBS invoc::formulation invoc::dsl invoc::solvers)
+
 # The motion on a uniform time grid (formulation/motion_resample.h, `--resample`).
 invoc_test_executable(motion_resample_test
   SOURCES motion_resample_test.cc
