@@ -15,11 +15,14 @@
 //   against the model's own joint ranges and velocity limits, sample by sample.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "dsl/model_loader.h"
 #include "dsl/problem_loader.h"
+#include "models/arm_functions.h"
 #include "pipeline/transfer.h"
 
 namespace invoc::pipeline {
@@ -93,6 +96,66 @@ TEST(TransferLimits, AFixedDurationTooShortNamesTheLimit) {
   EXPECT_NE(r.message.find("no motion within the limits"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("velocity limit"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("free the duration"), std::string::npos) << r.message;
+}
+
+TEST(TransferLimits, AHiddenStartAndGoalFinishInOneSolve) {
+  // Not a shipped task: the iCub from (-10, 20, 10, 30) deg to the hand position of the posture
+  // (-75, 60, 40, 95) deg, with a human duration of 0.6 s. Any rest-to-rest motion of joint i
+  // lasts at least |Δqᵢ|/vᵢ (it cannot move faster than its limit on average); shoulder pitch's
+  // 65 deg at 50 deg/s need 1.3 s, so 0.6 s is infeasible and the old search would have grown
+  // T by rounds (the 0.6 -> 0.75 -> 0.94 -> ... s) — here one solve must find T.
+  const double deg = M_PI / 180.0;
+  const std::vector<double> start = {-10 * deg, 20 * deg, 10 * deg, 30 * deg};
+  const std::vector<double> far = {-75 * deg, 60 * deg, 40 * deg, 95 * deg};
+  const models::ArmModel icub = dsl::LoadModel("icub-arm");
+  const std::vector<double> goal = models::ArmFunctions(icub).PointPosition("hand", far);
+  char yaml[1024];
+  std::snprintf(yaml, sizeof yaml,
+                "model: icub-arm\n"
+                "discretization: { intervals: 30, duration: 0.6 }\n"
+                "costs: { hand_jerk: { weight: 0.7 }, joint_jerk: { weight: 0.3 } }\n"
+                "source:\n"
+                "  icub:\n"
+                "    start_q: [%.9f, %.9f, %.9f, %.9f]\n"
+                "    goal: [%.9f, %.9f, %.9f]\n"
+                "solver: { ipopt: { tol: 1.0e-8 } }\n",
+                start[0], start[1], start[2], start[3], goal[0], goal[1], goal[2]);
+  const TransferInput input = LoadTransferInput(dsl::ParseProblem(yaml, "hidden.yaml", "."));
+
+  const TransferResult r = Transfer(input, {}, SilentObserver());
+  ASSERT_EQ(r.status, "solved") << r.message;
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.search.rounds.size(), 1u);  // one Ipopt solve
+  EXPECT_TRUE(r.free_duration);
+  const double T = r.search.duration;
+  // The lower bound max |Δqᵢ|/vᵢ of the motion found (its own end posture: the goal is a hand
+  // position, the posture the solve's choice).
+  double bound = 0.0;
+  const auto active = icub.ActiveJoints();
+  for (int i = 0; i < icub.dof(); ++i)
+    bound = std::max(bound, std::abs(r.motion.q.back()[i] - r.motion.q.front()[i]) /
+                                icub.joints[active[i]].velocity_limit);
+  std::printf("hidden goal: T = %.4f s (lower bound %.4f s), binding %s %s at %.4f, %d "
+              "iterations\n",
+              T, bound, r.binding.kind.c_str(), r.binding.joint.c_str(), r.binding.ratio,
+              r.search.report.iterations);
+  EXPECT_GT(bound, 0.6);  // the human duration is infeasible
+  EXPECT_GE(T, bound);
+  EXPECT_EQ(r.duration_bound, "");  // T inside its bounds: a limit set it
+  // The tightest limit within 1 % (a velocity limit, or a position or torque limit, reported).
+  EXPECT_FALSE(r.binding.kind.empty());
+  EXPECT_GE(r.binding.ratio, 0.99) << r.binding.kind << " " << r.binding.joint;
+  EXPECT_LE(r.binding.ratio, 1.0) << r.binding.kind << " " << r.binding.joint;
+  ExpectWithinLimits(r.reference, icub, "hidden reference");
+  ExpectWithinLimits(r.executed, icub, "hidden executed");
+  EXPECT_LT(r.planned_goal_error, 1e-3);
+
+  // Fixed at the human 0.6 s no motion within the limits exists: said, naming the limit.
+  TransferOptions fixed;
+  fixed.fixed_duration = 0.6;
+  const TransferResult f = Transfer(input, fixed, SilentObserver());
+  EXPECT_FALSE(f.ok());
+  EXPECT_NE(f.message.find("no motion within the limits"), std::string::npos) << f.message;
 }
 
 }  // namespace
