@@ -16,7 +16,7 @@ target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc metho
 target_sources(invoc_pipeline PRIVATE transfer.cc sweep.cc)
 
 # Clustering, the kitchen pipeline, solve, sparsity, synthesize.
-target_sources(invoc_pipeline PRIVATE solve.cc cluster.cc synthesize.cc sparsity.cc
+target_sources(invoc_pipeline PRIVATE solve.cc shortest_duration.cc cluster.cc synthesize.cc sparsity.cc
                                       kitchen_pipeline.cc)
 # The kitchen pipeline reads the ground_truth.json of invoc synth.
 target_link_libraries(invoc_pipeline PRIVATE nlohmann_json::nlohmann_json)

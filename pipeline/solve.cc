@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dsl/plausibility.h"
+#include "solvers/solve_status.h"
 
 namespace invoc::pipeline {
 namespace {
@@ -81,7 +82,8 @@ SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec&
   result.joint_names = reaching.model.ActiveJointNames();
   result.scheme = reaching.scheme;
   result.intervals = reaching.intervals;
-  result.duration = reaching.duration;
+  result.duration_free = reaching.free_duration;
+  result.initial_duration = reaching.duration;
   result.regularization = reaching.regularization;
   result.terms = problem->term_names();
   result.weights = spec.Weights();
@@ -94,9 +96,20 @@ SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec&
     x.resize(nlp.num_variables());
     nlp.InitialGuess(x.data());
   }
+  // With a free final time the solution's T (the file's duration was its start).
+  result.duration = problem->Duration(x.data());
   result.motion = problem->Extract(x.data());
   result.term_values = problem->NormalizedTermValues(x.data());
   result.references = problem->references();
+  // Infeasible at the requested duration: how long must the motion at least be?
+  if (options.estimate_shortest_duration && !reaching.free_duration &&
+      (report.status == solvers::status::kInfeasible ||
+       report.status == solvers::status::kRestorationFailed)) {
+    observer.OnStage("shortest-duration", "a minimum-time solve of the same problem");
+    result.shortest_duration = EstimateShortestDuration(reaching, dsl::MakeSolverOptions(spec));
+    result.warnings.push_back(result.shortest_duration->sentence);
+    observer.OnWarning(result.shortest_duration->sentence);
+  }
   result.timing.total_s = Seconds(options.started, Clock::now());
   return result;
 }

@@ -10,12 +10,14 @@
 #define INVOC_PIPELINE_SOLVE_H_
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dsl/problem_loader.h"
 #include "formulation/reaching_problem.h"
 #include "pipeline/observer.h"
+#include "pipeline/shortest_duration.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::pipeline {
@@ -23,6 +25,9 @@ namespace invoc::pipeline {
 struct SolveOptions {
   /// Start of the whole job (loading included), for SolveTiming::total_s.
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  /// When a fixed-duration solve ends infeasible: find the shortest duration the limits allow
+  /// by a minimum-time solve (pipeline/shortest_duration.h) and say it.
+  bool estimate_shortest_duration = true;
 };
 
 /// The wall-clock split of a solve (s).
@@ -44,7 +49,9 @@ struct SolveResult {
   std::vector<std::string> joint_names;   ///< the active joints (trajectory columns)
   core::Scheme scheme = core::Scheme::kTrapezoidal;
   int intervals = 0;
-  double duration = 0.0;
+  double duration = 0.0;          ///< s: the motion's (with a free final time, the solution's T)
+  bool duration_free = false;     ///< discretization.duration: {free: true}
+  double initial_duration = 0.0;  ///< s: the file's duration (a free T's start and reference)
   double regularization = 0.0;
   std::vector<std::string> terms;         ///< the cost terms, in the file's order
   std::vector<double> weights;            ///< the file's weights, normalised
@@ -55,6 +62,9 @@ struct SolveResult {
   formulation::Motion motion;
   /// Plausibility of the file's numbers (dsl/plausibility.h); also sent to Observer::OnWarning.
   std::vector<std::string> warnings;
+  /// Set when the solve at a fixed duration ended infeasible (SolveOptions::
+  /// estimate_shortest_duration): the minimum-time solve's answer, also a warning.
+  std::optional<ShortestDuration> shortest_duration;
 
   bool solved() const { return report.solved(); }
 };
@@ -62,7 +72,8 @@ struct SolveResult {
 /// Solves the forward problem of `spec` (loaded, limits applied, checked against its model) as
 /// `reaching` (dsl::MakeReachingSpec). Events: OnStage("solve", "model M, N intervals (scheme),
 /// T = d s, terms: a 1 b 2") once the problem is built, OnIteration per Ipopt iteration (false
-/// stops the solve: status "user_stop"). Throws dsl::InputError, placed at the part of the file
+/// stops the solve: status "user_stop"), OnStage("shortest-duration", …) and a warning when an
+/// infeasible fixed-duration solve is followed by the minimum-time solve. Throws dsl::InputError, placed at the part of the file
 /// it concerns, when the problem cannot be built (an unreachable goal, options that do not fit
 /// the model).
 SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec& reaching,

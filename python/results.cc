@@ -226,7 +226,14 @@ void RegisterResults(py::module_& m) {
       .def_property_readonly("model", [](const SolveOut& o) { return o.r.model; })
       .def_property_readonly("joint_names", [](const SolveOut& o) { return o.r.joint_names; })
       .def_property_readonly("intervals", [](const SolveOut& o) { return o.r.intervals; })
-      .def_property_readonly("duration", [](const SolveOut& o) { return o.r.duration; })
+      .def_property_readonly("duration", [](const SolveOut& o) { return o.r.duration; },
+                             "s: the motion's (with a free final time, the solution's T)")
+      .def_property_readonly("duration_free", [](const SolveOut& o) { return o.r.duration_free; })
+      .def_property_readonly("initial_duration", [](const SolveOut& o) { return o.r.initial_duration; })
+      .def_property_readonly("shortest_duration", [](const SolveOut& o) -> py::object {
+        if (!o.r.shortest_duration || !o.r.shortest_duration->found) return py::none();
+        return py::float_(o.r.shortest_duration->seconds);
+      }, "after an infeasible fixed-duration solve: the minimum-time solve's duration (s), else None")
       .def_property_readonly("terms", [](const SolveOut& o) { return o.r.terms; })
       .def_property_readonly("weights", [](const SolveOut& o) { return Vector(o.r.weights); })
       .def_property_readonly("term_values", [](const SolveOut& o) { return Vector(o.r.term_values); })

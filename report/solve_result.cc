@@ -20,12 +20,25 @@ nlohmann::json SolveResultJson(const pipeline::SolveResult& r, const std::string
   result["model"] = r.model;
   result["scheme"] = core::SchemeName(r.scheme);
   result["intervals"] = r.intervals;
-  result["duration"] = r.duration;
+  result["duration"] = r.duration;  // the motion's; with a free final time the solution's T
+  result["duration_free"] = r.duration_free;
+  result["initial_duration"] = r.initial_duration;
   result["regularization"] = r.regularization;
   result["joint_names"] = r.joint_names;
   result["start_q"] = r.start_q;
   result["goal_q"] = r.goal_q;
   result["warnings"] = r.warnings;  // plausibility of the file's numbers (dsl/plausibility.h)
+  // After an infeasible fixed-duration solve: the minimum-time solve's answer (else null).
+  result["shortest_duration"] = nullptr;
+  if (r.shortest_duration) {
+    const pipeline::ShortestDuration& d = *r.shortest_duration;
+    result["shortest_duration"] = {{"found", d.found},
+                                   {"seconds", d.found ? nlohmann::json(d.seconds) : nullptr},
+                                   {"binding", d.binding},
+                                   {"status", d.status},
+                                   {"iterations", d.iterations},
+                                   {"searched_s", {d.searched_min, d.searched_max}}};
+  }
   nlohmann::json term_values = nlohmann::json::object(), references = nlohmann::json::object();
   for (std::size_t i = 0; i < r.terms.size() && i < r.term_values.size(); ++i)
     term_values[r.terms[i]] = r.term_values[i];

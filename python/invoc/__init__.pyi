@@ -59,6 +59,9 @@ class SolveResult:
     joint_names: List[str]
     intervals: int
     duration: float
+    duration_free: bool
+    initial_duration: float
+    shortest_duration: Optional[float]
     terms: List[str]
     weights: Array
     term_values: Array

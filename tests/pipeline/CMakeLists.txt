@@ -53,3 +53,9 @@ invoc_test_executable(pipeline_trim_identify_test
 invoc_test_executable(pipeline_transfer_limits_test
   SOURCES transfer_limits_test.cc
   LIBS invoc::pipeline)
+
+# An infeasible fixed-duration solve names the shortest duration the limits allow, found by a
+# minimum-time solve; the same problem solves 1 % above it and is infeasible 3 % below (issue 21).
+invoc_test_executable(pipeline_shortest_duration_test
+  SOURCES shortest_duration_test.cc
+  LIBS invoc::pipeline)
