@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/kkt.h"
-#include "dsl/model_loader.h"
+#include "bench/bench_specs.h"
 #include "formulation/identify_problem.h"
 #include "solvers/bilevel_kkt.h"
 
@@ -28,37 +28,8 @@ namespace {
 using namespace invoc;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kTerms = {"hand_jerk", "joint_jerk", "torque_change"};
-
-formulation::ReachingSpec B1(int n, const std::vector<double>& w) {
-  formulation::ReachingSpec s;
-  s.model = dsl::LoadModel("planar-2link");
-  const auto& reg = costs::CostRegistry::Builtin();
-  const double ref[] = {1 / 4.0e-2, 1 / 1.5e-3, 1 / 8.4e-2};
-  for (std::size_t i = 0; i < kTerms.size(); ++i)
-    s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], ref[i]});
-  s.start.q = {0.3, 1.9};
-  s.goal.q = {0.9, 1.2};
-  s.duration = 1.0;
-  s.intervals = n;
-  s.regularization = 0.0;
-  s.joint_bounds = s.velocity_bounds = false;
-  return s;
-}
-
-formulation::ReachingSpec B2(int n, const std::vector<double>& w) {
-  formulation::ReachingSpec s;
-  s.model = dsl::LoadModel("human-arm");
-  const auto& reg = costs::CostRegistry::Builtin();
-  for (std::size_t i = 0; i < kTerms.size(); ++i)
-    s.terms.push_back({kTerms[i], reg.Defaults(kTerms[i]), w[i], {}});
-  s.start.q = {0.1, 0.1, 0.3, 1.6, 0.0};
-  s.goal.position = {0.42, -0.05, -0.08};
-  s.duration = 1.1;
-  s.intervals = n;
-  s.joint_bounds = s.velocity_bounds = false;
-  return s;
-}
+using bench::B1Spec;
+using bench::B2Spec;
 
 solvers::IpoptSolverOptions Tol() {
   solvers::IpoptSolverOptions o;
@@ -90,7 +61,8 @@ struct Run {
   std::vector<double> w;
 };
 
-Run Identify(const formulation::ReachingSpec& llp, const models::Recording& data, bool limits) {
+Run Identify(const formulation::ReachingSpec& llp, const models::Recording& data, bool limits,
+             const std::vector<double>& schedule) {
   const Clock::time_point t0 = Clock::now();
   formulation::IdentifySpec spec;
   spec.llp = llp;
@@ -100,21 +72,15 @@ Run Identify(const formulation::ReachingSpec& llp, const models::Recording& data
   spec.lower_level_limits = limits;
   formulation::IdentifyProblem problem(spec);
   Run run;
-  std::shared_ptr<core::BlockNlp> kkt;
-  solvers::MpccHomotopy homotopy;
-  const auto result = solvers::SolveBilevelKkt(
+  const auto result = solvers::SolveBilevelMpcc(
       problem.reaching().transcription().nlp(),
       [&](const solvers::SolveReport& lower) {
         const Clock::time_point b = Clock::now();
-        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
+        auto kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
         run.setup_s = std::chrono::duration<double>(Clock::now() - b).count();
-        if (problem.layout().num_complementarity() > 0)
-          homotopy.relax = [&](double tau) {
-            core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
-          };
-        return std::static_pointer_cast<core::Nlp>(kkt);
+        return kkt;
       },
-      Tol(), Tol(), homotopy);
+      problem.layout(), Tol(), Tol(), schedule);
   run.total_s = std::chrono::duration<double>(Clock::now() - t0).count();
   run.status = result.upper.status;
   run.iterations = result.upper.iterations;
@@ -128,21 +94,22 @@ Run Identify(const formulation::ReachingSpec& llp, const models::Recording& data
   run.pairs = problem.layout().num_complementarity();
   if (!result.upper.x.empty()) {
     run.w = problem.Weights(result.upper.x);
-    run.active = core::InspectComplementarity(*kkt, problem.layout(), result.upper.x.data(),
+    run.active = core::InspectComplementarity(*result.kkt, problem.layout(), result.upper.x.data(),
                                               1e-6, 1e-8)
                      .active;
   }
   return run;
 }
 
-Run Median(const formulation::ReachingSpec& llp, const models::Recording& data, bool limits) {
+Run Median(const formulation::ReachingSpec& llp, const models::Recording& data, bool limits,
+           const std::vector<double>& schedule = solvers::MpccHomotopy{}.schedule) {
   std::vector<Run> runs;
-  for (int i = 0; i < 3; ++i) runs.push_back(Identify(llp, data, limits));
+  for (int i = 0; i < 3; ++i) runs.push_back(Identify(llp, data, limits, schedule));
   std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.total_s < b.total_s; });
   return runs[1];
 }
 
-void Print(const char* name, int n, const Run& free, const Run& lim) {
+void Print(const char* name, int n, const Run& free, const Run& lim, const Run& one) {
   auto row = [&](const char* what, const Run& r) {
     std::printf("%-20s N=%-4d %-12s pairs %5d active %4d  setup %7.4f s  iterations %4d (%s)  "
                 "total %7.3f s  %s  w = (%.4f, %.4f, %.4f)\n",
@@ -152,8 +119,13 @@ void Print(const char* name, int n, const Run& free, const Run& lim) {
   };
   row("unconstrained", free);
   row("limits", lim);
-  std::printf("%-20s N=%-4d ratio limits / unconstrained: %.2f\n", name, n,
-              lim.total_s / free.total_s);
+  row("limits 1 step", one);
+  double dw = 0.0;
+  for (std::size_t i = 0; i < lim.w.size() && i < one.w.size(); ++i)
+    dw = std::max(dw, std::abs(lim.w[i] - one.w[i]));
+  std::printf("%-20s N=%-4d ratio limits / unconstrained: %.2f; one step (tau 1e-8) %.2f, "
+              "its weights differ by %.1e (max abs)\n",
+              name, n, lim.total_s / free.total_s, one.total_s / free.total_s, dw);
 }
 
 }  // namespace
@@ -162,19 +134,21 @@ int main() {
   std::printf("limits_benchmark: median of 3 whole identifications (wall clock), Ipopt tol 1e-8\n");
   for (int n : {50, 100}) {
     double peak = 0.0;
-    Record(B1(n, {0.5, 0.3, 0.2}), &peak);
-    formulation::ReachingSpec truth = B1(n, {0.5, 0.3, 0.2});
+    Record(B1Spec(n, {0.5, 0.3, 0.2}), &peak);
+    formulation::ReachingSpec truth = B1Spec(n, {0.5, 0.3, 0.2});
     truth.velocity_bounds = true;
     truth.limits.velocity = {core::kInf, 0.8 * peak};
     const models::Recording data = Record(truth);
     formulation::ReachingSpec llp = truth;
-    Print("B1-inverse-limited", n, Median(llp, data, false), Median(llp, data, true));
+    Print("B1-inverse-limited", n, Median(llp, data, false), Median(llp, data, true),
+          Median(llp, data, true, {1e-8}));
   }
   {
-    formulation::ReachingSpec truth = B2(40, {0.25, 0.45, 0.30});
+    formulation::ReachingSpec truth = B2Spec(40, {0.25, 0.45, 0.30});
     truth.joint_bounds = true;
     const models::Recording data = Record(truth);
-    Print("B2-inverse-ranges", 40, Median(truth, data, false), Median(truth, data, true));
+    Print("B2-inverse-ranges", 40, Median(truth, data, false), Median(truth, data, true),
+          Median(truth, data, true, {1e-8}));
   }
   return 0;
 }

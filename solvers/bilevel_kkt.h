@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/kkt.h"
 #include "core/nlp.h"
 #include "solvers/ipopt_solver.h"
 
@@ -30,6 +31,8 @@ struct BilevelKktResult {
   SolveReport upper;  ///< the single-level KKT solve (the last homotopy step's)
   std::vector<HomotopyStep> steps;  ///< empty without complementarity
   double final_tau = 0.0;           ///< τ of the returned point (0: no relaxation)
+  /// The KKT NLP that was built (SolveBilevelMpcc only; null when the lower level failed).
+  std::shared_ptr<core::BlockNlp> kkt;
 };
 
 /// The relaxation homotopy of an MPCC: `relax(τ)` sets τ in the NLP the builder returned.
@@ -63,6 +66,52 @@ BilevelKktResult SolveBilevelKkt(core::Nlp& lower, const KktReportBuilder& build
                                  const IpoptSolverOptions& lower_options,
                                  const IpoptSolverOptions& upper_options,
                                  const MpccHomotopy& homotopy);
+
+/// Builds a KKT NLP of core::BuildKktNlp from the lower level's solve (x, λ, z_L, z_U).
+using MpccBuilder = std::function<std::shared_ptr<core::BlockNlp>(const SolveReport& lower)>;
+
+/// The one call for a KKT NLP of core/kkt.h: solves the lower level, builds the NLP, and when
+/// `layout` (filled by the builder, read after it) has complementarity pairs runs the relaxation
+/// homotopy over `schedule` with core::SetComplementarityRelaxation; without pairs, one solve.
+/// The NLP built is result.kkt.
+BilevelKktResult SolveBilevelMpcc(core::Nlp& lower, const MpccBuilder& build,
+                                  const core::KktLayout& layout,
+                                  const IpoptSolverOptions& lower_options,
+                                  const IpoptSolverOptions& upper_options,
+                                  const std::vector<double>& schedule = MpccHomotopy{}.schedule);
+
+/// MPCC stationarity at the homotopy's last point, told from the signs of the biactive pairs'
+/// MPCC multipliers. For a pair 0 ≤ G ⟂ H ≥ 0 (G the lower level's multiplier μ, H its gap)
+/// relaxed to G·H ≤ τ with multiplier η ≥ 0, and Ipopt's multipliers z_G ≥ 0 of G ≥ 0 and
+/// κ ≥ 0 of H ≥ 0, the relaxed NLP's stationarity reads
+///   ∇D + Σ η (H ∇G + G ∇H) − z_G ∇G − κ ∇H + … = 0,
+/// so the MPCC multipliers of G and H are γ = z_G − η H and ν = κ − η G (Scholtes 2001;
+/// Hoheisel, Kanzow, Schwartz 2013). On the biactive set B (G = H = 0) the types are
+/// (Scheel, Scholtes 2000): S (strong) γ, ν ≥ 0; M γ ν = 0 or γ, ν > 0; C γ ν ≥ 0; else weak.
+/// With B empty the point is S-stationary.
+struct MpccStationarity {
+  std::string type;            ///< "S", "M", "C" or "weak"
+  int biactive = 0;
+  int biactive_negative = 0;   ///< biactive pairs with γ or ν < −tol
+  double min_multiplier = 0.0; ///< min over B of min(γ, ν); 0 with B empty
+  double tol = 0.0;            ///< the zero tolerance used
+  std::vector<double> gamma, nu;  ///< per pair of layout.pairs
+  std::vector<double> g, h;       ///< G (μ made ≥ 0) and H (the gap), per pair
+  /// One phrase for result.json and the terminal.
+  std::string Describe() const;
+};
+
+/// The type of a biactive set from its (γ, ν): a multiplier within `tol` of 0 counts as 0.
+std::string ClassifyBiactive(const std::vector<double>& gamma, const std::vector<double>& nu,
+                             double tol);
+
+/// γ, ν of every pair from the KKT NLP's solution `upper` (x, λ, z_L, z_U) and the type on the
+/// biactive pairs of `state` (core::InspectComplementarity at upper.x). `zero_tol`: a
+/// multiplier is 0 when |·| ≤ zero_tol · max(1, max over the active pairs of |γ|, |ν|).
+MpccStationarity MpccStationarityAt(core::BlockNlp& kkt, const core::KktLayout& layout,
+                                    const SolveReport& upper,
+                                    const core::ComplementarityState& state,
+                                    double zero_tol = 1e-6);
 
 }  // namespace invoc::solvers
 

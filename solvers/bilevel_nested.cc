@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace invoc::solvers {
@@ -163,6 +164,7 @@ double Evaluate(Context& c, unsigned n, const double* w, double* grad) {
       std::copy(dD_dw.begin(), dD_dw.end(), grad);
       if (active.weakly_active > 0) ++c.result->one_sided_gradients;
     } else {
+      if (ok) ++c.result->hypergradient_failures;
       std::fill(grad, grad + n, 0.0);
     }
     c.result->hypergradient_s += Seconds(t1);
@@ -231,6 +233,59 @@ bool Hypergradient(core::BlockNlp& lower, const std::vector<double>& x,
   }
   return true;
 }
+
+namespace {
+
+// The strict-complementarity check at the returned weights, and its fallback (NestedResult).
+void CheckGradientAtResult(core::BlockNlp& lower, const UpperObjective& upper,
+                           const NestedOptions& options, NestedResult* result) {
+  const SolveReport& in = result->inner;
+  std::vector<double> dD_dx, dD_dw;
+  upper(in.x, &dD_dx);
+  ActiveSet active;
+  std::string error;
+  lower.SetWeights(result->weights);
+  if (!Hypergradient(lower, in.x, in.lambda, in.z_lower, in.z_upper, dD_dx, &dD_dw, &active,
+                     &error)) {
+    result->gradient_at_result = "failed";
+  } else if (active.weakly_active > 0) {
+    result->gradient_at_result = "one-sided";
+    result->weakly_active_at_result = active.weakly_active_names;
+  } else {
+    result->gradient_at_result = "two-sided";
+    return;
+  }
+  // Fallback: no derivative to trust, so look for descent directly. A move of h along
+  // eₖ − eₗ stays on the simplex when wₗ ≥ h; D must not drop by more than the inner solves'
+  // noise (Ipopt tol 1e-8 relative on the scaled problem: 1e-7 relative, 1e-9 mm² absolute).
+  const std::vector<double>& w = result->weights;
+  const double h = options.fallback_step;
+  const double slack = 1e-7 * std::abs(result->objective) + 1e-9;
+  std::string descent;
+  const WarmStart warm{in.x, in.lambda, in.z_lower, in.z_upper};
+  for (std::size_t k = 0; k < w.size(); ++k)
+    for (std::size_t l = 0; l < w.size(); ++l) {
+      if (k == l || w[l] < h) continue;
+      std::vector<double> wt = w;
+      wt[k] += h;
+      wt[l] -= h;
+      lower.SetWeights(wt);
+      const SolveReport r = IpoptSolver(options.inner).Solve(lower, warm);
+      ++result->fallback_solves;
+      if (!r.converged()) continue;
+      const double d = upper(r.x, nullptr);
+      if (d < result->objective - slack) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s+w%zu-w%zu (D %.6g -> %.6g)",
+                      descent.empty() ? "" : ", ", k + 1, l + 1, result->objective, d);
+        descent += buf;
+      }
+    }
+  lower.SetWeights(w);
+  result->fallback_check = descent.empty() ? "no descent" : "descent along " + descent;
+}
+
+}  // namespace
 
 NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
                          const std::vector<double>& w0, const NestedOptions& options) {
@@ -329,6 +384,8 @@ NestedResult SolveNested(core::BlockNlp& lower, const UpperObjective& upper,
       result.message += "; no lower-level solve converged";
     }
   }
+  if (options.use_gradient && !ctx.best_w.empty()) CheckGradientAtResult(lower, upper, options,
+                                                                         &result);
   lower.SetWeights(result.weights);
   result.total_s = Seconds(t0);
   return result;

@@ -40,6 +40,8 @@ struct NestedOptions {
   /// evaluations, and each inner solve limited to what is left (status "maximum_time").
   double max_time_s = 0.0;
   IpoptSolverOptions inner;    ///< lower-level solver options
+  /// The step of the fallback check (see NestedResult::fallback_check), in weight units.
+  double fallback_step = 1e-3;
   /// Called after each outer evaluation with (evaluation, weights, D).
   std::function<void(int, const std::vector<double>&, double)> progress;
 };
@@ -64,6 +66,23 @@ struct NestedResult {
   /// Gradient evaluations at a lower-level solution with weakly active constraints (strict
   /// complementarity fails: the hypergradient there is one-sided; see Hypergradient).
   int one_sided_gradients = 0;
+  /// Gradient evaluations whose reduced KKT matrix could not be factorised (the gradient
+  /// handed to NLopt there was 0).
+  int hypergradient_failures = 0;
+  /// nested-gradient: the hypergradient at the returned weights, checked once more after the
+  /// loop. "two-sided" (strict complementarity holds on the active set: the derivative of the
+  /// implicit function), "one-sided" (weakly active constraints: a kink of x*(w), the
+  /// derivative only for directions that keep them active), "failed" (singular), or empty
+  /// (nested, or no converged evaluation).
+  std::string gradient_at_result;
+  std::vector<std::string> weakly_active_at_result;  ///< the first 5 names, when one-sided
+  /// The fallback when the gradient at the result is not two-sided: D is evaluated (lower level
+  /// re-solved, warm-started) at a step of `fallback_step` along each edge direction of the
+  /// simplex, eₖ − eₗ, from the returned weights; "no descent" when none lowers D, else
+  /// "descent along ..." (the weights are returned unchanged: they are not shown a minimum).
+  /// Empty when not needed.
+  std::string fallback_check;
+  int fallback_solves = 0;
 };
 
 /// Runs the nested method from w0 (projected onto the simplex). The lower level's weights are

@@ -44,24 +44,22 @@ class KktSession : public MethodSession {
   MethodResult Solve(const std::vector<double>& start, Observer& observer) override {
     MethodResult out;
     problem_.reaching().SetWeights(start);
+    // Free end postures (identify.free_ends): each solve starts at the resolved postures.
+    problem_.ResetEndPostures();
     solvers::IpoptSolverOptions upper = options_;
     upper.progress = [&observer](const solvers::IterationInfo& it) {
       return observer.OnIteration(it);
     };
     double kkt_setup_s = 0.0;
-    // The relaxation homotopy runs when the KKT NLP has complementarity pairs; the builder
-    // below sets `relax` once the NLP exists (SolveBilevelKkt reads it after building).
-    solvers::MpccHomotopy homotopy;
-    const solvers::BilevelKktResult result = solvers::SolveBilevelKkt(
+    // With complementarity pairs the relaxation homotopy runs (solvers/bilevel_kkt.h).
+    const solvers::BilevelKktResult result = solvers::SolveBilevelMpcc(
         Llp(),
         [&](const solvers::SolveReport& lower) {
-          const auto& lx = lower.x;
-          const auto& ll = lower.lambda;
           if (kkt_) {
             Restart(start, lower);
           } else {
             const Clock::time_point t0 = Clock::now();
-            kkt_ = problem_.BuildKkt(lx, ll, lower.z_lower, lower.z_upper);
+            kkt_ = problem_.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
             kkt_setup_s = std::chrono::duration<double>(Clock::now() - t0).count();
             char line[160];
             std::snprintf(line, sizeof line,
@@ -70,13 +68,9 @@ class KktSession : public MethodSession {
                           kkt_->num_variables(), kkt_->num_constraints(), kkt_setup_s);
             observer.OnStage("kkt", line);
           }
-          if (HasComplementarity())
-            homotopy.relax = [this](double tau) {
-              core::SetComplementarityRelaxation(kkt_.get(), problem_.layout(), tau);
-            };
-          return std::static_pointer_cast<core::Nlp>(kkt_);
+          return kkt_;
         },
-        options_, upper, homotopy);
+        problem_.layout(), options_, upper);
     out.report = result.upper;
     out.converged = result.upper.solved();
     out.setup_s = kkt_setup_s;
@@ -93,6 +87,10 @@ class KktSession : public MethodSession {
       const core::KktLayout& layout = problem_.layout();
       out.weights = problem_.Weights(report.x);
       out.x = problem_.LlpSolution(report.x);
+      // Free end postures: the re-solve and the reports see the lower level whose KKT
+      // conditions the point meets, at the identified postures.
+      problem_.SetEndPostures(report.x);
+      ReportFreeEnds(report.x, &out);
       out.lambda.assign(report.x.begin() + layout.lambda_offset(),
                         report.x.begin() + layout.lambda_offset() + layout.num_llp_constraints);
       // max |∇ₓL| over the stationarity rows of the KKT NLP at the solution.
@@ -114,17 +112,14 @@ class KktSession : public MethodSession {
  private:
   core::BlockNlp& Llp() { return problem_.reaching().transcription().nlp(); }
 
-  bool HasComplementarity() const {
-    return kkt_ && problem_.layout().num_complementarity() > 0;
-  }
-
   /// The MPCC's figures: relaxation, pairs, and the stationarity that can be told. At the last
   /// τ a pair is active when its gap is ≤ 1e-6 and biactive when also its multiplier is
   /// ≤ 1e-8 (both far below the pairs' scales: gaps of rad or rad/s, multipliers of the
   /// normalised cost's gradient, ~1e-3). Without biactive pairs the complementarity is strict,
   /// the MPCC is locally the NLP of its active set, and a KKT point of that NLP is strongly
-  /// stationary; with biactive pairs Scholtes' limit is only known to be C-stationary
-  /// (Scholtes 2001; docs/method.md).
+  /// (S-) stationary; with biactive pairs Scholtes' limit is in general only C-stationary, and
+  /// the signs of the biactive pairs' MPCC multipliers tell S, M, C or weak
+  /// (solvers::MpccStationarityAt; docs/method.md).
   void ReportComplementarity(const solvers::BilevelKktResult& result, const std::vector<double>& x,
                              MethodResult* out) {
     const core::KktLayout& layout = problem_.layout();
@@ -132,6 +127,8 @@ class KktSession : public MethodSession {
     if (layout.num_complementarity() == 0) return;
     const core::ComplementarityState s =
         core::InspectComplementarity(*kkt_, layout, x.data(), 1e-6, 1e-8);
+    const solvers::MpccStationarity st =
+        solvers::MpccStationarityAt(*kkt_, layout, result.upper, s);
     out->figures.Number("mpcc.final_relaxation", result.final_tau);
     out->figures.Integer("mpcc.homotopy_steps", static_cast<long long>(result.steps.size()));
     std::string steps;
@@ -145,20 +142,42 @@ class KktSession : public MethodSession {
     out->figures.Number("mpcc.max_product", s.max_product);
     out->figures.Integer("mpcc.active_pairs", s.active);
     out->figures.Integer("mpcc.biactive_pairs", s.biactive);
-    out->figures.Text("mpcc.stationarity",
-                      s.biactive == 0 ? "strong (no biactive pairs)"
-                                      : "C-stationary (Scholtes limit; biactive pairs present)");
+    out->figures.Text("mpcc.stationarity", st.Describe());
+    out->figures.Text("mpcc.stationarity_type", st.type);
+    out->figures.Integer("mpcc.biactive_negative_multipliers", st.biactive_negative);
+    if (s.biactive > 0)
+      out->figures.Number("mpcc.biactive_min_multiplier", st.min_multiplier);
+    else
+      out->figures.Null("mpcc.biactive_min_multiplier");
     if (s.biactive > 0) {
       std::string names;
       for (std::size_t i = 0; i < s.biactive_pairs.size() && i < 5; ++i)
         names += (i ? ", " : "") + kkt_->ConstraintName(layout.pairs[s.biactive_pairs[i]].row);
-      out->warnings.push_back(std::to_string(s.biactive) +
-                              " biactive complementarity pair(s) at the KKT point (limit "
-                              "reached with a zero multiplier: " + names +
-                              (s.biactive > 5 ? ", ..." : "") +
-                              "); the point is C-stationary, strong stationarity is not "
-                              "guaranteed");
+      out->warnings.push_back(
+          std::to_string(s.biactive) +
+          " biactive complementarity pair(s) at the KKT point (limit reached with a zero "
+          "multiplier: " + names + (s.biactive > 5 ? ", ..." : "") + "); " +
+          (st.type == "S" ? "their MPCC multipliers are >= 0, so the point is S-stationary"
+                          : "the point is " +
+                                (st.type == "weak" ? std::string("weakly ") : st.type + "-") +
+                                "stationary, not S-stationary: a descent direction may "
+                                "leave the limit"));
     }
+  }
+
+  /// identify.free_ends: the largest offset |δ| of the identified end postures from the stated
+  /// ones, and a warning when one sits at the tolerance (the bound, not the data, set it).
+  void ReportFreeEnds(const std::vector<double>& x, MethodResult* out) {
+    const std::vector<double> ends = problem_.EndOffsets(x);
+    if (ends.empty()) return;
+    double largest = 0.0;
+    for (double d : ends) largest = std::max(largest, std::abs(d));
+    out->figures.Number("free_ends.max_offset_rad", largest);
+    const double tol = problem_.spec().free_ends_tolerance;
+    if (largest >= (1.0 - 1e-6) * tol)
+      out->warnings.push_back("an identified end posture is at identify.free_ends.tolerance (" +
+                              std::to_string(tol) + " rad): the recording's ends lie further "
+                              "from the stated postures; widen the tolerance or check them");
   }
 
   /// Solves the lower level again at the identified weights, warm-started from the KKT point,

@@ -71,11 +71,59 @@ class NestedSession : public MethodSession {
     out.figures.Integer("inner_failures", res.inner_failures);
     out.figures.Number("inner_s", res.inner_s);
     out.figures.Number("hypergradient_s", res.hypergradient_s);
+    if (use_gradient_ && !res.gradient_at_result.empty()) {
+      ReportHypergradient(res, &out);
+      observer.OnStage("hypergradient",
+                       "hypergradient at the result: " + res.gradient_at_result +
+                           (res.gradient_at_result == "two-sided"
+                                ? " (strict complementarity holds on the active set)"
+                                : "; fallback check: " + res.fallback_check));
+    } else if (use_gradient_) {
+      ReportHypergradient(res, &out);
+    }
     return out;
   }
 
  private:
   core::BlockNlp& Llp() { return problem_.reaching().transcription().nlp(); }
+
+  /// The strict-complementarity check of the hypergradient at the result and its fallback
+  /// (solvers::NestedResult): result.json keys, and a warning when the gradient there is not
+  /// the derivative of the implicit function.
+  static void ReportHypergradient(const solvers::NestedResult& res, MethodResult* out) {
+    out->figures.Integer("hypergradient.one_sided_evaluations", res.one_sided_gradients);
+    out->figures.Integer("hypergradient.failed_evaluations", res.hypergradient_failures);
+    if (res.gradient_at_result.empty()) {
+      out->figures.Null("hypergradient.at_result");
+      return;
+    }
+    out->figures.Text("hypergradient.at_result", res.gradient_at_result);
+    std::string names;
+    for (const std::string& n : res.weakly_active_at_result)
+      names += (names.empty() ? "" : ", ") + n;
+    out->figures.Text("hypergradient.weakly_active_at_result", names);
+    if (res.fallback_check.empty()) {
+      out->figures.Null("hypergradient.fallback");
+    } else {
+      out->figures.Text("hypergradient.fallback",
+                        "finite steps along the simplex edges (" +
+                            std::to_string(res.fallback_solves) + " lower-level solves): " +
+                            res.fallback_check);
+    }
+    if (res.hypergradient_failures > 0)
+      out->warnings.push_back("the hypergradient's KKT matrix was singular at " +
+                              std::to_string(res.hypergradient_failures) +
+                              " evaluation(s); NLopt saw a zero gradient there");
+    if (res.gradient_at_result == "two-sided") return;
+    std::string why = res.gradient_at_result == "failed"
+                          ? "could not be computed (singular reduced KKT matrix)"
+                          : "is one-sided (strict complementarity fails: " + names + ")";
+    out->warnings.push_back(
+        "nested-gradient: the hypergradient at the identified weights " + why +
+        "; checked instead by finite steps along the simplex edges: " + res.fallback_check +
+        (res.fallback_check == "no descent" ? "" : " — the weights are not a minimum; "
+                                                   "try nested (derivative-free)"));
+  }
 
   formulation::IdentifyProblem& problem_;
   bool use_gradient_;

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "core/derivative_check.h"
 #include "core/kkt.h"
@@ -17,6 +16,8 @@
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
 #include "solvers/bilevel_kkt.h"
+#include "solvers/bilevel_nested.h"
+#include "tests/formulation/jittered_derivatives.h"
 #include "tests/formulation/planar_b1.h"
 
 namespace invoc::formulation {
@@ -38,6 +39,28 @@ solvers::IpoptSolverOptions Tight() {
   o.ipopt["tol"] = "1e-10";
   o.max_iter = 1000;
   return o;
+}
+
+// The KKT NLP of `problem` with its relaxation homotopy (solvers::SolveBilevelMpcc).
+solvers::BilevelKktResult SolveKkt(IdentifyProblem& problem) {
+  return solvers::SolveBilevelMpcc(
+      problem.reaching().transcription().nlp(),
+      [&](const solvers::SolveReport& r) {
+        return problem.BuildKkt(r.x, r.lambda, r.z_lower, r.z_upper);
+      },
+      problem.layout(), Tight(), Tight());
+}
+
+// nested or nested-gradient on the same problem from its weights (NLopt's defaults).
+solvers::NestedResult SolveNested(IdentifyProblem& problem, bool gradient) {
+  solvers::NestedOptions o;
+  o.use_gradient = gradient;
+  o.inner = Tight();
+  core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  return solvers::SolveNested(
+      llp,
+      [&](const std::vector<double>& x, std::vector<double>* g) { return problem.Distance(x, g); },
+      llp.weights(), o);
 }
 
 Recording Record(const ReachingProblem& p, const std::vector<double>& x) {
@@ -85,6 +108,9 @@ struct Identified {
   std::string status;
   LimitCheck limits;
   core::ComplementarityState mpcc;
+  solvers::MpccStationarity stationarity;
+  double max_nu_inactive = 0.0, max_gamma_strict = 0.0;  // should vanish (see below)
+  double max_multiplier = 0.0;
   double final_tau = -1.0;
 };
 
@@ -96,19 +122,8 @@ Identified IdentifyKkt(int n, bool with_limit) {
   spec.distance = Distance::kTime;
   spec.lower_level_limits = with_limit;
   IdentifyProblem problem(spec);
-  solvers::MpccHomotopy homotopy;
-  std::shared_ptr<core::BlockNlp> kkt;
-  const auto result = solvers::SolveBilevelKkt(
-      problem.reaching().transcription().nlp(),
-      [&](const solvers::SolveReport& lower) {
-        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
-        if (problem.layout().num_complementarity() > 0)
-          homotopy.relax = [&](double tau) {
-            core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
-          };
-        return std::static_pointer_cast<core::Nlp>(kkt);
-      },
-      Tight(), Tight(), homotopy);
+  const auto result = SolveKkt(problem);
+  const std::shared_ptr<core::BlockNlp>& kkt = result.kkt;
   Identified out;
   out.status = result.upper.status;
   out.final_tau = result.final_tau;
@@ -119,6 +134,26 @@ Identified IdentifyKkt(int n, bool with_limit) {
   out.limits = CheckMotionLimits(problem.reaching(), x.data(), spec.llp);
   out.mpcc = core::InspectComplementarity(*kkt, problem.layout(), result.upper.x.data(), 1e-6,
                                           1e-8);
+  if (with_limit) {
+    out.stationarity =
+        solvers::MpccStationarityAt(*kkt, problem.layout(), result.upper, out.mpcc);
+    // Off the biactive set MPCC stationarity demands ν = 0 where H > 0 and γ = 0 where G > 0.
+    // At τ = 1e-9 pairs with both G and H near √τ ≈ 3e-5 cannot be told apart from biactive
+    // ones, so the check takes the pairs with H (or G) above 1e-3, far from √τ.
+    const solvers::MpccStationarity& st = out.stationarity;
+    double scale = 0.0;
+    for (std::size_t i = 0; i < st.g.size(); ++i) {
+      scale = std::max({scale, std::abs(st.gamma[i]), std::abs(st.nu[i])});
+      if (st.h[i] > 1e-3) out.max_nu_inactive = std::max(out.max_nu_inactive, std::abs(st.nu[i]));
+      if (st.g[i] > 1e-3)
+        out.max_gamma_strict = std::max(out.max_gamma_strict, std::abs(st.gamma[i]));
+    }
+    std::printf("MPCC multipliers: largest %.3e; |nu| on inactive pairs <= %.3e, |gamma| on "
+                "strictly active pairs <= %.3e; %s\n",
+                scale, out.max_nu_inactive, out.max_gamma_strict,
+                out.stationarity.Describe().c_str());
+    out.max_multiplier = scale;
+  }
   for (const auto& st : result.steps)
     std::printf("  tau %.0e: %s, %d iterations, %.3f s\n", st.tau, st.status.c_str(),
                 st.iterations, st.total_s);
@@ -163,6 +198,28 @@ TEST(LimitsIdentifyTest, KktWithTheLimitRecoversTheWeightsOnACoarserGrid) {
   // products come out within 1e-8 of τ).
   EXPECT_LE(id.mpcc.max_product, 1e-7);
   EXPECT_GT(id.mpcc.active, 0);
+  // No biactive pair: S-stationary by definition. The MPCC multiplier estimates obey what
+  // MPCC stationarity demands off the biactive set, ν = 0 where H > 0 and γ = 0 where G > 0
+  // (Scheel, Scholtes 2000), up to the relaxation's own error: γ = z_G − ηH and ν = κ − ηG
+  // carry ητ/G and ητ/H, which vanish only as τ → 0. For G or H above 1e-3 at τ = 1e-9 that
+  // is three orders under the largest multiplier (measured: 1.4e-4 and 1.3e-6 of it), so a
+  // zero and a sign are told apart.
+  EXPECT_EQ(id.mpcc.biactive, 0);
+  EXPECT_EQ(id.stationarity.type, "S");
+  EXPECT_LE(id.max_nu_inactive, 1e-3 * id.max_multiplier);
+  EXPECT_LE(id.max_gamma_strict, 1e-3 * id.max_multiplier);
+  EXPECT_GT(id.max_multiplier, 0.1);  // the active limit's multiplier: far from zero
+}
+
+TEST(LimitsIdentifyTest, StationarityTypesFollowTheSignsOfTheBiactiveMultipliers) {
+  // The definitions (Scheel, Scholtes 2000) on hand-set (γ, ν) of biactive pairs.
+  EXPECT_EQ(solvers::ClassifyBiactive({}, {}, 1e-6), "S");
+  EXPECT_EQ(solvers::ClassifyBiactive({1.0, 0.0}, {2.0, 3.0}, 1e-6), "S");
+  EXPECT_EQ(solvers::ClassifyBiactive({-1.0}, {0.0}, 1e-6), "M");      // one zero
+  EXPECT_EQ(solvers::ClassifyBiactive({-1.0, 1.0}, {1e-9, 1.0}, 1e-6), "M");  // 1e-9 is 0
+  EXPECT_EQ(solvers::ClassifyBiactive({-1.0}, {-2.0}, 1e-6), "C");     // product > 0
+  EXPECT_EQ(solvers::ClassifyBiactive({-1.0}, {2.0}, 1e-6), "weak");   // product < 0
+  EXPECT_EQ(solvers::ClassifyBiactive({1.0, -1.0}, {1.0, 2.0}, 1e-6), "weak");
 }
 
 TEST(LimitsIdentifyTest, WithoutTheLimitTheWeightsAreWrongAndTheMotionBreaksIt) {
@@ -194,6 +251,32 @@ ReachingSpec HumanArm(int n, const std::vector<double>& w) {
   s.intervals = n;
   s.joint_bounds = s.velocity_bounds = false;
   return s;
+}
+
+// nested and nested-gradient on the problem kkt solved (from the same start, 1/3 each): the
+// same recovery, the same weights as kkt's `w_kkt` (the same bilevel problem, solved to
+// Ipopt's 1e-10 and NLopt's xtol 1e-8: 1e-3 in L1 leaves room for the flat valley of D),
+// and a motion that keeps every limit.
+void ExpectNestedAgree(IdentifyProblem& problem, const ReachingSpec& llp,
+                       const std::vector<double>& w_kkt, const std::vector<double>& truth) {
+  for (const bool gradient : {false, true}) {
+    problem.reaching().SetWeights(std::vector<double>(truth.size(), 1.0 / truth.size()));
+    const solvers::NestedResult r = SolveNested(problem, gradient);
+    std::printf("  %s: %s, w = (%.4f, %.4f, %.4f), %d evaluations, %.2f s; gradient at the "
+                "result %s%s%s\n",
+                gradient ? "nested-gradient" : "nested", r.status.c_str(), r.weights[0],
+                r.weights[1], r.weights[2], r.evaluations, r.total_s,
+                r.gradient_at_result.c_str(), r.fallback_check.empty() ? "" : ", fallback ",
+                r.fallback_check.c_str());
+    EXPECT_EQ(r.status, "solved") << r.message;
+    EXPECT_EQ(r.inner_failures, 0);
+    EXPECT_LE(L1(r.weights, truth), 0.05);
+    EXPECT_LE(L1(r.weights, w_kkt), 1e-3);
+    EXPECT_EQ(CheckMotionLimits(problem.reaching(), r.inner.x.data(), llp).num_violated(), 0);
+    if (gradient && r.gradient_at_result != "two-sided") {
+      EXPECT_EQ(r.fallback_check, "no descent");
+    }
+  }
 }
 
 TEST(LimitsIdentifyTest, HumanArmWithAnActiveTorqueLimit) {
@@ -235,18 +318,7 @@ TEST(LimitsIdentifyTest, HumanArmWithAnActiveTorqueLimit) {
   spec.distance = Distance::kTime;
   spec.lower_level_limits = kept;
   IdentifyProblem problem(spec);
-  std::shared_ptr<core::BlockNlp> kkt;
-  solvers::MpccHomotopy homotopy;
-  const auto result = solvers::SolveBilevelKkt(
-      problem.reaching().transcription().nlp(),
-      [&](const solvers::SolveReport& lower) {
-        kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
-        homotopy.relax = [&](double tau) {
-          core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
-        };
-        return std::static_pointer_cast<core::Nlp>(kkt);
-      },
-      Tight(), Tight(), homotopy);
+  const auto result = SolveKkt(problem);
   ASSERT_EQ(result.upper.status, "solved") << result.upper.message;
   const auto w = problem.Weights(result.upper.x);
   const auto x = problem.LlpSolution(result.upper.x);
@@ -260,6 +332,7 @@ TEST(LimitsIdentifyTest, HumanArmWithAnActiveTorqueLimit) {
     EXPECT_LE(L1(w, truth), 0.05);
     EXPECT_EQ(active, 1);
     EXPECT_EQ(check.num_violated(), 0);
+    ExpectNestedAgree(problem, spec.llp, w, truth);
   } else {
     EXPECT_GT(L1(w, truth), 0.1);
     EXPECT_EQ(check.num_violated(), 1);
@@ -316,19 +389,7 @@ TEST(LimitsIdentifyTest, HumanArmReachEndingAtAJointRangeLimit) {
     spec.distance = Distance::kTime;
     spec.lower_level_limits = kept;
     IdentifyProblem problem(spec);
-    std::shared_ptr<core::BlockNlp> kkt;
-    solvers::MpccHomotopy homotopy;
-    const auto result = solvers::SolveBilevelKkt(
-        problem.reaching().transcription().nlp(),
-        [&](const solvers::SolveReport& lower) {
-          kkt = problem.BuildKkt(lower.x, lower.lambda, lower.z_lower, lower.z_upper);
-          if (problem.layout().num_complementarity() > 0)
-            homotopy.relax = [&](double tau) {
-              core::SetComplementarityRelaxation(kkt.get(), problem.layout(), tau);
-            };
-          return std::static_pointer_cast<core::Nlp>(kkt);
-        },
-        Tight(), Tight(), homotopy);
+    const auto result = SolveKkt(problem);
     ASSERT_EQ(result.upper.status, "solved") << result.upper.message;
     const auto w = problem.Weights(result.upper.x);
     const auto x = problem.LlpSolution(result.upper.x);
@@ -344,6 +405,7 @@ TEST(LimitsIdentifyTest, HumanArmReachEndingAtAJointRangeLimit) {
       EXPECT_LE(L1(w, truth), 0.05);
       EXPECT_GE(active, 1);
       EXPECT_EQ(check.num_violated(), 0);
+      ExpectNestedAgree(problem, spec.llp, w, truth);
     } else {
       // Without the range the motion leaves it (measured: L1 0.07, the weights less wrong
       // than for a speed limit: the end posture changes, the path much less).
@@ -381,12 +443,7 @@ TEST(LimitsIdentifyTest, MpccDerivativesAgreeWithFiniteDifferences) {
   // and 2 per joint for the accelerations (planar-2link declares no joint ranges).
   const int nodes = 9;
   EXPECT_EQ(layout.num_complementarity(), nodes * (4 + 1) + nodes * (2 + 4));
-  std::vector<double> x(kkt->num_variables());
-  kkt->InitialGuess(x.data());
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
-  for (double& v : x) v += jitter(rng);
-  const core::DerivativeCheckReport report = core::CheckDerivatives(*kkt, x.data());
+  const core::DerivativeCheckReport report = invoc::testing::CheckJitteredDerivatives(*kkt);
   EXPECT_TRUE(report.ok()) << report.Summary();
 }
 

@@ -51,6 +51,18 @@ TEST_P(LimitsEveryMethod, RecoversTheWeightsWithTheLimitActive) {
   EXPECT_GT(elbow->active_nodes, 0);
   EXPECT_EQ(elbow->violated_nodes, 0);
   EXPECT_EQ(r.limits.num_violated(), 0);
+  if (GetParam() == "nested-gradient") {
+    // The elbow limit binds with a multiplier far from 0 (kkt's S-stationary point has no
+    // biactive pair): strict complementarity holds at the result, the hypergradient there is
+    // the implicit function's derivative, and no fallback was needed.
+    const MethodFigure* at = r.method_figures.Find("hypergradient.at_result");
+    ASSERT_NE(at, nullptr);
+    EXPECT_EQ(at->text, "two-sided");
+    const MethodFigure* fallback = r.method_figures.Find("hypergradient.fallback");
+    ASSERT_NE(fallback, nullptr);
+    EXPECT_EQ(fallback->kind, MethodFigure::Kind::kNull);
+    EXPECT_TRUE(r.method_warnings.empty());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, LimitsEveryMethod,
@@ -77,6 +89,9 @@ TEST(LimitsUseCase, KktReportsTheRelaxationAndConfirmsItsPoint) {
   const MethodFigure* biactive = r.method_figures.Find("mpcc.biactive_pairs");
   ASSERT_NE(biactive, nullptr);
   EXPECT_EQ(biactive->integer, 0);
+  const MethodFigure* type = r.method_figures.Find("mpcc.stationarity_type");
+  ASSERT_NE(type, nullptr);
+  EXPECT_EQ(type->text, "S");  // no biactive pair: S-stationary by definition
   const MethodFigure* moved = r.method_figures.Find("verification.hand_rmsd_mm");
   ASSERT_NE(moved, nullptr);
   // The forward re-solve at the identified weights lands on the KKT point's motion: far below
