@@ -27,6 +27,7 @@
 #include "dsl/yaml_error.h"
 #include "problems/trajectory_csv.h"
 #include "solvers/solve_status.h"
+#include "solvers/sweep.h"
 
 namespace invoc::app {
 namespace {
@@ -51,11 +52,21 @@ int RunIdentify(const IdentifyOptions& opts) {
   // First thing: a Ctrl-C that comes while the input loads or the folder is locked must set the
   // flag (the solve then stops at its first iteration and writes its files), not kill the
   // process with the default action.
-  solvers::InstallInterruptHandlers();
+  // Under mpirun (a bootstrap on the MPI ranks, as invoc sweep runs): Ctrl-C is mpirun's, and
+  // only rank 0 locks the folder, prints and writes; every rank identifies, ranks 1…K−1 then
+  // identify replicas.
+  const bool mpi = opts.bootstrap > 0 && solvers::SweepMpiLaunched();
+  if (!mpi) solvers::InstallInterruptHandlers();
+  if (mpi && !solvers::SweepMpiBuilt()) {
+    std::cerr << "invoc identify: started by mpirun, but this invoc was built without MPI "
+                 "(install libopenmpi-dev and rebuild with INVOC_WITH_MPI=ON)\n";
+    return kExitBadInput;
+  }
+  const bool writer = !mpi || solvers::SweepMpiRank() == 0;
   IdentifyRunOptions ro;
   ro.started = std::chrono::steady_clock::now();
   ro.file = opts.file;
-  ro.quiet = opts.quiet;
+  ro.quiet = opts.quiet || !writer;
   ro.resample_dt = opts.resample_dt;
   ro.out = OutputPath(opts.out, opts.file);
   if (opts.bootstrap > 0) {
@@ -67,6 +78,7 @@ int RunIdentify(const IdentifyOptions& opts) {
                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     b.journal = (ro.out / "bootstrap.jsonl").string();
     b.resume = opts.bootstrap_resume;
+    b.mpi = mpi;
     ro.bootstrap = b;
   }
   std::unique_ptr<OutputFolder> folder;
@@ -78,12 +90,15 @@ int RunIdentify(const IdentifyOptions& opts) {
     ro.recording_name = input.spec.source->file;
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
-    folder = OpenOutputFolder("identify", ro.out, InputFilesOf(input.spec),
-                              {"result.json", "trajectory.csv", "trajectory_uniform.csv", "paths.svg",
-                               "single_terms.svg", "weights.svg", "convergence.svg",
-                               "report.html", "bootstrap.jsonl"});
-    if (!folder) return kExitBadInput;
+    if (writer) {
+      folder = OpenOutputFolder("identify", ro.out, InputFilesOf(input.spec),
+                                {"result.json", "trajectory.csv", "trajectory_uniform.csv",
+                                 "paths.svg", "single_terms.svg", "weights.svg",
+                                 "convergence.svg", "report.html", "bootstrap.jsonl"});
+      if (!folder) return kExitBadInput;
+    }
     const IdentifyRunSummary s = RunIdentification(input, ro);
+    if (!writer) return kExitSuccess;
     if (s.status == solvers::status::kInterrupted) {
       std::fprintf(stderr, "invoc identify: interrupted by %s; the last iterate is in %s\n",
                    solvers::InterruptName(solvers::InterruptSignal()).c_str(),

@@ -70,6 +70,28 @@ bool LoadInput(const PipelineOptions& opts, pipeline::KitchenPipelineInput* inpu
 /// The terminal lines of the pipeline, and each cluster's files: its identify outputs in
 /// cluster_<c>/ as it is identified (a failure to write them fails the cluster), or the
 /// result.json of a cluster that failed.
+/// The cluster's 95 % half widths per term (joint over the members, or the medoid's) and, for a
+/// joint identification, each member recording's own at the cluster's weights.
+void PrintRegions(const pipeline::KitchenCluster& k) {
+  const pipeline::WeightUncertainty& u = k.weight_uncertainty;
+  if (!u.ok) return;
+  auto widths = [&](const pipeline::WeightUncertainty& v) {
+    std::string text;
+    char buf[96];
+    for (std::size_t i = 0; i < v.terms.size(); ++i) {
+      std::snprintf(buf, sizeof buf, " %s ±%.3f", v.terms[i].c_str(), v.weight_half_width[i]);
+      text += buf;
+    }
+    return text;
+  };
+  std::printf("  %s region (95 %%):%s\n",
+              k.member_uncertainty.empty() ? "the representative's" : "joint", widths(u).c_str());
+  for (std::size_t m = 0; m < k.member_uncertainty.size(); ++m)
+    if (k.member_uncertainty[m].ok)
+      std::printf("  %s alone at these weights:%s\n", k.member_names[m].c_str(),
+                  widths(k.member_uncertainty[m]).c_str());
+}
+
 class PipelineWriter : public pipeline::KitchenPipelineObserver {
  public:
   PipelineWriter(const PipelineOptions& opts, fs::path out) : opts_(opts), out_(std::move(out)) {}
@@ -103,6 +125,7 @@ class PipelineWriter : public pipeline::KitchenPipelineObserver {
     const std::string type = report::MajorityTypeCell(k);
     std::printf(", RMSD %.2f mm, %s (%.1f s)%s%s\n", k.rmsd_mm, k.status.c_str(), k.time_s,
                 type.empty() ? "" : ", type ", type.c_str());
+    PrintRegions(k);
     std::fflush(stdout);
   }
 

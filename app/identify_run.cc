@@ -144,15 +144,16 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   if (!rmsd.empty()) plausibility.push_back(rmsd);
   r.warnings.insert(r.warnings.begin(), plausibility.begin(), plausibility.end());
   printer.Flush();  // the solve's last iteration, when it was not printed
+  IdentifyRunSummary summary;
+  summary.status = r.report.status;
+  summary.converged = r.converged;
+  if (r.bootstrap && !r.bootstrap->root) return summary;  // MPI ranks ≠ 0 write nothing
   std::vector<std::string> written =
       report::WriteIdentifyResult(ro.out, input, r, ro.resample_dt);
   if (r.bootstrap && ro.bootstrap && !ro.bootstrap->journal.empty())
     written.push_back("bootstrap.jsonl");
   if (!ro.quiet) PrintSummary(input, r, ro.out, written);
 
-  IdentifyRunSummary summary;
-  summary.status = r.report.status;
-  summary.converged = r.converged;
   summary.terms = r.terms;
   summary.weights = r.weights;
   summary.rmsd_mm = r.rmsd_mm;

@@ -206,9 +206,15 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
                     "%d worker%s",
                     options.bootstrap->replicas, r.weight_uncertainty.hand_noise_mm,
                     options.bootstrap->jobs, options.bootstrap->jobs == 1 ? "" : "s");
+      if (options.bootstrap->mpi)
+        std::snprintf(line, sizeof line,
+                      "%d replicas of the identified motion with fresh noise (hand %.3g mm), "
+                      "on the MPI ranks",
+                      options.bootstrap->replicas, r.weight_uncertainty.hand_noise_mm);
       observer.OnStage("bootstrap", line);
       r.bootstrap = BootstrapWeights(in, r, *options.bootstrap, observer);
-      bootstrap_warnings = BootstrapWarnings(*r.bootstrap, r.weight_uncertainty);
+      if (r.bootstrap->root)  // MPI ranks ≠ 0 hold no cloud
+        bootstrap_warnings = BootstrapWarnings(*r.bootstrap, r.weight_uncertainty);
     } else {
       r.bootstrap_error = "the linearised region is not available (" +
                           r.weight_uncertainty.error + ")";

@@ -133,7 +133,36 @@ JointIdentifyResult JointIdentify(const std::vector<IdentifyInput>& inputs,
     }
     llp.SetWeights(r.weights);
   }
+  // The weights' confidence region: the joint one (J stacked over the members) and each
+  // member's own at the joint weights (pipeline/weight_uncertainty.h).
+  const Clock::time_point t_unc = Clock::now();
+  if (r.converged) {
+    std::vector<WeightUncertaintyMember> parts;
+    for (int j = 0; j < m; ++j) {
+      const IdentifyInput& in = inputs[j];
+      WeightUncertaintyMember part;
+      part.problem = &problem->member(j);
+      part.recording = &in.recording;
+      part.x = problem->MemberSolution(j, x);
+      part.options.hand_noise_mm = in.identify.noise_hand_mm;
+      part.options.elbow_noise_mm = in.identify.noise_elbow_mm;
+      part.options.smoothing_degree = in.smoothing.degree;
+      part.options.smoothing_rest_ends = in.identify.smoothing_rest_ends;
+      part.options.solver = solver_options;
+      parts.push_back(std::move(part));
+    }
+    JointWeightUncertainty ju =
+        AnalyzeJointWeightUncertainty(parts, r.weights, r.identifiability.weak_direction);
+    r.weight_uncertainty = std::move(ju.joint);
+    for (int j = 0; j < m; ++j) r.members[j].weight_uncertainty = std::move(ju.members[j]);
+    llp.SetWeights(r.weights);
+  } else {
+    r.weight_uncertainty.error = "the identification did not converge";
+  }
+  r.weight_uncertainty_s = Seconds(t_unc, Clock::now());
   r.warnings = r.identifiability.warnings;
+  r.warnings.insert(r.warnings.end(), r.weight_uncertainty.warnings.begin(),
+                    r.weight_uncertainty.warnings.end());
   for (const std::string& w : r.warnings) observer.OnWarning(w);
   r.solver_s = result.lower.timing.solver_s + r.report.timing.solver_s;
   r.function_evaluations_s =

@@ -17,6 +17,7 @@
 #include "formulation/reaching_problem.h"
 #include "pipeline/identify_input.h"
 #include "pipeline/observer.h"
+#include "pipeline/weight_uncertainty.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::pipeline {
@@ -34,6 +35,9 @@ struct JointMember {
   formulation::Motion motion;  ///< its identified motion
   double rmsd_mm = 0.0;
   std::vector<double> start_q, goal_q;
+  /// This recording alone at the joint weights (its J and noise only): the region the joint one
+  /// is compared with.
+  WeightUncertainty weight_uncertainty;
 };
 
 struct JointIdentifyResult {
@@ -54,6 +58,10 @@ struct JointIdentifyResult {
   std::vector<double> single_term_rmsd_mm;  ///< per term, RMS over the members
   formulation::IdentifiabilityReport identifiability;
   bool identifiability_ok = true;
+  /// The joint estimate's linearised region (J stacked over the members; AnalyzeJointWeight-
+  /// Uncertainty): ok = false with its reason when it could not be computed.
+  WeightUncertainty weight_uncertainty;
+  double weight_uncertainty_s = 0.0;
   std::vector<std::string> warnings;
   double setup_s = 0.0, solver_s = 0.0, function_evaluations_s = 0.0, total_s = 0.0;
 };

@@ -124,6 +124,11 @@ void IdentifyCluster(const KitchenPipelineInput& input, const ClusterResult& cl,
     k->status = result.report.status;
     k->converged = result.converged;
     k->iterations = result.report.iterations;
+    k->weight_uncertainty = result.weight_uncertainty;
+    for (const JointMember& member : result.members) {
+      k->member_names.push_back(member.name);
+      k->member_uncertainty.push_back(member.weight_uncertainty);
+    }
     id.joint = &result;
     observer.OnClusterIdentified(*k, id);
     k->time_s = Seconds(started, Clock::now());
@@ -142,6 +147,7 @@ void IdentifyCluster(const KitchenPipelineInput& input, const ClusterResult& cl,
     k->converged = result.converged;
     k->iterations = result.report.iterations;
     k->time_s = result.timing.total_s;
+    k->weight_uncertainty = result.weight_uncertainty;
     id.single = &result;
     observer.OnClusterIdentified(*k, id);
   }

@@ -84,6 +84,13 @@ struct KitchenCluster {
   bool has_true_weights = false;
   std::vector<double> true_weights;
   double l1_error = 0.0;
+  /// The weights' linearised region of the cluster's identification (the joint one for
+  /// identify_from: members; the representative's for medoid), and with members each member
+  /// recording's own region at the cluster's weights (names in `members` order of the joint
+  /// identification: member_names).
+  WeightUncertainty weight_uncertainty;
+  std::vector<std::string> member_names;
+  std::vector<WeightUncertainty> member_uncertainty;
 
   bool failed() const { return !message.empty(); }
 };

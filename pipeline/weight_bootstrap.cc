@@ -157,12 +157,19 @@ WeightBootstrap BootstrapWeights(const IdentifyInput& in, const IdentifyResult& 
     ev.detail += buf;
     observer.OnRun(ev);
   };
-  const solvers::SweepOutcome outcome = solvers::RunSweep(
-      starts,
-      [&](int) {
-        return std::make_unique<Worker>(in, r, options.seed, solver_options, method_options);
-      },
-      sweep);
+  const solvers::SweepWorkerFactory factory = [&](int) -> std::unique_ptr<solvers::SweepWorker> {
+    return std::make_unique<Worker>(in, r, options.seed, solver_options, method_options);
+  };
+  // Under mpirun, the ranks of the sweep's MPI path (solvers/sweep_mpi.cc): rank 0 hands out
+  // replica indices and keeps the journal, ranks 1…K−1 identify them.
+  b.mode = options.mpi ? "mpi" : "processes";
+  const solvers::SweepOutcome outcome = options.mpi ? solvers::RunSweepMpi(starts, factory, sweep)
+                                                    : solvers::RunSweep(starts, factory, sweep);
+  if (!outcome.root) {
+    b.root = false;
+    return b;
+  }
+  if (options.mpi) b.jobs = outcome.workers;
   b.interrupted = outcome.interrupt_signal != 0;
   b.resumed = outcome.resumed;
   // The cloud in replica order (the same for any number of workers).

@@ -96,6 +96,34 @@ WeightUncertainty AnalyzeWeightUncertainty(formulation::IdentifyProblem& problem
                                            const WeightUncertaintyOptions& options,
                                            const std::vector<double>& weak_direction = {});
 
+/// One recording of a joint identification (pipeline/joint_identify.h): its problem, its
+/// recording before smoothing, its part of the identified lower-level point and its options.
+struct WeightUncertaintyMember {
+  formulation::IdentifyProblem* problem = nullptr;
+  const models::Recording* recording = nullptr;
+  std::vector<double> x;
+  WeightUncertaintyOptions options;
+};
+
+/// The region of a joint identification and each recording's own.
+struct JointWeightUncertainty {
+  /// The joint estimate's: it minimises Σ_j c_j ‖r_j‖² (c_j = 1 / (nodes × points) of recording
+  /// j), so M = Σ_j c_j J_Tjᵀ J_Tj and Cov = M⁻¹ (Σ_j c_j² J_Tjᵀ G_j Σ_j G_jᵀ J_Tj) M⁻¹ —
+  /// σ² (Σ_j J_TjᵀJ_Tj)⁻¹ for equal grids and white noise: information adds. Noise: each
+  /// recording's own σ (given or from its smoothing; the figure shown is their RMS), or one σ
+  /// pooled from all the identification residuals.
+  WeightUncertainty joint;
+  /// Recording j alone at the joint weights: J_j and its noise only.
+  std::vector<WeightUncertainty> members;
+};
+
+/// The joint region and each recording's at the joint weights ŵ (one lower-level re-solve per
+/// recording, warm-started at its x). Never throws for numerical failures: joint.ok = false with
+/// the failing recording's reason.
+JointWeightUncertainty AnalyzeJointWeightUncertainty(
+    const std::vector<WeightUncertaintyMember>& members, const std::vector<double>& weights,
+    const std::vector<double>& weak_direction = {});
+
 /// The parametric bootstrap's options and cloud (pipeline/weight_bootstrap.h).
 struct BootstrapOptions {
   int replicas = 100;
@@ -105,6 +133,10 @@ struct BootstrapOptions {
   /// `resume`, the replicas it holds are kept and the rest run.
   std::string journal;
   bool resume = false;
+  /// Run the replicas on the MPI ranks (the process was started by mpirun:
+  /// solvers::SweepMpiLaunched): rank 0 hands them out and writes the journal, ranks 1…K−1
+  /// identify them (`jobs` is then ignored). Every rank must call with the same identification.
+  bool mpi = false;
 };
 
 struct WeightBootstrap {
@@ -121,6 +153,9 @@ struct WeightBootstrap {
   int jobs = 1;
   bool interrupted = false;  ///< Ctrl-C stopped it before every replica ran
   int resumed = 0;           ///< replicas read back from the journal
+  std::string mode = "processes";  ///< "processes" (forked workers) or "mpi" (ranks)
+  /// false on MPI ranks other than 0: they ran replicas but hold no cloud (write nothing).
+  bool root = true;
   double total_s = 0.0;
 };
 

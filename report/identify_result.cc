@@ -241,9 +241,12 @@ nlohmann::json JointIdentifyResultJson(const std::vector<pipeline::IdentifyInput
                        {"ik_error_mm", in.endpoints.ik_error_mm},
                        {"smoothing",
                         {{"degree", in.smoothing.degree},
-                         {"residual_mm", in.smoothing.residual_mm}}}});
+                         {"residual_mm", in.smoothing.residual_mm}}},
+                       {"weight_uncertainty", WeightUncertaintyJson(member.weight_uncertainty)}});
   }
   j["members"] = members;
+  // The joint estimate's region; each member's own (at the joint weights) is in members[].
+  j["weight_uncertainty"] = WeightUncertaintyJson(r.weight_uncertainty);
   return j;
 }
 

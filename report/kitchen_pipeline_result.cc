@@ -10,6 +10,7 @@
 #include "report/cluster_result.h"
 #include "report/html_report.h"
 #include "report/result_files.h"
+#include "report/weight_uncertainty_result.h"
 
 namespace invoc::report {
 namespace {
@@ -41,6 +42,19 @@ nlohmann::json ClusterJson(const pipeline::KitchenCluster& k) {
   j["converged"] = k.converged;
   j["iterations"] = k.iterations;
   j["time_s"] = k.time_s;
+  if (!k.failed()) {
+    // The cluster's region (joint over the members, or the medoid's) and, for a joint
+    // identification, each member recording's own at the cluster's weights: the joint one is
+    // the smaller (information adds).
+    j["weight_uncertainty"] = WeightUncertaintySummaryJson(k.weight_uncertainty);
+    nlohmann::json per = nlohmann::json::array();
+    for (std::size_t m = 0; m < k.member_uncertainty.size(); ++m) {
+      nlohmann::json one = WeightUncertaintySummaryJson(k.member_uncertainty[m]);
+      one["name"] = k.member_names[m];
+      per.push_back(one);
+    }
+    j["member_weight_uncertainty"] = per;
+  }
   if (!k.type.empty()) {
     j["type"] = k.type;
     j["type_fraction"] = static_cast<double>(k.type_count) / k.size;

@@ -52,6 +52,19 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
   return j;
 }
 
+nlohmann::json WeightUncertaintySummaryJson(const pipeline::WeightUncertainty& u) {
+  if (!u.ok) return {{"status", "failed"}, {"reason", u.error}};
+  nlohmann::json dirs = nlohmann::json::array();
+  for (const pipeline::WeightDirection& d : u.directions)
+    dirs.push_back({{"combination", d.text},
+                    {"sd", d.sd},
+                    {"half_width", d.half_width},
+                    {"identifiable", d.identifiable}});
+  return {{"status", "ok"},
+          {"half_width", TermMap(u.terms, u.weight_half_width)},
+          {"directions", dirs}};
+}
+
 nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
                                    const pipeline::WeightUncertainty& u) {
   nlohmann::json j;
@@ -59,6 +72,7 @@ nlohmann::json WeightBootstrapJson(const pipeline::WeightBootstrap& b,
   j["converged"] = b.converged;
   j["seed"] = b.seed;
   j["jobs"] = b.jobs;
+  j["mode"] = b.mode;
   j["interrupted"] = b.interrupted;
   j["resumed"] = b.resumed;
   nlohmann::json mean = nlohmann::json::object(), half = nlohmann::json::object();

@@ -17,6 +17,11 @@ namespace invoc::report {
 /// {status: "failed", reason} when it could not be computed.
 nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u);
 
+/// The region in brief, for the pipeline's result.json per cluster and per recording:
+/// {status, half_width per term, directions[{combination, sd, half_width, identifiable}]}, or
+/// {status: "failed", reason}.
+nlohmann::json WeightUncertaintySummaryJson(const pipeline::WeightUncertainty& u);
+
 /// result.json's `weight_bootstrap`: {replicas, converged, seed, jobs, interrupted, resumed, mean and
 /// half_width (z × sd) per term, covariance, directions[{combination, linearised_sd,
 /// bootstrap_sd, ratio}], total_s}.

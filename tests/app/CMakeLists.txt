@@ -25,6 +25,9 @@ invoc_cli_test(solve_cli_test)
 
 # invoc identify end to end (tests/app/identify_cli_test.cc).
 invoc_cli_test(identify_cli_test)
+if(INVOC_HAVE_MPI AND MPIEXEC_EXECUTABLE)  # the bootstrap on MPI ranks, as sweep_cli_test's
+  target_compile_definitions(identify_cli_test PRIVATE INVOC_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # invoc sweep (threads, resume, MPI) and invoc sparsity end to end (tests/app/sweep_cli_test.cc).
 invoc_cli_test(sweep_cli_test)

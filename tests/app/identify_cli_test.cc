@@ -174,6 +174,44 @@ TEST_F(IdentifyCli, BadInputExitsWithStatusTwoAndFileLineCol) {
 
 // --bootstrap R on two worker processes with a journal, resumed; --resample DT; the convergence
 // figure. The noise is given (1 mm), so that the replicas spread.
+// The bootstrap on MPI ranks (mpirun -np 3: rank 0 coordinates, two ranks identify replicas)
+// gives the cloud of one forked worker: replica r's noise comes from seed + r alone, whoever
+// runs it; only rank 0 prints and writes.
+TEST_F(IdentifyCli, BootstrapOnMpiRanksGivesTheCloudOfOneWorker) {
+#ifndef INVOC_TEST_MPIEXEC
+  GTEST_SKIP() << "MPI is not built (INVOC_WITH_MPI, libopenmpi-dev): the MPI bootstrap is skipped";
+#else
+  std::string file = IdentifyFile("kkt");
+  file.replace(file.find("  smoothing: 0\n"), 14, "  smoothing: 0\n  noise: { hand_mm: 1.0 }\n");
+  Write(dir_ / "identify.yaml", file);
+  const std::string args = "identify \"" + (dir_ / "identify.yaml").string() + "\" --bootstrap 4";
+  const CliRun one = Invoc(args + " --bootstrap-jobs 1 --out \"" + (dir_ / "one").string() + "\"",
+                           dir_);
+  ASSERT_EQ(one.status, 0) << one.out << one.err;
+  const std::string out = " --out \"" + (dir_ / "mpi").string() + "\"";
+  const CliRun mpi = invoc::testing::Shell(std::string(INVOC_TEST_MPIEXEC) +
+                                               " --allow-run-as-root --oversubscribe -np 3 " +
+                                               invoc::testing::InvocCommand(args + out),
+                                           dir_);
+  ASSERT_EQ(mpi.status, 0) << mpi.out << mpi.err;
+  std::size_t summaries = 0;
+  for (std::size_t at = mpi.out.find("bootstrap: 4/4"); at != std::string::npos;
+       at = mpi.out.find("bootstrap: 4/4", at + 1))
+    ++summaries;
+  EXPECT_EQ(summaries, 1u) << mpi.out;  // rank 0's terminal only
+  const nlohmann::json a = nlohmann::json::parse(Slurp(dir_ / "one" / "result.json"));
+  const nlohmann::json b = nlohmann::json::parse(Slurp(dir_ / "mpi" / "result.json"));
+  EXPECT_EQ(b["weight_bootstrap"]["mode"], "mpi");
+  EXPECT_EQ(b["weight_bootstrap"]["jobs"], 2);
+  EXPECT_EQ(b["weight_bootstrap"]["converged"], 4);
+  for (const auto& [term, m] : a["weight_bootstrap"]["mean"].items())
+    EXPECT_NEAR(b["weight_bootstrap"]["mean"][term].get<double>(), m.get<double>(), 1e-12)
+        << term;
+  const std::string journal = Slurp(dir_ / "mpi" / "bootstrap.jsonl");
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 5) << journal;
+#endif
+}
+
 TEST_F(IdentifyCli, BootstrapResampleAndConvergenceFiles) {
   std::string file = IdentifyFile("kkt");
   file.replace(file.find("  smoothing: 0\n"), 14, "  smoothing: 0\n  noise: { hand_mm: 1.0 }\n");

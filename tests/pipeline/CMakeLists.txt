@@ -59,3 +59,10 @@ invoc_test_executable(pipeline_transfer_limits_test
 invoc_test_executable(pipeline_shortest_duration_test
   SOURCES shortest_duration_test.cc
   LIBS invoc::pipeline)
+
+# The region of a joint identification (weight_uncertainty.h, issue 16): three planar reaches of
+# one motion type; the information of the recordings adds and the joint region lies inside each
+# recording's own.
+invoc_test_executable(pipeline_joint_weight_uncertainty_test
+  SOURCES joint_weight_uncertainty_test.cc
+  LIBS invoc::pipeline)
