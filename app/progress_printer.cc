@@ -1,6 +1,7 @@
 // The command line's progress lines (see progress_printer.h).
 #include "app/progress_printer.h"
 
+#include <cstdlib>
 #include <utility>
 
 namespace invoc::app {
@@ -22,13 +23,43 @@ void ProgressPrinter::PrintIteration(const solvers::IterationInfo& it) {
   std::fflush(options_.out);
 }
 
+void ProgressPrinter::FlushRepeats() {
+  if (repeat_first_ < 0) return;
+  char buf[96];
+  if (repeat_first_ == repeat_last_)
+    std::snprintf(buf, sizeof buf, "%6ld   the same point as evaluation %ld", repeat_first_, evaluation_);
+  else
+    std::snprintf(buf, sizeof buf, "%6ld–%ld   the same point as evaluation %ld", repeat_first_,
+                  repeat_last_, evaluation_);
+  repeat_first_ = repeat_last_ = -1;
+  Line(buf);
+}
+
 void ProgressPrinter::Flush() {
   if (pending_) PrintIteration(last_);
   pending_ = false;
+  FlushRepeats();
 }
 
-void ProgressPrinter::OnStage(const std::string&, const std::string& detail) {
+void ProgressPrinter::OnStage(const std::string& stage, const std::string& detail) {
+  if (stage == "evaluation") {
+    // "%6d %14.6e  w1 w2 …": the number, then D and the weights as printed.
+    char* end = nullptr;
+    const long k = std::strtol(detail.c_str(), &end, 10);
+    const std::string text = end ? std::string(end) : detail;
+    if (evaluation_ >= 0 && text == evaluation_text_) {
+      if (repeat_first_ < 0) repeat_first_ = k;
+      repeat_last_ = k;
+      return;
+    }
+    Flush();
+    evaluation_ = k;
+    evaluation_text_ = text;
+    Line(detail);
+    return;
+  }
   Flush();
+  evaluation_ = -1;
   if (!detail.empty()) Line(detail);
 }
 

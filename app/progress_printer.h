@@ -1,6 +1,10 @@
 // The command line's pipeline::Observer: renders a use case's events as the terminal lines the
 // commands have always printed.
-//   OnStage      the detail text as it is (one or more lines); nothing when it is empty
+//   OnStage      the detail text as it is (one or more lines); nothing when it is empty.
+//                A nested method's "evaluation" lines ("%6d D weights") that repeat the
+//                previous evaluation's D and weights exactly (NLopt re-evaluating its last point
+//                as it stops) are held and printed as one line "  a–b   the same point as
+//                evaluation k" before the next event or by Flush()
 //   OnIteration  every `iteration_every`-th Ipopt iteration as
 //                  "%6d%c %15.8e %11.3e %11.3e" (iteration, 'r' in restoration, objective,
 //                  inf_pr, inf_du), and the solve's last iteration when it was not printed:
@@ -42,10 +46,15 @@ class ProgressPrinter : public pipeline::Observer {
  private:
   void Line(const std::string& text);
   void PrintIteration(const solvers::IterationInfo& info);
+  void FlushRepeats();
 
   Options options_;
   solvers::IterationInfo last_;
   bool pending_ = false;  ///< last_ has not been printed
+  // The last printed evaluation line's number and text after it; the held repeats of it.
+  long evaluation_ = -1;
+  std::string evaluation_text_;
+  long repeat_first_ = -1, repeat_last_ = -1;
 };
 
 }  // namespace invoc::app

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -134,6 +135,55 @@ TEST(NewcomerCli, AnInfeasibleProblemNamesTheWorstViolation) {
   ASSERT_TRUE(std::regex_search(message, m, named)) << message;
   const double by = std::stod(m[2].str()), violation = j["constraint_violation"];
   EXPECT_NEAR(by, violation, 1e-3 * violation);  // printed with 4 significant digits
+}
+
+TEST(NewcomerCli, AnInfeasibleDurationNamesTheShortestOne) {
+  TestFolder dir;
+  const CliRun r = Invoc("solve " + Quote(kSourceDir + "/tests/data/failures/infeasible-reach.yaml") +
+                             " --out " + Quote(dir / "o"),
+                         dir.path());
+  EXPECT_EQ(r.status, 1) << r.err;
+  // The terminal's warning and result.json say the same (pipeline/shortest_duration.h); its
+  // number is checked against the 7 s bound in tests/pipeline/shortest_duration_test.cc.
+  EXPECT_TRUE(Contains(r.out, "warning: the shortest motion within the limits takes ")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "velocity of elbow binds")) << r.out;
+  const nlohmann::json j = ReadJson(dir / "o" / "result.json");
+  ASSERT_TRUE(j["shortest_duration"].is_object()) << j.dump();
+  EXPECT_TRUE(j["shortest_duration"]["found"].get<bool>());
+  EXPECT_GE(j["shortest_duration"]["seconds"].get<double>(), 7.0);
+}
+
+TEST(NewcomerCli, NestedEvaluationsThatRepeatArePrintedOnce) {
+  TestFolder dir;
+  const CliRun r = Invoc("identify " + Quote(kExamples + "identify-planar.yaml") +
+                             " --method nested --out " + Quote(dir / "o"),
+                         dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The evaluation lines "%6d D w1 w2 w3" between the header and the status line: no two in a
+  // row print the same D and weights; a held run of repeats is one "a–b the same point" line.
+  const std::regex eval("^ *([0-9]+) +([-+0-9.e]+( +[0-9.]+)+)$");
+  const std::regex same("^ *([0-9]+)(–([0-9]+))? +the same point as evaluation ([0-9]+)$");
+  std::istringstream in(r.out);
+  std::string line, previous;
+  long counted = 0, last_number = 0;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, eval)) {
+      EXPECT_NE(m[2].str(), previous) << "evaluation " << m[1] << " repeats the line before";
+      previous = m[2].str();
+      last_number = std::stol(m[1].str());
+      ++counted;
+    } else if (std::regex_match(line, m, same)) {
+      const long a = std::stol(m[1].str()), b = m[3].matched ? std::stol(m[3].str()) : a;
+      EXPECT_EQ(std::stol(m[4].str()), last_number) << line;
+      EXPECT_EQ(a, last_number + 1) << line;
+      counted += b - a + 1;
+      last_number = b;
+    }
+  }
+  // Every evaluation is accounted for, printed or held: as many as the summary's count.
+  const nlohmann::json j = ReadJson(dir / "o" / "result.json");
+  EXPECT_EQ(counted, j["iterations"].get<long>()) << r.out;
 }
 
 TEST(NewcomerCli, PipedSweepProgressIsOneLinePerFinishedRun) {
