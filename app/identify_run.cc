@@ -61,11 +61,15 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
     std::printf(" %s %.6f", names[i].c_str(), r.weights[i]);
   // distance: path compares at equal arc length along a smooth fit of the recorded path (its
   // residual bounds what the RMSD can reach); distance: time compares at equal times, no fit.
+  // Both over the nodes (uniform in time); the arc-length figure samples both paths uniformly
+  // in arc length (docs/method.md, "RMSD").
   if (input.identify.distance == "time")
-    std::printf("\nRMSD: %.4g mm (at equal times)", r.rmsd_mm);
+    std::printf("\nRMSD: %.4g mm (nodes uniform in time, at equal times); %.4g mm uniform in arc "
+                "length", r.rmsd_mm, r.rmsd_arclength_mm);
   else
-    std::printf("\nRMSD: %.4g mm (at equal arc length; path fit residual %.3g mm)", r.rmsd_mm,
-                r.fit_residual_mm);
+    std::printf("\nRMSD: %.4g mm (nodes uniform in time, at equal arc length; path fit residual "
+                "%.3g mm); %.4g mm uniform in arc length", r.rmsd_mm, r.fit_residual_mm,
+                r.rmsd_arclength_mm);
   const pipeline::MethodFigure* residual = r.method_figures.Find("stationarity_residual");
   if (residual && residual->kind == pipeline::MethodFigure::Kind::kNumber)
     std::printf("   stationarity residual: %.2e", residual->number);

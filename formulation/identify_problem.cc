@@ -496,15 +496,24 @@ std::vector<double> IdentifyProblem::LlpSolution(const std::vector<double>& kkt_
                              kkt_x.begin() + layout_.x_offset() + layout_.num_llp_variables);
 }
 
+namespace {
+
+/// The motion's path of point `name` ("hand" or "elbow").
+Path PointPath(const Motion& motion, const char* name) {
+  Path path;
+  for (const auto& v : motion.points.at(name)) path.push_back({v[0], v[1], v[2]});
+  return path;
+}
+
+}  // namespace
+
 double IdentifyProblem::RmsdMm(const Motion& motion) const {
   const int points = spec_.use_elbow ? 2 : 1;
-  const std::vector<std::string> names = {"hand", "elbow"};
   double sum = 0.0;
   int count = 0;
   for (int p = 0; p < points; ++p) {
     const Path& data = p == 0 ? spec_.data.hand : spec_.data.elbow;
-    Path computed;
-    for (const auto& v : motion.points.at(names[p])) computed.push_back({v[0], v[1], v[2]});
+    const Path computed = PointPath(motion, p == 0 ? "hand" : "elbow");
     std::vector<std::array<double, 3>> reference(computed.size());
     if (spec_.distance == Distance::kTime) {
       const auto& td = spec_.data.t;
@@ -519,6 +528,27 @@ double IdentifyProblem::RmsdMm(const Motion& motion) const {
     }
     for (std::size_t k = 0; k < computed.size(); ++k, ++count)
       for (int a = 0; a < 3; ++a) sum += std::pow(computed[k][a] - reference[k][a], 2);
+  }
+  return 1e3 * std::sqrt(sum / count);
+}
+
+double IdentifyProblem::RmsdArcLengthMm(const Motion& motion) const {
+  constexpr int kSamples = 200;
+  double sum = 0.0;
+  int count = 0;
+  for (int p = 0; p < (spec_.use_elbow ? 2 : 1); ++p) {
+    const Path computed = PointPath(motion, p == 0 ? "hand" : "elbow");
+    const auto fit = FitPathByArcLength(p == 0 ? spec_.data.hand : spec_.data.elbow,
+                                        spec_.fit_degree, nullptr);
+    // The nodes against their normalised arc length, interpolated as the time distance
+    // interpolates a recording against time (Catmull–Rom: a chord's sagitta would otherwise
+    // show as a floor of ~0.05 mm between exact paths at N = 40).
+    const std::vector<double> sigma = NormalizedArcLength(computed);
+    for (int j = 0; j < kSamples; ++j, ++count) {
+      const double s = (j + 0.5) / kSamples;
+      const auto c = Interpolate(sigma, computed, s);
+      for (int a = 0; a < 3; ++a) sum += std::pow(c[a] - ChebyshevValue(fit[a], s), 2);
+    }
   }
   return 1e3 * std::sqrt(sum / count);
 }

@@ -94,8 +94,16 @@ class IdentifyProblem {
   /// Lower-level solution vector from a KKT solution vector.
   std::vector<double> LlpSolution(const std::vector<double>& kkt_x) const;
   /// RMSD (mm) between the recording and a computed motion, under the chosen distance
-  /// (computed directly from the motion, independently of the NLP's blocks).
+  /// (computed directly from the motion, independently of the NLP's blocks), over the motion's
+  /// nodes — uniform in time: distance time compares node k with the recording at the same
+  /// normalised time, distance path with the recording's arc-length fit at the node's normalised
+  /// arc length. result.json's rmsd_mm and rmsd_time_mm (docs/method.md, "RMSD").
   double RmsdMm(const Motion& motion) const;
+  /// The same paths compared uniformly in arc length: M = 200 points at σⱼ = (j + ½)/M of each
+  /// path's normalised arc length (the motion's nodes by Catmull–Rom; the recording's fit),
+  /// whatever the distance. A purely geometric figure: every millimetre of path weighs the
+  /// same, where the node RMSD weighs the slow ends (many nodes) more. rmsd_arclength_mm.
+  double RmsdArcLengthMm(const Motion& motion) const;
   /// The upper-level objective D(x) — the same mean squared distance (mm²) as the KKT objective
   /// blocks — of a lower-level solution vector x, and its gradient ∂D/∂x if `gradient` is not
   /// null. For the nested methods.

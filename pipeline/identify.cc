@@ -155,6 +155,8 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   // --- what the solution means ---------------------------------------------------------------
   r.motion = reaching.Extract(r.x.data());
   r.rmsd_mm = problem->RmsdMm(r.motion);
+  r.rmsd_time_mm = r.rmsd_mm;
+  r.rmsd_arclength_mm = problem->RmsdArcLengthMm(r.motion);
   r.fit_residual_mm = problem->fit_residual_mm();
   // Every limit of the model and the file, kept by the lower level or not (a lower level
   // without limits is the paper's problem: its motion may break them).

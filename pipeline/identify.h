@@ -75,6 +75,9 @@ struct IdentifyResult {
   std::vector<double> start_q, goal_q;
 
   double rmsd_mm = 0.0;          ///< recording vs motion under the input's distance
+  /// The RMSD's two definitions (docs/method.md, "RMSD"): over the nodes, uniform in time
+  /// (= rmsd_mm), and uniformly in arc length (IdentifyProblem::RmsdArcLengthMm).
+  double rmsd_time_mm = 0.0, rmsd_arclength_mm = 0.0;
   double fit_residual_mm = 0.0;  ///< of the smooth fit of the recorded path
   std::vector<double> single_term_rmsd_mm;      ///< per term, NaN where its solve gave no point
   std::vector<std::string> single_term_status;  ///< per term

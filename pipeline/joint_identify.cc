@@ -104,6 +104,7 @@ JointIdentifyResult JointIdentify(const std::vector<IdentifyInput>& inputs,
     member.name = options.names[j];
     member.motion = problem->member(j).reaching().Extract(xj.data());
     member.rmsd_mm = problem->member(j).RmsdMm(member.motion);
+    member.rmsd_arclength_mm = problem->member(j).RmsdArcLengthMm(member.motion);
     member.start_q = problem->member(j).reaching().start_q();
     member.goal_q = problem->member(j).reaching().goal_q();
     rmsd.push_back(member.rmsd_mm);

@@ -33,7 +33,8 @@ struct JointIdentifyOptions {
 struct JointMember {
   std::string name;
   formulation::Motion motion;  ///< its identified motion
-  double rmsd_mm = 0.0;
+  double rmsd_mm = 0.0;        ///< over the nodes, uniform in time (docs/method.md, "RMSD")
+  double rmsd_arclength_mm = 0.0;  ///< uniformly in arc length
   std::vector<double> start_q, goal_q;
   /// This recording alone at the joint weights (its J and noise only): the region the joint one
   /// is compared with.

@@ -107,6 +107,9 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   result["distance"] = id.distance;
   result["match_elbow"] = id.match_elbow;
   result["rmsd_mm"] = r.rmsd_mm;
+  // The RMSD's two definitions (docs/method.md, "RMSD"): rmsd_mm is rmsd_time_mm.
+  result["rmsd_time_mm"] = r.rmsd_time_mm;
+  result["rmsd_arclength_mm"] = r.rmsd_arclength_mm;
   result["initial_weights"] = TermMap(names, r.initial_weights);
   result["fit_residual_mm"] = r.fit_residual_mm;
   result["smoothing"] = {{"degree", in.smoothing.degree},
@@ -235,6 +238,8 @@ nlohmann::json JointIdentifyResultJson(const std::vector<pipeline::IdentifyInput
                        {"samples", in.recording.t.size()},
                        {"duration", in.problem.llp.duration},
                        {"rmsd_mm", member.rmsd_mm},
+                       {"rmsd_time_mm", member.rmsd_mm},
+                       {"rmsd_arclength_mm", member.rmsd_arclength_mm},
                        {"start_q", member.start_q},
                        {"goal_q", member.goal_q},
                        {"endpoints_from", in.endpoints.from},

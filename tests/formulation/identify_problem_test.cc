@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "dsl/model_loader.h"
@@ -113,6 +114,42 @@ IdentifySpec SpecFor(const ReachingSpec& llp, const Recording& data, Distance d)
   spec.data = data;
   spec.distance = d;
   return spec;
+}
+
+TEST(IdentifyProblemTest, RmsdDefinitionsOnAnErrorGrowingAlongThePath) {
+  // docs/method.md, "RMSD": the computed hand path is the recording's own node path (planar,
+  // z = 0) lifted out of the plane by z = 1 mm × σ, σ the node's normalised arc length. The
+  // lift changes the arc length by a factor √(1 + (1e-3 / L)²) − 1 < 1e-5 (L ≈ 0.3 m), so a
+  // point at σ is σ mm from the recording at σ. Uniformly in arc length the RMSD is then
+  // √(mean over σⱼ = (j + ½)/200 of σⱼ²) = √(1/3 − 1/(12·200²)) mm; over the nodes (uniform
+  // in time, dense at the slow ends where σ is near 0 or 1) it is √(mean_k σ_k²) mm. Both up to
+  // the recording's fit residual and the nodes' interpolation between them (in the plane, so in
+  // quadrature with the 0.6 mm: below 0.002 mm at N = 40 between exact paths, measured on
+  // examples/identify-reach.yaml), far inside the 1 % tolerance.
+  ReachingProblem fwd(PlanarSpec(50, {0.5, 0.3, 0.2}));
+  const auto r = solvers::IpoptSolver(Tight()).Solve(fwd.transcription().nlp());
+  ASSERT_TRUE(r.solved());
+  const Recording data = Record(fwd, r.x);
+  IdentifyProblem problem(SpecFor(PlanarSpec(20, {0.5, 0.3, 0.2}), data, Distance::kPath));
+  Motion m = fwd.Extract(r.x.data());
+  auto& hand = m.points.at("hand");
+  std::vector<double> s(hand.size(), 0.0);
+  for (std::size_t k = 1; k < hand.size(); ++k)
+    s[k] = s[k - 1] + std::hypot(hand[k][0] - hand[k - 1][0], hand[k][1] - hand[k - 1][1]);
+  double nodes = 0.0;
+  for (std::size_t k = 0; k < hand.size(); ++k) {
+    ASSERT_NEAR(hand[k][2], 0.0, 1e-12);
+    hand[k][2] = 1e-3 * s[k] / s.back();
+    nodes += std::pow(s[k] / s.back(), 2);
+  }
+  const double expected_nodes = std::sqrt(nodes / hand.size());
+  const double expected_arclength = std::sqrt(1.0 / 3 - 1.0 / (12.0 * 200 * 200));
+  EXPECT_NEAR(problem.RmsdMm(m), expected_nodes, 0.01 * expected_nodes);
+  EXPECT_NEAR(problem.RmsdArcLengthMm(m), expected_arclength, 0.01 * expected_arclength);
+  // The two differ here by more than the tolerances: the definitions are not interchangeable.
+  EXPECT_GT(std::abs(expected_nodes - expected_arclength), 0.03 * expected_arclength);
+  std::printf("RMSD over the nodes %.4f mm, uniform in arc length %.4f mm\n", problem.RmsdMm(m),
+              problem.RmsdArcLengthMm(m));
 }
 
 class UpperLevelTest : public ::testing::TestWithParam<Distance> {};
