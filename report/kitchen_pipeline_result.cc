@@ -157,6 +157,12 @@ void WriteKitchenPipelineResult(const std::filesystem::path& dir,
   std::vector<std::pair<std::string, std::string>> files = {
       {"clusters.csv", ClustersCsv(result.clustering)},
       {"summary.md", KitchenPipelineSummaryMd(spec, result)}};
+  // Each cluster's human motion (its medoid's recording, or the DBA barycentre with k-means):
+  // the path a transfer of the cluster compares the robot with (examples/kitchen-transfer/
+  // run.sh passes it as human.file; docs/transfer.md, hand_path).
+  for (std::size_t c = 0; c < result.clustering.representatives.size(); ++c)
+    files.emplace_back("representative_" + std::to_string(c) + ".csv",
+                       RecordingCsv(result.clustering.representatives[c]));
   const nlohmann::json j = KitchenPipelineResultJson(spec, result, file);
   // report.html (report/html_report.h): the summary, then one section per cluster with its
   // weights and the figure its identification wrote (cluster_<c>/paths.svg, read back), and a

@@ -28,6 +28,11 @@ nlohmann::json Margins(const problems::LimitMargins& m, const std::vector<std::s
 
 }  // namespace
 
+nlohmann::json HumanLineDeviationRelative(const problems::RobotTask& task) {
+  if (task.human_path_mapped.size() < 3) return nullptr;
+  return problems::RelativeLineDeviation(task.human_path_mapped);
+}
+
 nlohmann::json TransferResultJson(const pipeline::TransferInput& input,
                                   const pipeline::TransferResult& r, const std::string& file,
                                   double total_s) {
@@ -110,8 +115,8 @@ nlohmann::json TransferResultJson(const pipeline::TransferInput& input,
                         {"executed", Margins(r.executed_margins, r.joints)}};
   j["within_limits"] = r.within_limits;
   j["hand_path"] = {{"line_deviation_relative", problems::RelativeLineDeviation(r.reference_hand)},
-                    {"human_line_deviation_relative",
-                     problems::RelativeLineDeviation(task.human_path_mapped)}};
+                    {"human_line_deviation_relative", HumanLineDeviationRelative(task)},
+                    {"human_path_samples", task.human_path_mapped.size()}};
   return j;
 }
 

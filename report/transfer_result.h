@@ -24,6 +24,15 @@ nlohmann::json TransferResultJson(const pipeline::TransferInput& input,
                                   const pipeline::TransferResult& result, const std::string& file,
                                   double total_s);
 
+/// result.json's hand_path.human_line_deviation_relative (docs/transfer.md): the max distance
+/// of the human hand path — as the source gave it (a recording: every sample; a pipeline's
+/// cluster: its representative's path, examples/kitchen-transfer/run.sh), its ends at the
+/// task's start and goal, mapped into the robot frame — from the straight start–goal line,
+/// over the line's length (problems::RelativeLineDeviation; invariant under the map, a
+/// similarity). Null when the task has no human path between its ends (a direct goal, or a
+/// human reach given by start and goal only): there is nothing to compare, not a straight line.
+nlohmann::json HumanLineDeviationRelative(const problems::RobotTask& task);
+
 /// "reference_<rate>hz.csv" (%g of the controller rate).
 std::string TransferReferenceName(const pipeline::TransferResult& result);
 

@@ -10,7 +10,9 @@
 # 2. For each motion, the cluster whose majority type it is (from OUT/pipeline/summary.md) gives
 #    the identified weights: a copy of <motion>.yaml gets `weights: OUT/pipeline/cluster_<c>/
 #    result.json` under source.icub (OUT/inputs/<motion>.yaml), which replaces the weights in the
-#    file (docs/transfer.md), and `invoc transfer` solves it on the iCub (OUT/<motion>/).
+#    file (docs/transfer.md), and `human.file: OUT/pipeline/representative_<c>.csv` (the
+#    cluster's medoid recording, the human path the robot's is compared with), and `invoc
+#    transfer` solves it on the iCub (OUT/<motion>/).
 # Everything is written under OUT.
 #
 # The <motion>.yaml files alone (`invoc transfer examples/kitchen-transfer/cupboard.yaml`) run
@@ -37,7 +39,12 @@ for motion in cupboard table drawer; do
   # does.
   mkdir -p "$out/inputs"
   file="$out/inputs/$motion.yaml"
-  sed "s|^  icub:\$|  icub:\n    weights: $weights|" "$here/$motion.yaml" > "$file"
+  # The cluster's human motion (OUT/pipeline/representative_<c>.csv, its medoid's recording)
+  # becomes the human path between the file's start and goal: result.json's
+  # hand_path.human_line_deviation_relative compares the robot's path with it (docs/transfer.md).
+  human="$out/pipeline/representative_$cluster.csv"
+  sed -e "s|^  icub:\$|  icub:\n    weights: $weights|" \
+      -e "s|^    human:\$|    human:\n      file: $human|" "$here/$motion.yaml" > "$file"
   echo "$motion: cluster $cluster, weights from $weights"
   "$invoc" transfer "$file" --out "$out/$motion"
 done

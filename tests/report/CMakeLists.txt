@@ -16,3 +16,8 @@ set_tests_properties(report.browser_reports PROPERTIES SKIP_RETURN_CODE 77 TIMEO
 invoc_test_executable(report_weights_svg_test
   SOURCES weights_svg_test.cc
   LIBS invoc::report)
+
+# result.json's hand_path.human_line_deviation_relative of a transfer (issue 16).
+invoc_test_executable(report_transfer_hand_path_test
+  SOURCES transfer_hand_path_test.cc
+  LIBS invoc::report)
