@@ -32,10 +32,24 @@ void PrintModels() {
     std::printf("  %-16s %s\n", m.name.c_str(), m.description.c_str());
 }
 
+/// When to use a scheme: bench/scheme_convergence_benchmark's measurements (docs/method.md,
+/// "Which scheme").
+const char* SchemeAdvice(const std::string& name) {
+  if (name == "trapezoidal") return "the default: order 2 measured on planar and human arm";
+  if (name == "euler")
+    return "runs one step early (1.875 D/N: 34 mm at N = 10 for a 19 cm reach); a redundant "
+           "arm exploits it (human arm: J/J* 0.05-0.4, 89-47 mm, N = 10-80)";
+  if (name == "hermite-simpson")
+    return "order 4 on the planar arm; on the human arm below N = 40 its midpoint controls are "
+           "exploited (13 mm at N = 10): use from N = 40";
+  return "";
+}
+
 void PrintSchemes() {
   std::cout << "schemes (discretization.scheme)\n";
   for (const std::string& name : core::SchemeNames())
-    std::printf("  %-16s order %d\n", name.c_str(), core::SchemeOrder(core::ParseScheme(name)));
+    std::printf("  %-16s order %d: %s\n", name.c_str(), core::SchemeOrder(core::ParseScheme(name)),
+                SchemeAdvice(name));
 }
 
 /// A method option's default as the option table gives it.

@@ -32,3 +32,9 @@ target_link_libraries(limits_benchmark PRIVATE invoc::formulation invoc::dsl inv
 add_executable(transfer_benchmark transfer_benchmark.cc)
 target_link_libraries(transfer_benchmark PRIVATE invoc::pipeline)
 target_compile_definitions(transfer_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_ROOT}")
+
+# The schemes' convergence to the Flash–Hogan closed form, N = 10…160, planar and human arm
+# (issue 16; docs/method.md, "Which scheme").
+add_executable(scheme_convergence_benchmark scheme_convergence_benchmark.cc)
+target_link_libraries(scheme_convergence_benchmark PRIVATE invoc::formulation invoc::dsl
+                      invoc::solvers)
