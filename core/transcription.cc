@@ -96,7 +96,7 @@ Transcription::Transcription(const OcpSpec& spec)
   const int num_vars = (n_ + 1) * nz_ + (hs ? n_ * nu_ : 0) + (free_ ? 1 : 0);
   duration_index_ = num_vars - 1;
   // The final time: a variable (free) that scales the integrands and the step, or absent.
-  const Expr T = Expr::Symbol("T_final");
+  const Expr T = free_ && spec.final_time.is_symbol() ? spec.final_time : Expr::Symbol("T_final");
   auto scaled = [&](const ExprVector& v) {
     if (!free_) return v;
     ExprVector out;

@@ -95,6 +95,11 @@ class Transcription {
   int node_size() const { return nz_; }
   int num_states() const { return ns_; }
   int num_controls() const { return nu_; }
+  /// With free_duration, the symbol the terms may use for the final time T itself (a cost of
+  /// time that is a function of T, not an integral: costs/duration.cc), replaced by the variable
+  /// T; a non-symbol (the default): none. With a fixed duration the caller replaces it by the
+  /// value before (ReachingProblem does).
+  Expr final_time = Expr(0.0);
   int num_terms() const { return nt_; }
   /// h = T/N and T; with a free duration at its initial value (use Duration(x) at a solution).
   double step() const { return h_; }

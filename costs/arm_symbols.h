@@ -35,6 +35,10 @@ class ArmSymbols {
   const models::JointSymbols& joints() const { return joints_; }
   /// Muscle forces F (N) and their rates Ḟ (N/s); empty without muscles.
   const ExprVector& forces() const { return forces_; }
+  /// The final time T (s) as a symbol, for a cost that is a function of T (the hyperbolic cost
+  /// of time, costs/duration.cc): ReachingProblem makes it the free duration's variable
+  /// (core::OcpSpec::final_time) or replaces it by the fixed duration.
+  const Expr& final_time() const { return final_time_; }
   const ExprVector& force_rates() const { return force_rates_; }
 
   /// State s and control u of the node, in the transcription's order.
@@ -59,6 +63,7 @@ class ArmSymbols {
  private:
   models::ArmModel model_;
   models::JointSymbols joints_;
+  Expr final_time_ = Expr::Symbol("T_final_time");
   ExprVector forces_, force_rates_;
   std::map<std::string, models::PointMotion> points_;
   std::unique_ptr<ExprVector> torque_, torque_rate_, muscle_torque_;

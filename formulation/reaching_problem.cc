@@ -119,6 +119,12 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   for (int i = 0; i < n; ++i) ocp.goal.push_back(arm.qdd()[i]);
 
   // Normalisation: integrals of each term over the reference motion (trapezoidal rule on the
+  // A term in T itself (the hyperbolic cost of time): T the free duration's variable, else the
+  // fixed duration's value.
+  if (spec_.free_duration)
+    ocp.final_time = arm.final_time();
+  else
+    ocp.terms = core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   // reference nodes), unless the file fixes a reference value.
   const core::ExprVector z = [&] {
     core::ExprVector v = ocp.state;
@@ -130,7 +136,9 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     reg_parts.push_back(costs::SquaredNorm(arm.forces()));
     reg_parts.push_back(costs::SquaredNorm(arm.force_rates()));
   }
-  core::ExprVector measured = ocp.terms;
+  // Over the reference motion T is the initial duration (the references stay constants).
+  core::ExprVector measured =
+      core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   measured.insert(measured.end(), reg_parts.begin(), reg_parts.end());
   const core::Function measure("reference_terms", {z, ocp.parameters}, {measured});
   std::vector<double> integrals(measured.size(), 0.0);

@@ -25,9 +25,23 @@ constexpr double kTStar = 0.8;  // the continuous optimum the weight below is ch
 // with the references fixed at T0, the continuous objective is F(T) = (T0/T)⁵ + w T/T0 — joint
 // jerk of a minimum-jerk motion scales as T⁻⁵ and the reference motion *is* the joint
 // minimum-jerk motion — whose minimum T* = T0 (5/w)^(1/6) is 0.8 s for w = 5 (T0/T*)⁶.
-ReachingSpec Spec(core::Scheme scheme, int intervals) {
-  const double w = 5.0 * std::pow(kT0 / kTStar, 6);
+//
+// The hyperbolic cost of time (form hyperbolic, β = 2/s): g(T) = βT/(1 + βT), normalised by its
+// value g(T0) on the reference motion, F(T) = (T0/T)⁵ + w g(T)/g(T0), stationary where
+// 5 T0⁵/T⁶ = w g'(T)/g(T0), g'(T) = β/(1 + βT)²: w = 5 T0⁵/T*⁶ · g(T0)/g'(T*) puts the minimum
+// at T* = 0.8 s too (F' < 0 at 0.5 s and > 0 from 0.8 s to 1.2 s: one minimum in the bracket).
+constexpr double kBeta = 2.0;  // 1/s
+double G(double T) { return kBeta * T / (1.0 + kBeta * T); }
+double DG(double T) { return kBeta / ((1.0 + kBeta * T) * (1.0 + kBeta * T)); }
+
+ReachingSpec Spec(core::Scheme scheme, int intervals, bool hyperbolic = false) {
+  const double w = hyperbolic ? 5.0 * std::pow(kT0, 5) / std::pow(kTStar, 6) * G(kT0) / DG(kTStar)
+                              : 5.0 * std::pow(kT0 / kTStar, 6);
   ReachingSpec s = testing::PlanarB1Spec({"joint_jerk", "duration"}, {1.0, w}, intervals);
+  if (hyperbolic) {
+    s.terms[1].options.SetString("form", "hyperbolic");
+    s.terms[1].options.SetNumber("beta", kBeta);
+  }
   s.regularization = 0.0;
   s.scheme = scheme;
   s.duration = kT0;
@@ -55,8 +69,8 @@ double GoldenSection(const std::function<double(double)>& f, double a, double b,
   return 0.5 * (a + b);
 }
 
-void ExpectFreeMatchesSearch(core::Scheme scheme) {
-  ReachingSpec free_spec = Spec(scheme, 30);
+void ExpectFreeMatchesSearch(core::Scheme scheme, bool hyperbolic = false) {
+  ReachingSpec free_spec = Spec(scheme, 30, hyperbolic);
   free_spec.free_duration = true;
   free_spec.duration_min = 0.3;
   free_spec.duration_max = 3.0;
@@ -68,10 +82,11 @@ void ExpectFreeMatchesSearch(core::Scheme scheme) {
   // The fixed problems get the free problem's references as given values, so that every one of
   // them has the same cost (an 'auto' reference would be recomputed at each fixed T).
   const std::vector<double> refs = free_problem.references();
-  EXPECT_NEAR(refs[1], kT0, 1e-12);  // ∫ 1 dt over the reference motion
+  // ∫ 1 dt = T0 over the reference motion; hyperbolic: g(T0) = 2/3, exact in every scheme.
+  EXPECT_NEAR(refs[1], hyperbolic ? G(kT0) : kT0, 1e-12);
   int solves = 0;
   auto fixed_objective = [&](double T) {
-    ReachingSpec s = Spec(scheme, 30);
+    ReachingSpec s = Spec(scheme, 30, hyperbolic);
     s.duration = T;
     for (std::size_t i = 0; i < refs.size(); ++i) s.terms[i].reference = refs[i];
     ReachingProblem p(s);
@@ -106,6 +121,53 @@ TEST(FreeDurationTest, HermiteSimpsonMatchesAGoldenSectionSearchOverFixedDuratio
 
 TEST(FreeDurationTest, EulerMatchesAGoldenSectionSearchOverFixedDurations) {
   ExpectFreeMatchesSearch(core::Scheme::kEuler);
+}
+
+TEST(FreeDurationTest, HyperbolicCostOfTimeMatchesAGoldenSectionSearch) {
+  ExpectFreeMatchesSearch(core::Scheme::kTrapezoidal, true);
+  ExpectFreeMatchesSearch(core::Scheme::kHermiteSimpson, true);
+}
+
+TEST(FreeDurationTest, HyperbolicTermIsExactAndItsOptionsChecked) {
+  // The term's integral at a fixed T is g(T) = βT/(1 + βT) to rounding (its integrand is
+  // constant, the quadrature weights sum to 1), its exact derivatives in T with a free T.
+  for (const std::string& name : core::SchemeNames()) {
+    ReachingSpec s = Spec(core::ParseScheme(name), 6, true);
+    s.duration = 0.7;
+    s.terms[1].reference = 1.0;
+    ReachingProblem fixed(s);
+    std::vector<double> x(fixed.transcription().nlp().num_variables());
+    fixed.transcription().nlp().InitialGuess(x.data());
+    EXPECT_NEAR(fixed.NormalizedTermValues(x.data())[1], G(0.7), 1e-14) << name;
+    s.free_duration = true;
+    s.duration_min = 0.2;
+    s.duration_max = 2.0;
+    ReachingProblem free(s);
+    core::BlockNlp& nlp = free.transcription().nlp();
+    x.assign(nlp.num_variables(), 0.0);
+    nlp.InitialGuess(x.data());
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.01 * std::sin(2.0 + i);
+    x.back() = 0.9;
+    EXPECT_NEAR(free.NormalizedTermValues(x.data())[1], G(0.9), 1e-14) << name;
+    core::DerivativeCheckOptions opts;
+    opts.lambda.assign(nlp.num_constraints(), 0.3);
+    const auto report = core::CheckDerivatives(nlp, x.data(), opts);
+    EXPECT_TRUE(report.ok()) << name << ":\n" << report.Summary();
+  }
+  auto error = [](const std::string& key, const std::string& value) -> std::string {
+    ReachingSpec s = Spec(core::Scheme::kTrapezoidal, 4, true);
+    if (key == "beta") s.terms[1].options.SetNumber("beta", std::stod(value));
+    else s.terms[1].options.SetString(key, value);
+    try {
+      ReachingProblem p(s);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error("form", "exponential").find("form: expected linear or hyperbolic"),
+            std::string::npos);
+  EXPECT_NE(error("beta", "0").find("beta: must be > 0"), std::string::npos);
 }
 
 TEST(FreeDurationTest, ExactDerivativesInEveryScheme) {
