@@ -57,10 +57,11 @@ solvers::NestedResult SolveNested(IdentifyProblem& problem, bool gradient) {
   o.use_gradient = gradient;
   o.inner = Tight();
   core::BlockNlp& llp = problem.reaching().transcription().nlp();
+  const std::vector<double> start = llp.weights();  // a copy: SolveNested sets llp's weights
   return solvers::SolveNested(
       llp,
       [&](const std::vector<double>& x, std::vector<double>* g) { return problem.Distance(x, g); },
-      llp.weights(), o);
+      start, o);
 }
 
 Recording Record(const ReachingProblem& p, const std::vector<double>& x) {
