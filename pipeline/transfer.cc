@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "pipeline/shortest_duration.h"
+#include "solvers/solve_status.h"
+
 namespace invoc::pipeline {
 namespace {
 
@@ -266,6 +269,15 @@ TransferResult Transfer(const TransferInput& input, const TransferOptions& optio
                                   : "; free the duration (transfer.duration: free) or lengthen it");
   }
   r.message = buf;
+  // A fixed duration the limits do not allow: how long the motion must at least be.
+  if (!r.free_duration && (report.status == solvers::status::kInfeasible ||
+                           report.status == solvers::status::kRestorationFailed)) {
+    observer.OnStage("shortest-duration", "");
+    const ShortestDuration shortest =
+        EstimateShortestDuration(TransferSpecFor(input, r), dsl::MakeSolverOptions(spec));
+    r.message += "; " + (shortest.found ? shortest.sentence.substr(0, shortest.sentence.find(':'))
+                                        : shortest.sentence);
+  }
 
   solvers::DurationRound round;
   round.duration = T;

@@ -96,6 +96,19 @@ TEST(TransferLimits, AFixedDurationTooShortNamesTheLimit) {
   EXPECT_NE(r.message.find("no motion within the limits"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("velocity limit"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("free the duration"), std::string::npos) << r.message;
+  // And how long it must at least be (pipeline/shortest_duration.h): no rest-to-rest motion of
+  // joint i is shorter than |Δqᵢ|/vᵢ, and the free-duration transfer's own 1.53 s is feasible,
+  // so the minimum-time solve's answer lies between the two.
+  const std::string said = "the shortest motion within the limits takes ";
+  const std::size_t at = r.message.find(said);
+  ASSERT_NE(at, std::string::npos) << r.message;
+  const double shortest = std::stod(r.message.substr(at + said.size()));
+  double bound = 0.0;
+  for (std::size_t i = 0; i < r.velocity_limits.size(); ++i)
+    bound = std::max(bound, std::abs(r.motion.q.back()[i] - r.motion.q.front()[i]) /
+                                r.velocity_limits[i]);
+  EXPECT_GE(shortest, bound * (1 - 5e-3));  // printed with 3 significant digits
+  EXPECT_LE(shortest, 1.54);
 }
 
 TEST(TransferLimits, AHiddenStartAndGoalFinishInOneSolve) {
