@@ -28,6 +28,7 @@ struct SolveOptions {
   std::string out;
   bool quiet = false;
   double resample_dt = 0.0;  ///< --resample: > 0 also trajectory_uniform.csv
+  std::string warm_start;    ///< --warm-start RESULT: a result folder or trajectory.csv
   SolveLimits limits;
 };
 
@@ -74,6 +75,13 @@ int RunSolve(const SolveOptions& opts) {
   try {
     spec = dsl::LoadProblemFile(opts.file);
     ApplySolveLimits(opts.limits, &spec);
+    if (!opts.warm_start.empty()) {
+      // Read in full before the output folder is opened, so RESULT may be --out itself.
+      spec.initial_guess = opts.warm_start;
+      spec.initial_guess_where = {};
+      spec.initial_guess_from = "--warm-start " + opts.warm_start;
+      spec.warm_start = true;
+    }
     models::ArmModel model = dsl::LoadProblemModel(spec);
     dsl::CheckAgainstModel(spec, model);
     reaching = dsl::MakeReachingSpec(spec, std::move(model));
@@ -129,6 +137,10 @@ void RegisterSolveCommand(CommandRegistry& registry) {
                   "results/<FILE stem>)");
   AddSolveLimitOptions(cmd, &opts.limits, false);
   AddResampleOption(cmd, &opts.resample_dt);
+  cmd->add_option("--warm-start", opts.warm_start,
+                  "start from an earlier result: its folder or trajectory.csv, interpolated onto "
+                  "the grid, with Ipopt's barrier started near its end (docs/dsl.md, \"Initial "
+                  "guesses\")");
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json, trajectory.csv, hand.svg, convergence.svg and report.html into --out (from the last iterate when the "

@@ -78,6 +78,25 @@ Transcription::Transcription(const OcpSpec& spec)
       throw std::invalid_argument("transcription: path inequality " + std::to_string(c) +
                                   " must have exactly one finite bound");
   }
+  const int nq = static_cast<int>(spec.node_constraint.size());
+  if (static_cast<int>(spec.node_constraint_lower.size()) != nq ||
+      static_cast<int>(spec.node_constraint_upper.size()) != nq ||
+      static_cast<int>(spec.node_constraint_nodes.size()) != nq)
+    throw std::invalid_argument("transcription: node constraints need bounds and nodes each");
+  for (int c = 0; c < nq; ++c) {
+    const double lo = spec.node_constraint_lower[c], up = spec.node_constraint_upper[c];
+    if (!(lo == up) && (lo > -kInf) == (up < kInf))
+      throw std::invalid_argument("transcription: node constraint " + std::to_string(c) +
+                                  " must be an equality or have exactly one finite bound");
+    const std::vector<int>& nodes = spec.node_constraint_nodes[c];
+    if (nodes.empty())
+      throw std::invalid_argument("transcription: node constraint " + std::to_string(c) +
+                                  " has no nodes");
+    for (std::size_t j = 0; j < nodes.size(); ++j)
+      if (nodes[j] < 0 || nodes[j] > spec.intervals || (j > 0 && nodes[j] <= nodes[j - 1]))
+        throw std::invalid_argument("transcription: node constraint " + std::to_string(c) +
+                                    ": nodes must be ascending in 0..N");
+  }
   if (free_ && !(spec.duration_min > 0.0 && spec.duration_min <= spec.duration &&
                  spec.duration <= spec.duration_max))
     throw std::invalid_argument("transcription: a free duration needs 0 < min <= initial <= max");
@@ -103,9 +122,25 @@ Transcription::Transcription(const OcpSpec& spec)
     for (const Expr& e : v) out.push_back(T * e);
     return out;
   };
+  // The time at a node: t = τ T with τ a parameter of each instance (see the header).
+  const bool timed = spec.time.is_symbol();
+  const Expr tau = Expr::Symbol("tau_node");
+  const Expr t_of_tau = free_ ? tau * T : tau * spec.duration;
+  auto timed_at = [&](const ExprVector& v, const Expr& t) {
+    return timed ? Substitute(v, {spec.time}, {t}) : v;
+  };
+  // τ comes first: the problem's parameters end every kind's parameter vector (callers such as
+  // ReachingProblem::SetEndPostures rely on it).
+  ExprVector node_par;
+  if (timed) node_par.push_back(tau);
+  node_par.insert(node_par.end(), par.begin(), par.end());
   const int defect_rows = n_ * ns_, path_rows = (n_ + 1) * nc_;
-  const int num_cons = defect_rows + path_rows + nb0 + nbT + (n_ + 1) * ni_;
   inequality_row0_ = defect_rows + path_rows + nb0 + nbT;
+  int num_cons = inequality_row0_ + (n_ + 1) * ni_;
+  for (int c = 0; c < nq; ++c) {
+    node_constraint_row0_.push_back(num_cons);
+    num_cons += static_cast<int>(spec.node_constraint_nodes[c].size());
+  }
   nlp_ = std::make_shared<BlockNlp>(num_vars, num_cons);
   nlp_->SetNumWeights(nt_);
   nlp_->SetWeights(weights);
@@ -128,14 +163,17 @@ Transcription::Transcription(const OcpSpec& spec)
     out.push_back(free_ ? T * spec.regularization : spec.regularization);
     out.insert(out.end(), spec.path.begin(), spec.path.end());
     out.insert(out.end(), spec.path_inequality.begin(), spec.path_inequality.end());
+    out = timed_at(out, t_of_tau);
     ExprVector y = z;
     if (free_) y.push_back(T);
-    node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", y, par, out));
+    node_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("node", y, node_par, out));
     for (int k = 0; k <= n_; ++k) {
       BlockInstance in;
       for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(k, i));
       if (free_) in.vars.push_back(duration_index_);
-      in.params = spec.parameter_values;
+      if (timed) in.params.push_back(static_cast<double>(k) / n_);
+      in.params.insert(in.params.end(), spec.parameter_values.begin(),
+                       spec.parameter_values.end());
       for (int i = 0; i < nt_; ++i) {
         in.rows.push_back(BlockInstance::kObjective);
         in.coefs.push_back(beta_[k] * scales_[i]);
@@ -177,8 +215,8 @@ Transcription::Transcription(const OcpSpec& spec)
       const ExprVector fc = Substitute(spec.dynamics, z, zc);
       for (int i = 0; i < ns_; ++i)
         out.push_back(z1[i] - z0[i] - h / 6.0 * (f0[i] + 4.0 * fc[i] + f1[i]));
-      mid_terms = scaled(Substitute(spec.terms, z, zc));
-      mid_reg = Substitute(spec.regularization, z, zc);
+      mid_terms = timed_at(scaled(Substitute(spec.terms, z, zc)), t_of_tau);
+      mid_reg = timed_at({Substitute(spec.regularization, z, zc)}, t_of_tau)[0];
       if (free_) mid_reg = T * mid_reg;
     } else {
       for (int i = 0; i < ns_; ++i) {
@@ -195,6 +233,7 @@ Transcription::Transcription(const OcpSpec& spec)
     } else {
       p.push_back(h);
     }
+    if (timed && hs) p.push_back(tau);
     p.insert(p.end(), par.begin(), par.end());
     interval_kind_ = nlp_->AddKind(std::make_shared<BlockKind>("interval", y, p, out));
     for (int k = 0; k < n_; ++k) {
@@ -207,6 +246,7 @@ Transcription::Transcription(const OcpSpec& spec)
       } else {
         in.params.push_back(h_);
       }
+      if (timed && hs) in.params.push_back((k + 0.5) / n_);
       in.params.insert(in.params.end(), spec.parameter_values.begin(),
                        spec.parameter_values.end());
       for (int i = 0; i < ns_; ++i) {
@@ -248,6 +288,28 @@ Transcription::Transcription(const OcpSpec& spec)
     start.insert(start.end(), spec.control.begin(), spec.control.end());
   start_kind_ = add_boundary("start", start, 0);
   goal_kind_ = add_boundary("goal", spec.goal, n_);
+
+  // Node constraints: one kind each, instances at its nodes only.
+  for (int c = 0; c < nq; ++c) {
+    ExprVector y = z;
+    if (free_) y.push_back(T);
+    const int kind = nlp_->AddKind(std::make_shared<BlockKind>(
+        "node constraint " + Name(spec.node_constraint_names, c, "c"), y, node_par,
+        timed_at({spec.node_constraint[c]}, t_of_tau)));
+    const std::vector<int>& nodes = spec.node_constraint_nodes[c];
+    for (std::size_t j = 0; j < nodes.size(); ++j) {
+      BlockInstance in;
+      for (int i = 0; i < nz_; ++i) in.vars.push_back(NodeIndex(nodes[j], i));
+      if (free_) in.vars.push_back(duration_index_);
+      if (timed) in.params.push_back(static_cast<double>(nodes[j]) / n_);
+      in.params.insert(in.params.end(), spec.parameter_values.begin(),
+                       spec.parameter_values.end());
+      in.rows.push_back(NodeConstraintRow(c, static_cast<int>(j)));
+      in.coefs.push_back(1.0);
+      in.weight_index.push_back(BlockInstance::kUnweighted);
+      nlp_->AddInstance(kind, std::move(in));
+    }
+  }
 
   // Bounds and names.
   for (int k = 0; k <= n_; ++k) {
@@ -304,6 +366,16 @@ Transcription::Transcription(const OcpSpec& spec)
       nlp_->g_lower()[r] = spec.path_inequality_lower[c];
       nlp_->g_upper()[r] = spec.path_inequality_upper[c];
     }
+  for (int c = 0; c < nq; ++c) {
+    const std::vector<int>& nodes = spec.node_constraint_nodes[c];
+    for (std::size_t j = 0; j < nodes.size(); ++j) {
+      const int r = NodeConstraintRow(c, static_cast<int>(j));
+      cn[r] = Name(spec.node_constraint_names, c, "node constraint ") + "[k=" +
+              std::to_string(nodes[j]) + "]";
+      nlp_->g_lower()[r] = spec.node_constraint_lower[c];
+      nlp_->g_upper()[r] = spec.node_constraint_upper[c];
+    }
+  }
 
   nlp_->Finalize();
 }

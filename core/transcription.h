@@ -27,6 +27,16 @@
 // quadrature weight βₖ = β̂ₖ T, β̂ the weights on the normalised grid (h = 1/N), the factor T in
 // the block's output (T ℓ(z_k)) and β̂ₖ its coefficient. The node and interval kinds then take
 // T as a local variable, so the first and second derivatives in T are as exact as the others.
+//
+// Time at a node (OcpSpec::time): a symbol the node functions may use for t. Each node instance
+// carries its normalised time τ_k = k/N as a parameter and the symbol is replaced by τ_k T (T the
+// fixed duration, or the variable T), so t costs no variable and its derivatives in T are exact;
+// a Hermite–Simpson midpoint has τ = (k + ½)/N.
+//
+// Node constraints (OcpSpec::node_constraint): lower ≤ g(s, u) ≤ upper at a chosen subset of the
+// nodes only (a via-point at one node, a path constraint over a time window), an equality where
+// lower == upper, else one-sided like the path inequalities. Each is a block kind of its own whose
+// instances sit at its nodes, so the derivatives are those of the block core, exact to any order.
 #ifndef INVOC_CORE_TRANSCRIPTION_H_
 #define INVOC_CORE_TRANSCRIPTION_H_
 
@@ -67,6 +77,14 @@ struct OcpSpec {
   ExprVector path_inequality;
   std::vector<double> path_inequality_lower, path_inequality_upper;
   std::vector<std::string> path_inequality_names;  ///< for messages; optional
+  /// Constraints at chosen nodes (see above): g_c with bounds, its nodes (0…N, ascending) and name.
+  ExprVector node_constraint;
+  std::vector<double> node_constraint_lower, node_constraint_upper;
+  std::vector<std::vector<int>> node_constraint_nodes;
+  std::vector<std::string> node_constraint_names;
+  /// The symbol for the time t (s) at a node in terms, path functions and node constraints (see
+  /// above); a non-symbol (the default): none.
+  Expr time = Expr(0.0);
   ExprVector start;           ///< b₀(s, u) = 0 at node 0
   ExprVector goal;            ///< b_T(s, u) = 0 at node N
   ExprVector parameters;      ///< symbols
@@ -77,6 +95,11 @@ struct OcpSpec {
   /// T a decision variable within [duration_min, duration_max] (see above).
   bool free_duration = false;
   double duration_min = 0.0, duration_max = kInf;
+  /// With free_duration, the symbol the terms may use for the final time T itself (a cost of
+  /// time that is a function of T, not an integral: costs/duration.cc), replaced by the variable
+  /// T; a non-symbol (the default): none. With a fixed duration the caller replaces it by the
+  /// value before (ReachingProblem does).
+  Expr final_time = Expr(0.0);
   int intervals = 50;
   Scheme scheme = Scheme::kTrapezoidal;
 };
@@ -95,11 +118,6 @@ class Transcription {
   int node_size() const { return nz_; }
   int num_states() const { return ns_; }
   int num_controls() const { return nu_; }
-  /// With free_duration, the symbol the terms may use for the final time T itself (a cost of
-  /// time that is a function of T, not an integral: costs/duration.cc), replaced by the variable
-  /// T; a non-symbol (the default): none. With a fixed duration the caller replaces it by the
-  /// value before (ReachingProblem does).
-  Expr final_time = Expr(0.0);
   int num_terms() const { return nt_; }
   /// h = T/N and T; with a free duration at its initial value (use Duration(x) at a solution).
   double step() const { return h_; }
@@ -141,6 +159,9 @@ class Transcription {
   /// the defects, path equalities, start and goal).
   int num_path_inequalities() const { return ni_; }
   int PathInequalityRow(int k, int c) const { return inequality_row0_ + k * ni_ + c; }
+  /// Number of node constraints, and the row of node constraint c at the j-th of its nodes.
+  int num_node_constraints() const { return static_cast<int>(node_constraint_row0_.size()); }
+  int NodeConstraintRow(int c, int j) const { return node_constraint_row0_[c] + j; }
 
   /// Kind indices inside nlp(): node kind outputs are [terms…, r, path…, path inequalities…];
   /// the interval kind's
@@ -157,6 +178,7 @@ class Transcription {
   double h_;
   double quad_h_;  ///< the step in the quadrature coefficients: h, or 1/N with a free duration
   std::vector<double> beta_, scales_;
+  std::vector<int> node_constraint_row0_;
   int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;
 };
 

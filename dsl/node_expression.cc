@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsl/expression_scanner.h"
+#include "formulation/reaching_problem.h"
 #include "dsl/yaml_error.h"
 
 namespace invoc::dsl {
@@ -76,6 +77,7 @@ class SymbolTable {
     if (dot == std::string::npos) {
       const auto it = model.parameters.find(name);
       if (it != model.parameters.end()) return ExprVector{Expr(it->second)};
+      if (name == "t") return ExprVector{formulation::NodeTime()};
       if (name == "pi") return ExprVector{Expr(M_PI)};
       if (name == "deg") return ExprVector{Expr(M_PI / 180.0)};
     }
@@ -100,15 +102,21 @@ class Parser : ExpressionScanner {
  public:
   Parser(const std::string& text, SymbolTable& table) : ExpressionScanner(text), table_(table) {}
 
-  Expr Parse() {
+  ExprVector ParseVector() {
     if (s_.size() > kMaxExpressionLength)
       Fail("longer than " + std::to_string(kMaxExpressionLength) + " characters");
     Skip();
     if (pos_ >= s_.size()) Fail("empty expression");
-    const std::size_t start = pos_;
     const ExprVector v = Sum();
     Skip();
     if (pos_ < s_.size()) Fail("unexpected '" + std::string(1, s_[pos_]) + "'");
+    return v;
+  }
+
+  Expr Parse() {
+    Skip();
+    const std::size_t start = pos_;
+    const ExprVector v = ParseVector();
     if (v.size() != 1) {
       pos_ = start;
       Fail("the expression is a vector of " + std::to_string(v.size()) +
@@ -405,6 +413,7 @@ std::vector<NodeSymbolInfo> ListNodeSymbols(const models::ArmModel& model) {
     }
   for (const auto& kv : model.parameters)
     out.push_back({kv.first, 1, "", "model parameter (value " + std::to_string(kv.second) + ")"});
+  out.push_back({"t", 1, "s", "time at the node, from 0 at the start to T at the goal"});
   out.push_back({"pi", 1, "", "3.14159..."});
   out.push_back({"deg", 1, "rad", "pi/180 (\"30 deg\")"});
   return out;
@@ -413,6 +422,11 @@ std::vector<NodeSymbolInfo> ListNodeSymbols(const models::ArmModel& model) {
 core::Expr CompileNodeExpression(const std::string& text, costs::ArmSymbols& arm) {
   SymbolTable table(arm);
   return Parser(text, table).Parse();
+}
+
+core::ExprVector CompileNodeVectorExpression(const std::string& text, costs::ArmSymbols& arm) {
+  SymbolTable table(arm);
+  return Parser(text, table).ParseVector();
 }
 
 }  // namespace invoc::dsl

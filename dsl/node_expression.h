@@ -22,7 +22,9 @@
 // rad/s², rad/s³) per active joint J and q qd qdd qddd as vectors; tau.J and taud.J (N m, N m/s:
 // τ = ID(q, q̇, q̈) and τ̇ as costs::ArmSymbols defines them) and tau taud; with muscles F.M and
 // Fd.M (N, N/s) per muscle pair M; P.pos P.vel P.acc P.jerk (m, m/s, m/s², m/s³, base frame) for
-// every named point P (hand, elbow, ...); the model's parameters by name; pi, deg.
+// every named point P (hand, elbow, ...); the model's parameters by name; t (s), the time at the
+// node (formulation::NodeTime, 0 at the start; a model parameter named t takes precedence);
+// pi, deg.
 //
 // Errors are ExpressionError with the 0-based column of the offending text: unknown names with a
 // "did you mean" (qdd_elbow → qdd.elbow), size mismatches, a division by the constant 0, nesting
@@ -56,6 +58,8 @@ std::vector<NodeSymbolInfo> ListNodeSymbols(const models::ArmModel& model);
 /// names only q.elbow builds no dynamics). Throws ExpressionError (with the column) for a syntax
 /// error, an unknown name, a size mismatch, or a result that is not a scalar.
 core::Expr CompileNodeExpression(const std::string& text, costs::ArmSymbols& arm);
+/// The same for an expression that may be a vector (`hand.pos` for a via-point): its components.
+core::ExprVector CompileNodeVectorExpression(const std::string& text, costs::ArmSymbols& arm);
 
 }  // namespace invoc::dsl
 

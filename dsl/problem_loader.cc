@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -19,6 +20,8 @@
 #include "dsl/source_registry.h"
 #include "dsl/yaml_reader.h"
 #include "solvers/bilevel_nested.h"
+#include "formulation/motion_resample.h"
+#include "problems/motion_csv.h"
 #include "problems/path_checks.h"
 
 namespace invoc::dsl {
@@ -78,6 +81,12 @@ class ProblemParser {
         throw Error(root["regularization"], "regularization: must be >= 0");
     }
     ParseBounds(root["bounds"], &spec);
+    if (const YAML::Node g = root["initial_guess"]) {
+      // A trajectory.csv or a result folder (docs/dsl.md, "Initial guesses"); read when the
+      // problem is made (MakeReachingSpec), against the model and the grid.
+      spec.initial_guess = Path(String(g, "initial_guess"));
+      spec.initial_guess_where = LocationOf(g);
+    }
     ParseSolver(root["solver"], &spec);
     ParseSource(root["source"], &spec);
     ParseIdentify(root["identify"], &spec);
@@ -477,7 +486,15 @@ class ProblemParser {
       if (c["equal"]) {
         if (c["lower"] || c["upper"])
           throw Error(c["equal"], where + ": give either equal or lower/upper");
-        out.lower = out.upper = Number(c["equal"], where + ".equal");
+        if (c["equal"].IsSequence()) {
+          // A vector expression (a via-point's position): one equality per component.
+          for (std::size_t j = 0; j < c["equal"].size(); ++j)
+            out.equal_vector.push_back(
+                Number(c["equal"][j], where + ".equal[" + std::to_string(j) + "]"));
+          if (out.equal_vector.empty()) throw Error(c["equal"], where + ".equal: an empty list");
+        } else {
+          out.lower = out.upper = Number(c["equal"], where + ".equal");
+        }
       } else {
         if (c["lower"]) out.lower = Number(c["lower"], where + ".lower");
         if (c["upper"]) out.upper = Number(c["upper"], where + ".upper");
@@ -486,6 +503,21 @@ class ProblemParser {
         if (!(out.lower <= out.upper))
           throw Error(c, where + ": lower must not exceed upper");
       }
+      // Where in time (fractions of the duration): a point, a window, or (neither) every node.
+      auto fraction = [&](const char* key) {
+        const double f = Number(c[key], where + "." + key);
+        if (!(f >= 0.0 && f <= 1.0))
+          throw Error(c[key], where + "." + key + ": a fraction of the duration, in [0, 1]; got " +
+                                  c[key].Scalar() + " (0.4 is 40 % of the motion)");
+        return f;
+      };
+      if (c["at"]) {
+        if (c["from"] || c["to"]) throw Error(c["at"], where + ": give either at or from/to");
+        out.at = fraction("at");
+      }
+      if (c["from"]) out.from = fraction("from");
+      if (c["to"]) out.to = fraction("to");
+      if (!(out.from <= out.to)) throw Error(c["to"], where + ": 'to' must not precede 'from'");
       spec->constraint_expressions.push_back(out);
     }
   }
@@ -688,6 +720,22 @@ class ProblemParser {
         throw Error(noise, "identify.noise: match_elbow needs elbow_mm too");
     }
     if (const YAML::Node trim = i["trim"]) ParseTrim(trim, &id);
+    if (const YAML::Node f = i["free_ends"]) {
+      // identify.free_ends: off | {tolerance: rad}.
+      id.free_ends_where = LocationOf(f);
+      if (f.IsScalar()) {
+        if (f.Scalar() != "off" && f.Scalar() != "false")
+          throw Error(f, "identify.free_ends: expected off or a map {tolerance: rad}, got '" +
+                             f.Scalar() + "'");
+      } else {
+        Section(f, "identify.free_ends");
+        if (!f["tolerance"])
+          throw Error(f, "identify.free_ends: needs tolerance (rad, per joint)");
+        id.free_ends_tolerance = Number(f["tolerance"], "identify.free_ends.tolerance");
+        if (!(id.free_ends_tolerance > 0.0 && id.free_ends_tolerance <= 0.5))
+          throw Error(f["tolerance"], "identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
+      }
+    }
     spec->identify = id;
   }
 
@@ -718,22 +766,6 @@ class ProblemParser {
     if (!e.empty()) {
       const std::string key = e.substr(0, e.find(':'));
       throw Error(trim[key] ? trim[key] : trim, "identify.trim." + e);
-    }
-    if (const YAML::Node f = i["free_ends"]) {
-      // identify.free_ends: off | {tolerance: rad}.
-      id.free_ends_where = LocationOf(f);
-      if (f.IsScalar()) {
-        if (f.Scalar() != "off" && f.Scalar() != "false")
-          throw Error(f, "identify.free_ends: expected off or a map {tolerance: rad}, got '" +
-                             f.Scalar() + "'");
-      } else {
-        Section(f, "identify.free_ends");
-        if (!f["tolerance"])
-          throw Error(f, "identify.free_ends: needs tolerance (rad, per joint)");
-        id.free_ends_tolerance = Number(f["tolerance"], "identify.free_ends.tolerance");
-        if (!(id.free_ends_tolerance > 0.0 && id.free_ends_tolerance <= 0.5))
-          throw Error(f["tolerance"], "identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
-      }
     }
   }
 
@@ -841,6 +873,31 @@ static core::Expr CompileAt(const ProblemSpec& spec, const std::string& text, co
   }
 }
 
+/// A vector constraint's components, of the size of its `equal` list (InputError otherwise).
+static core::ExprVector CompileVectorAt(const ProblemSpec& spec,
+                                        const ExpressionConstraintSpec& c,
+                                        costs::ArmSymbols& symbols) {
+  core::ExprVector v;
+  try {
+    v = CompileNodeVectorExpression(c.expression, symbols);
+  } catch (const ExpressionError& e) {
+    const bool one_line = c.expression.find('\n') == std::string::npos;
+    throw spec.ErrorAt({c.expression_where.line,
+                        c.expression_where.column + (one_line ? e.column() : 0)},
+                       c.name + ".expression: " + e.what());
+  }
+  if (v.size() != c.equal_vector.size())
+    throw spec.ErrorAt(c.where, c.name + ": the expression has " + std::to_string(v.size()) +
+                                    " components but equal lists " +
+                                    std::to_string(c.equal_vector.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].is_constant())
+      throw spec.ErrorAt(c.where, c.name + ": component " + std::to_string(i) +
+                                      " of the expression is a constant on this model: it "
+                                      "constrains nothing (pick the components, [p.x, p.y])");
+  return v;
+}
+
 void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
                        const costs::CostRegistry& registry) {
   if (spec.start) CheckEndpoint(spec, *spec.start, "task.start", model);
@@ -863,7 +920,9 @@ void CheckAgainstModel(const ProblemSpec& spec, const models::ArmModel& model,
     }
   }
   for (const ExpressionConstraintSpec& c : spec.constraint_expressions)
-    if (CompileAt(spec, c.expression, c.expression_where, c.name + ".expression", symbols)
+    if (!c.equal_vector.empty()) {
+      CompileVectorAt(spec, c, symbols);
+    } else if (CompileAt(spec, c.expression, c.expression_where, c.name + ".expression", symbols)
             .is_constant())
       throw spec.ErrorAt(c.where, c.name + ": the expression '" + c.expression.substr(0, 60) +
                                       "' is a constant on this model: it constrains nothing");
@@ -893,6 +952,38 @@ static std::function<core::Expr(costs::ArmSymbols&)> UserExpression(const Proble
     context.file = spec_file;
     return CompileAt(context, text, at, where, arm);
   };
+}
+
+/// The initial guess of `spec` for the problem `r` (its model and grid): the file read (a folder:
+/// its trajectory.csv) and its times checked against the grid [0, duration], every error an
+/// InputError at the initial_guess key with the data file's own FILE:LINE inside.
+static std::shared_ptr<const formulation::Motion> LoadInitialGuess(
+    const ProblemSpec& spec, const formulation::ReachingSpec& r) {
+  namespace fs = std::filesystem;
+  const std::string& from = spec.initial_guess_from;
+  auto fail = [&](const std::string& message) {
+    return spec.initial_guess_where.line ? spec.ErrorAt(spec.initial_guess_where, from + ": " + message)
+                                         : InputError(from, 0, 0, message);
+  };
+  std::error_code ec;
+  fs::path path = spec.initial_guess;
+  if (fs::is_directory(path, ec)) path /= "trajectory.csv";
+  if (!fs::is_regular_file(path, ec))
+    throw fail("no file " + path.string() +
+               " (give a trajectory.csv or a result folder that holds one)");
+  std::vector<std::string> muscles;
+  for (const auto& m : r.model.muscles) muscles.push_back(m.name);
+  formulation::Motion motion;
+  try {
+    motion = problems::ReadMotionCsv(path.string(), r.model.ActiveJointNames(), muscles);
+  } catch (const problems::DataError& e) {
+    throw fail(e.what());
+  }
+  const std::string outside = formulation::GridOutsideMotion(motion, r.duration);
+  if (!outside.empty())
+    throw fail(path.string() + ": " + outside +
+               " (discretization.duration); a guess is interpolated, never extrapolated");
+  return std::make_shared<const formulation::Motion>(std::move(motion));
 }
 
 formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmModel model) {
@@ -937,10 +1028,43 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
     limit.name = c.name;
     limit.lower = c.lower;
     limit.upper = c.upper;
+    limit.at = c.at;
+    limit.from = c.from;
+    limit.to = c.to;
+    if (!c.equal_vector.empty()) {
+      // One equality per component, named NAME[i].
+      {
+        costs::ArmSymbols check(r.model);
+        CompileVectorAt(spec, c, check);
+      }
+      for (std::size_t i = 0; i < c.equal_vector.size(); ++i) {
+        formulation::ExpressionLimit component = limit;
+        component.name = c.name + "[" + std::to_string(i) + "]";
+        component.lower = component.upper = c.equal_vector[i];
+        component.expression = [spec_file = spec.file, c, i](costs::ArmSymbols& arm) {
+          ProblemSpec context;
+          context.file = spec_file;
+          return CompileVectorAt(context, c, arm)[i];
+        };
+        r.limits.expressions.push_back(std::move(component));
+      }
+      continue;
+    }
     limit.expression =
         UserExpression(spec, c.expression, c.expression_where, c.name + ".expression", r.model);
     r.limits.expressions.push_back(std::move(limit));
   }
+  for (const formulation::ExpressionLimit& limit : r.limits.expressions) {
+    if (limit.everywhere()) continue;
+    try {
+      formulation::ExpressionLimitNodes(limit, r.intervals);
+    } catch (const std::invalid_argument& e) {
+      for (const ExpressionConstraintSpec& c : spec.constraint_expressions)
+        if (limit.name.rfind(c.name, 0) == 0) throw spec.ErrorAt(c.where, e.what());
+      throw spec.ErrorAt(spec.bounds_where, e.what());
+    }
+  }
+  if (!spec.initial_guess.empty()) r.initial_guess = LoadInitialGuess(spec, r);
   // The postures the solve starts from (inverse kinematics of position endpoints, and of a
   // joint goal's hand for the reference motion), found here so that validate refuses an
   // unreachable goal at its key exactly where the solve would; kept in the spec, so that the
@@ -1000,6 +1124,13 @@ std::map<std::string, std::string> ParseIpoptOptions(const std::string& file,
   return out;
 }
 
+const std::map<std::string, std::string>& WarmStartIpoptOptions() {
+  static const std::map<std::string, std::string> options = {
+      {"mu_init", "1e-9"}, {"bound_push", "1e-9"}, {"bound_frac", "1e-9"},
+      {"bound_mult_init_method", "mu-based"}};
+  return options;
+}
+
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {
   solvers::IpoptSolverOptions o;
   o.ipopt = spec.solver.ipopt;
@@ -1007,6 +1138,11 @@ solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec) {
   o.max_cpu_time = spec.solver.max_cpu_time;
   o.max_wall_time = spec.solver.max_wall_time;
   o.print_level = spec.solver.print_level;
+  if (spec.warm_start) {
+    // --warm-start: the guess is (near) a solution, so the barrier starts near its end and the
+    // bound multipliers from it (docs/dsl.md, "Initial guesses"); the file's own settings win.
+    for (const auto& [name, value] : WarmStartIpoptOptions()) o.ipopt.emplace(name, value);
+  }
   return o;
 }
 

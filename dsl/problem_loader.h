@@ -78,6 +78,9 @@ std::map<std::string, std::string> ParseIpoptOptions(const std::string& file,
 /// Ipopt options of the file's `solver:` block (print_level, max_iter, max_cpu_time,
 /// max_wall_time, ipopt map).
 solvers::IpoptSolverOptions MakeSolverOptions(const ProblemSpec& spec);
+/// The Ipopt options a warm start (ProblemSpec::warm_start, --warm-start) adds where the file's
+/// solver.ipopt does not set them: a barrier parameter and bound push near a solution's.
+const std::map<std::string, std::string>& WarmStartIpoptOptions();
 
 }  // namespace invoc::dsl
 

@@ -75,8 +75,18 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "required: a scalar expression (invoc list symbols FILE lists the symbols)"},
       {"bounds.expressions.lower", "number", "-inf", "lower bound of the expression"},
       {"bounds.expressions.upper", "number", "+inf", "upper bound of the expression"},
-      {"bounds.expressions.equal", "number", "", "the value the expression keeps (an equality)"},
+      {"bounds.expressions.equal", "number or list of numbers", "",
+       "the value the expression keeps (an equality); a list for a vector expression (hand.pos)"},
+      {"bounds.expressions.at", "number", "",
+       "a point constraint (via-point) at this fraction of the duration, in [0, 1], at the nearest "
+       "node"},
+      {"bounds.expressions.from", "number", "0",
+       "start of a window (fraction of the duration): the constraint holds at the nodes inside"},
+      {"bounds.expressions.to", "number", "1", "end of the window (fraction of the duration)"},
       {"bounds.expressions.name", "string", "bounds.expressions[i]", "name in messages"},
+      {"initial_guess", "string", "",
+       "a trajectory.csv or a result folder holding one: the initial guess, interpolated onto the "
+       "grid (its times must cover [0, duration]); relative to the problem file's folder"},
       {"solver", "map", "{}", "options of the NLP solver"},
       {"solver.ipopt", "map", "{}",
        "Ipopt options, name: value; any option passes through to Ipopt (tol, "
@@ -235,6 +245,11 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "width of the least-squares slope window of the speed (s), 0..10 (0: +-1 sample)"},
       {"identify.trim.back_to_minimum", "bool", "true",
        "walk back from the crossing to the speed's last minimum (where the motion leaves rest)"},
+      {"identify.free_ends", "off or map", "off",
+       "start and goal postures chosen by the upper level within a tolerance of those stated "
+       "(docs/method.md, \"Free end postures\"); kkt only"},
+      {"identify.free_ends.tolerance", "number", "",
+       "the largest offset of each joint's start and goal angle (rad), > 0 and <= 0.5"},
       {"transfer", "map", "{}", "transfer: duration, controller and margins"},
       {"transfer.rate", "number", "100", "controller rate (Hz) of the sampled reference, > 0 and <= 10000; (max_duration + settle) x "
        "rate controller samples, checked against --max-memory and --max-work"},
@@ -245,11 +260,6 @@ const std::vector<SchemaKey>& ProblemSchema() {
       {"transfer.time_weight", "number", "5",
        "weight w_T of the cost of time w_T T / T0 added to the file's terms with a free T, >= 0"},
       {"transfer.duration_factor", "number", "",
-      {"identify.free_ends", "off or map", "off",
-       "start and goal postures chosen by the upper level within a tolerance of those stated "
-       "(docs/method.md, \"Free end postures\"); kkt only"},
-      {"identify.free_ends.tolerance", "number", "",
-       "the largest offset of each joint's start and goal angle (rad), > 0 and <= 0.5"},
        "no longer used (the duration search gave way to one solve, issue 20): an error"},
       {"transfer.max_duration", "number", "30", "longest duration allowed (s), > 0 and <= 3600"},
       {"transfer.velocity_margin", "number", "0.005",

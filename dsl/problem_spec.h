@@ -50,11 +50,16 @@ struct CostSpec {
   Location expression_where;  ///< the expression's first character
 };
 
-/// One `bounds.expressions` entry: lower <= expression <= upper at every node (equal: both).
+/// One `bounds.expressions` entry: lower <= expression <= upper at every node (equal: both), or
+/// only at `at` (a via-point) or over the window [from, to] (fractions of the duration).
 struct ExpressionConstraintSpec {
   std::string name;
   std::string expression;
   double lower = -core::kInf, upper = core::kInf;
+  /// `equal: [a, b, c]`: a vector expression equal to these, one equality per component.
+  std::vector<double> equal_vector;
+  double at = -1.0;             ///< ≥ 0: a point constraint at at·T (the nearest node)
+  double from = 0.0, to = 1.0;  ///< a window [from·T, to·T]
   Location where;             ///< the entry's map
   Location expression_where;  ///< the expression's first character
 };
@@ -141,15 +146,23 @@ struct IdentifySpec {
   bool trim = false;
   problems::MotionOnsetOptions trim_options;
   Location trim_where;
+  /// identify.free_ends: {tolerance: rad}: start and goal postures chosen by the upper level
+  /// within ± tolerance of those stated (formulation::IdentifySpec::free_ends_tolerance); 0: fixed.
+  double free_ends_tolerance = 0.0;
+  Location free_ends_where;
+  /// identify.prior: a prior on the weights for a MAP estimate instead of the maximum
+  /// likelihood one (docs/method.md, "MAP estimate"); kind "" (the default): none. gaussian:
+  /// N(prior_mean, prior_sd² I); dirichlet: Dir(prior_alpha), every α_i ≥ 1. Needs noise_hand_mm.
+  std::string prior_kind;
+  std::vector<double> prior_mean;
+  double prior_sd = 0.0;
+  std::vector<double> prior_alpha;
+  Location prior_where;
 };
 
 /// The `solver:` block.
 struct SolverSpec {
   std::map<std::string, std::string> ipopt;  ///< passed through as text
-  /// identify.free_ends: {tolerance: rad}: start and goal postures chosen by the upper level
-  /// within ± tolerance of those stated (formulation::IdentifySpec::free_ends_tolerance); 0: fixed.
-  double free_ends_tolerance = 0.0;
-  Location free_ends_where;
   int max_iter = -1;                         ///< < 0: Ipopt's default
   double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
   double max_wall_time = -1.0;               ///< s, per solve; < 0: none
@@ -190,6 +203,13 @@ struct ProblemSpec {
   bool velocity_bounds = true;
   formulation::MotionLimits limits;  ///< the rest of the `bounds` block
   std::vector<ExpressionConstraintSpec> constraint_expressions;  ///< `bounds.expressions`
+  /// `initial_guess: FILE` (resolved; a trajectory.csv or a result folder holding one), or the
+  /// CLI's --warm-start RESULT (docs/dsl.md, "Initial guesses"); "": the minimum-jerk guess.
+  std::string initial_guess;
+  Location initial_guess_where;                 ///< the key's value (0: from the command line)
+  std::string initial_guess_from = "initial_guess";  ///< for messages: the key or "--warm-start"
+  /// --warm-start: also start Ipopt's barrier near its end (MakeSolverOptions).
+  bool warm_start = false;
   bool has_bounds = false;           ///< the file has a `bounds` block (identify: keep limits)
   Location bounds_where;
   SolverSpec solver;

@@ -168,10 +168,13 @@ LimitCheck CheckMotionLimits(const ReachingProblem& problem, const double* x,
     core::ExprVector z = symbols.State();
     const core::ExprVector controls = symbols.Control();
     z.insert(z.end(), controls.begin(), controls.end());
+    const std::vector<double> times = problem.transcription().Times(x);
     for (const ExpressionLimit& c : spec.limits.expressions) {
-      const core::Function g("expression_limit", {z}, {core::ExprVector{c.expression(symbols)}});
-      std::vector<double> value(count);
-      for (int k = 0; k < count; ++k) value[k] = g({nodes[k]})[0][0];
+      const core::Function g("expression_limit", {z, {NodeTime()}},
+                             {core::ExprVector{c.expression(symbols)}});
+      // Only the limit's own nodes (a via-point's, a window's); the others are far inside it.
+      std::vector<double> value(count, std::nan(""));
+      for (int k : ExpressionLimitNodes(c, count - 1)) value[k] = g({nodes[k], {times[k]}})[0][0];
       bool in_lower_level = false;
       for (const ExpressionLimit& e : kept.limits.expressions) in_lower_level |= e.name == c.name;
       for (int side = 0; side < 2; ++side) {
@@ -183,6 +186,7 @@ LimitCheck CheckMotionLimits(const ReachingProblem& problem, const double* x,
         u.limit = bound;
         u.in_lower_level = in_lower_level;
         const auto margin = [&](int k) {
+          if (std::isnan(value[k])) return HUGE_VAL;
           return side == 0 ? value[k] - bound : bound - value[k];
         };
         u = Scan(u, count, kActive, kViolation, margin, margin, false);

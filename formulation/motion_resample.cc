@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +43,14 @@ Rows Interpolate(const Rows& values, const Rows* rate, const std::vector<Place>&
   return out;
 }
 
+void CheckTimes(const std::vector<double>& t) {
+  if (t.size() < 2) throw std::invalid_argument("a motion of fewer than two nodes cannot be resampled");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1]))
+      throw std::invalid_argument("the motion's times do not increase at node " +
+                                  std::to_string(k));
+}
+
 }  // namespace
 
 Motion ResampleMotion(const Motion& motion, double dt) {
@@ -49,24 +58,49 @@ Motion ResampleMotion(const Motion& motion, double dt) {
     throw std::invalid_argument("the resampling step must be a positive number of seconds, not " +
                                 std::to_string(dt));
   const std::vector<double>& t = motion.t;
-  if (t.size() < 2) throw std::invalid_argument("a motion of fewer than two nodes cannot be resampled");
-  for (std::size_t k = 1; k < t.size(); ++k)
-    if (!(t[k] > t[k - 1]))
-      throw std::invalid_argument("the motion's times do not increase at node " +
-                                  std::to_string(k));
+  CheckTimes(t);
   const double span = t.back() - t.front();
   const double steps = std::floor(span / dt + 1e-9);
   if (steps + 1 > 1e7)
     throw std::invalid_argument("a step of " + std::to_string(dt) + " s over " +
                                 std::to_string(span) + " s gives more than 10^7 samples");
+  std::vector<double> times;
+  for (int j = 0; j <= static_cast<int>(steps); ++j)
+    times.push_back(std::min(t.front() + j * dt, t.back()));
+  return MotionAt(motion, times);
+}
+
+std::string GridOutsideMotion(const Motion& motion, double duration) {
+  const double tol = 1e-9 * duration;
+  if (!motion.t.empty() && motion.t.front() <= tol && motion.t.back() >= duration - tol) return "";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "its times cover [%.6g, %.6g] s but the problem's grid runs over [0, %.6g] s",
+                motion.t.empty() ? 0.0 : motion.t.front(), motion.t.empty() ? 0.0 : motion.t.back(),
+                duration);
+  return buf;
+}
+
+Motion MotionAt(const Motion& motion, const std::vector<double>& times) {
+  const std::vector<double>& t = motion.t;
+  CheckTimes(t);
   Motion out;
   std::vector<Place> places;
   std::size_t k = 0;
-  for (int j = 0; j <= static_cast<int>(steps); ++j) {
-    const double tj = std::min(t.front() + j * dt, t.back());
+  for (std::size_t j = 0; j < times.size(); ++j) {
+    const double tj = times[j];
+    if (!(tj >= t.front() && tj <= t.back()) || (j > 0 && !(tj >= times[j - 1])))
+      throw std::invalid_argument("the time " + std::to_string(tj) + " s lies outside the "
+                                  "motion's [" + std::to_string(t.front()) + ", " +
+                                  std::to_string(t.back()) + "] s or the times decrease");
     while (k + 2 < t.size() && tj > t[k + 1]) ++k;
     const double h = t[k + 1] - t[k];
-    places.push_back({k, std::clamp((tj - t[k]) / h, 0.0, 1.0), h});
+    // Within 1e-9 h of a node is the node: its row exactly (times computed as T k/N and as
+    // (T/N) k differ in the last bits).
+    double s = std::clamp((tj - t[k]) / h, 0.0, 1.0);
+    if (s < 1e-9) s = 0.0;
+    if (s > 1.0 - 1e-9) s = 1.0;
+    places.push_back({k, s, h});
     out.t.push_back(tj);
   }
   auto column = [&](const Rows& values, const Rows* rate) {

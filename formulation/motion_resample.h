@@ -24,6 +24,16 @@ namespace invoc::formulation {
 /// increase, or when the grid would exceed 10⁷ samples.
 Motion ResampleMotion(const Motion& motion, double dt);
 
+/// The motion at the given times (ascending, within [t₀, t_N]), interpolated as above; a time
+/// within 1e-9 h of a node's gives that node's values exactly. Throws std::invalid_argument for times
+/// that do not increase in the motion or lie outside it, or fewer than two nodes.
+Motion MotionAt(const Motion& motion, const std::vector<double>& times);
+
+/// "" when the grid [0, duration] lies within the motion's times (to 1e-9 duration: a solution's
+/// own times), else "its times cover [a, b] s but the problem's grid runs over [0, T] s" — an
+/// initial guess is interpolated, never extrapolated (ReachingSpec::initial_guess).
+std::string GridOutsideMotion(const Motion& motion, double duration);
+
 }  // namespace invoc::formulation
 
 #endif  // INVOC_FORMULATION_MOTION_RESAMPLE_H_

@@ -3,9 +3,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "formulation/motion_resample.h"
 #include "formulation/reaching_ik.h"
 #include "models/dynamics.h"
 #include "models/kinematics.h"
@@ -44,6 +46,29 @@ double Distance(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 }  // namespace
+
+const core::Expr& NodeTime() {
+  static const core::Expr t = core::Expr::Symbol("t");
+  return t;
+}
+
+std::vector<int> ExpressionLimitNodes(const ExpressionLimit& limit, int intervals) {
+  std::vector<int> nodes;
+  if (limit.at >= 0.0) {
+    // A point constraint: the node nearest to at·T (docs/dsl.md, "Via-points and windows").
+    nodes.push_back(static_cast<int>(std::lround(std::clamp(limit.at, 0.0, 1.0) * intervals)));
+    return nodes;
+  }
+  const double lo = limit.from * intervals - 1e-9, hi = limit.to * intervals + 1e-9;
+  for (int k = 0; k <= intervals; ++k)
+    if (k >= lo && k <= hi) nodes.push_back(k);
+  if (nodes.empty())
+    throw std::invalid_argument(limit.name + ": the window [" + std::to_string(limit.from) +
+                                ", " + std::to_string(limit.to) + "] of the duration holds no "
+                                "node of the " + std::to_string(intervals) +
+                                " intervals; widen it or raise discretization.intervals");
+  return nodes;
+}
 
 double MotionLimits::VelocityLimit(const models::ArmModel& model, int i) const {
   if (!velocity.empty()) return velocity.at(i);
@@ -94,6 +119,12 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     ocp.weights.push_back(t.weight);
   }
 
+  // A term in T itself (the hyperbolic cost of time): T the free duration's variable, else the
+  // fixed duration's value.
+  if (spec_.free_duration)
+    ocp.final_time = arm.final_time();
+  else
+    ocp.terms = core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   if (m > 0) ocp.path = Minus(arm.MuscleTorque(), arm.Torque());
 
   // Start and goal as parameters, so that they can change without recompiling.
@@ -119,12 +150,6 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   for (int i = 0; i < n; ++i) ocp.goal.push_back(arm.qdd()[i]);
 
   // Normalisation: integrals of each term over the reference motion (trapezoidal rule on the
-  // A term in T itself (the hyperbolic cost of time): T the free duration's variable, else the
-  // fixed duration's value.
-  if (spec_.free_duration)
-    ocp.final_time = arm.final_time();
-  else
-    ocp.terms = core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   // reference nodes), unless the file fixes a reference value.
   const core::ExprVector z = [&] {
     core::ExprVector v = ocp.state;
@@ -140,13 +165,13 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   core::ExprVector measured =
       core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   measured.insert(measured.end(), reg_parts.begin(), reg_parts.end());
-  const core::Function measure("reference_terms", {z, ocp.parameters}, {measured});
+  const core::Function measure("reference_terms", {z, ocp.parameters, {NodeTime()}}, {measured});
   std::vector<double> integrals(measured.size(), 0.0);
   const int nodes = spec_.intervals;
   const double h = spec_.duration / nodes;
   for (int k = 0; k <= nodes; ++k) {
     const double beta = (k == 0 || k == nodes) ? h / 2 : h;
-    const auto values = measure({reference_nodes_[k], ocp.parameter_values})[0];
+    const auto values = measure({reference_nodes_[k], ocp.parameter_values, {k * h}})[0];
     for (std::size_t i = 0; i < values.size(); ++i) integrals[i] += beta * values[i];
   }
   references_.clear();
@@ -230,6 +255,24 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   }
   for (const ExpressionLimit& c : limits.expressions) {
     const core::Expr g = c.expression(arm);
+    if (!c.everywhere()) {
+      // A via-point or a window: node constraints at its nodes only (core/transcription.h).
+      const std::vector<int> nodes = ExpressionLimitNodes(c, spec_.intervals);
+      auto add_node_constraint = [&](double lower, double upper, const std::string& name) {
+        ocp.node_constraint.push_back(g);
+        ocp.node_constraint_lower.push_back(lower);
+        ocp.node_constraint_upper.push_back(upper);
+        ocp.node_constraint_nodes.push_back(nodes);
+        ocp.node_constraint_names.push_back(name);
+      };
+      if (c.lower == c.upper) {
+        add_node_constraint(c.lower, c.upper, c.name);
+        continue;
+      }
+      if (c.lower > -core::kInf) add_node_constraint(c.lower, core::kInf, c.name + " >= lower");
+      if (c.upper < core::kInf) add_node_constraint(-core::kInf, c.upper, c.name + " <= upper");
+      continue;
+    }
     if (c.lower == c.upper) {
       ocp.path.push_back(g - c.lower);
       continue;
@@ -247,8 +290,53 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
                                 "initial <= max");
   ocp.intervals = spec_.intervals;
   ocp.scheme = spec_.scheme;
+  ocp.time = NodeTime();
   transcription_ = std::make_unique<core::Transcription>(ocp);
   transcription_->SetInitialGuess(guess_nodes_);
+}
+
+namespace {
+// The first `count` rows of the llp's boundary kind `name` ("start", "goal"): q − q_start and
+// q − q_goal come first in ocp.start and ocp.goal.
+std::vector<int> BoundaryRows(const core::BlockNlp& nlp, const char* name, int count) {
+  for (int k = 0; k < nlp.num_kinds(); ++k) {
+    if (nlp.kind(k).name() != name) continue;
+    const std::vector<int>& rows = nlp.instance(k, 0).rows;
+    return std::vector<int>(rows.begin(), rows.begin() + count);
+  }
+  return {};
+}
+}  // namespace
+
+std::vector<int> ReachingProblem::StartPostureRows() const {
+  return BoundaryRows(transcription_->nlp(), "start", spec_.model.dof());
+}
+
+std::vector<int> ReachingProblem::GoalPostureRows() const {
+  if (spec_.goal.is_position()) return {};
+  return BoundaryRows(transcription_->nlp(), "goal", spec_.model.dof());
+}
+
+void ReachingProblem::SetEndPostures(const std::vector<double>& start_q,
+                                     const std::vector<double>& goal_q) {
+  // Parameters (q_start, q_goal | p_goal) end every kind's parameter vector (the interval kind
+  // puts h before them with a fixed duration).
+  const int n = spec_.model.dof();
+  const int np = n + (spec_.goal.is_position() ? 3 : n);
+  if (static_cast<int>(start_q.size()) != n ||
+      (!spec_.goal.is_position() && static_cast<int>(goal_q.size()) != n))
+    throw std::invalid_argument("SetEndPostures: expected " + std::to_string(n) +
+                                " joint angles per posture");
+  core::BlockNlp& nlp = transcription_->nlp();
+  for (int k = 0; k < nlp.num_kinds(); ++k) {
+    for (int i = 0; i < nlp.num_instances(k); ++i) {
+      std::vector<double>& p = nlp.instance(k, i).params;
+      if (static_cast<int>(p.size()) < np) continue;
+      const std::size_t at = p.size() - np;
+      std::copy(start_q.begin(), start_q.end(), p.begin() + at);
+      if (!spec_.goal.is_position()) std::copy(goal_q.begin(), goal_q.end(), p.begin() + at + n);
+    }
+  }
 }
 
 std::vector<std::string> ReachingProblem::term_names() const {
@@ -295,50 +383,6 @@ ReachPostures ResolveReachPostures(const ReachingSpec& spec) {
                             "task.goal");
     p.reference_goal_q = p.goal_q;
   } else {
-namespace {
-// The first `count` rows of the llp's boundary kind `name` ("start", "goal"): q − q_start and
-// q − q_goal come first in ocp.start and ocp.goal.
-std::vector<int> BoundaryRows(const core::BlockNlp& nlp, const char* name, int count) {
-  for (int k = 0; k < nlp.num_kinds(); ++k) {
-    if (nlp.kind(k).name() != name) continue;
-    const std::vector<int>& rows = nlp.instance(k, 0).rows;
-    return std::vector<int>(rows.begin(), rows.begin() + count);
-  }
-  return {};
-}
-}  // namespace
-
-std::vector<int> ReachingProblem::StartPostureRows() const {
-  return BoundaryRows(transcription_->nlp(), "start", spec_.model.dof());
-}
-
-std::vector<int> ReachingProblem::GoalPostureRows() const {
-  if (spec_.goal.is_position()) return {};
-  return BoundaryRows(transcription_->nlp(), "goal", spec_.model.dof());
-}
-
-void ReachingProblem::SetEndPostures(const std::vector<double>& start_q,
-                                     const std::vector<double>& goal_q) {
-  // Parameters (q_start, q_goal | p_goal) end every kind's parameter vector (the interval kind
-  // puts h before them with a fixed duration).
-  const int n = spec_.model.dof();
-  const int np = n + (spec_.goal.is_position() ? 3 : n);
-  if (static_cast<int>(start_q.size()) != n ||
-      (!spec_.goal.is_position() && static_cast<int>(goal_q.size()) != n))
-    throw std::invalid_argument("SetEndPostures: expected " + std::to_string(n) +
-                                " joint angles per posture");
-  core::BlockNlp& nlp = transcription_->nlp();
-  for (int k = 0; k < nlp.num_kinds(); ++k) {
-    for (int i = 0; i < nlp.num_instances(k); ++i) {
-      std::vector<double>& p = nlp.instance(k, i).params;
-      if (static_cast<int>(p.size()) < np) continue;
-      const std::size_t at = p.size() - np;
-      std::copy(start_q.begin(), start_q.end(), p.begin() + at);
-      if (!spec_.goal.is_position()) std::copy(goal_q.begin(), goal_q.end(), p.begin() + at + n);
-    }
-  }
-}
-
     check_q(spec.goal, "task.goal");
     p.goal_q = spec.goal.q;
     // Reference end posture: for a joint goal, the IK posture of its point's position.
@@ -379,7 +423,66 @@ void ReachingProblem::ResolveEndpoints() {
 
 void ReachingProblem::BuildReferenceMotion() {
   reference_nodes_ = MinimumJerkNodes(reference_goal_q_);
+  if (spec_.initial_guess) {
+    guess_nodes_ = GuessNodes(*spec_.initial_guess);
+    return;
+  }
   guess_nodes_ = spec_.goal.is_position() ? reference_nodes_ : MinimumJerkNodes(goal_q_);
+}
+
+std::vector<std::vector<double>> ReachingProblem::GuessNodes(const Motion& guess) const {
+  const int n = spec_.model.dof();
+  const int m = static_cast<int>(spec_.model.muscles.size());
+  const int N = spec_.intervals;
+  const double h = spec_.duration / N;
+  if (guess.t.size() < 2 || guess.q.size() != guess.t.size())
+    throw std::invalid_argument("initial_guess: needs at least two rows of t and q");
+  for (const auto& q : guess.q)
+    if (static_cast<int>(q.size()) != n)
+      throw std::invalid_argument("initial_guess: expected " + std::to_string(n) +
+                                  " joint angles per row");
+  // The grid [0, T] must lie within the guess's times; a grid time within 1e-9 T of an end is
+  // that end (a solution's own times, written to 17 digits).
+  const std::string outside = GridOutsideMotion(guess, spec_.duration);
+  if (!outside.empty()) throw std::invalid_argument("initial_guess: " + outside);
+  std::vector<double> times(N + 1);
+  // t_k = T k / N, as Transcription::Times(x) computes the times a result writes, so that a
+  // result of the same grid is matched row for row.
+  for (int k = 0; k <= N; ++k)
+    times[k] = std::clamp(spec_.duration * k / N, guess.t.front(), guess.t.back());
+  const Motion g = MotionAt(guess, times);
+  // A missing derivative: central differences on the grid of the level above (one-sided at the
+  // ends), the interpolant's own values where the file has them.
+  const auto differences = [&](const std::vector<std::vector<double>>& v) {
+    std::vector<std::vector<double>> d(v.size(), std::vector<double>(v.empty() ? 0 : v[0].size()));
+    for (int k = 0; k <= N; ++k) {
+      const int lo = std::max(0, k - 1), hi = std::min(N, k + 1);
+      for (std::size_t i = 0; i < d[k].size(); ++i) d[k][i] = (v[hi][i] - v[lo][i]) / ((hi - lo) * h);
+    }
+    return d;
+  };
+  const auto have = [&](const std::vector<std::vector<double>>& v, int width) {
+    if (v.size() != times.size()) return false;
+    for (const auto& row : v)
+      if (static_cast<int>(row.size()) != width) return false;
+    return true;
+  };
+  const auto qd = have(g.qd, n) ? g.qd : differences(g.q);
+  const auto qdd = have(g.qdd, n) ? g.qdd : differences(qd);
+  const auto qddd = have(g.qddd, n) ? g.qddd : differences(qdd);
+  const bool forces = m > 0 && have(g.forces, m);
+  std::vector<std::vector<double>> nodes(N + 1, std::vector<double>(4 * n + 2 * m, 0.0));
+  for (int k = 0; k <= N; ++k) {
+    for (int i = 0; i < n; ++i) {
+      nodes[k][i] = g.q[k][i];
+      nodes[k][n + i] = qd[k][i];
+      nodes[k][2 * n + i] = qdd[k][i];
+      nodes[k][3 * n + m + i] = qddd[k][i];
+    }
+    for (int j = 0; forces && j < m; ++j) nodes[k][3 * n + j] = g.forces[k][j];
+  }
+  if (m > 0) FillMuscleForces(&nodes, !forces);
+  return nodes;
 }
 
 std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
@@ -389,9 +492,30 @@ std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
   const double T = spec_.duration;
   const int N = spec_.intervals;
   std::vector<std::vector<double>> nodes(N + 1, std::vector<double>(4 * n + 2 * m, 0.0));
+  for (int k = 0; k <= N; ++k) {
+    double d[4];
+    MinimumJerkProfile(static_cast<double>(k) / N, d);
+    auto& z = nodes[k];
+    for (int i = 0; i < n; ++i) {
+      const double span = q_end[i] - start_q_[i];
+      z[i] = start_q_[i] + span * d[0];
+      z[n + i] = span * d[1] / T;
+      z[2 * n + i] = span * d[2] / (T * T);
+      z[3 * n + m + i] = span * d[3] / (T * T * T);
+    }
+  }
+  if (m > 0) FillMuscleForces(&nodes, true);
+  return nodes;
+}
+
+void ReachingProblem::FillMuscleForces(std::vector<std::vector<double>>* out, bool fill) const {
+  std::vector<std::vector<double>>& nodes = *out;
+  const int n = spec_.model.dof();
+  const int m = static_cast<int>(spec_.model.muscles.size());
+  const int N = static_cast<int>(nodes.size()) - 1;
   std::vector<Eigen::VectorXd> forces(N + 1, Eigen::VectorXd::Zero(m));
   std::unique_ptr<core::Function> moment_arms;
-  if (m > 0) {
+  if (fill) {
     const core::ExprVector q = symbols_->q();
     core::ExprVector flat;
     for (const auto& row : models::MomentArmMatrix(spec_.model, q))
@@ -400,21 +524,12 @@ std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
                                                    std::vector<core::ExprVector>{flat});
   }
   for (int k = 0; k <= N; ++k) {
-    double d[4];
-    MinimumJerkProfile(static_cast<double>(k) / N, d);
-    std::vector<double> q(n), qd(n), qdd(n);
     auto& z = nodes[k];
-    for (int i = 0; i < n; ++i) {
-      const double span = q_end[i] - start_q_[i];
-      q[i] = start_q_[i] + span * d[0];
-      qd[i] = span * d[1] / T;
-      qdd[i] = span * d[2] / (T * T);
-      z[i] = q[i];
-      z[n + i] = qd[i];
-      z[2 * n + i] = qdd[i];
-      z[3 * n + m + i] = span * d[3] / (T * T * T);
-    }
-    if (m > 0) {
+    const std::vector<double> q(z.begin(), z.begin() + n), qd(z.begin() + n, z.begin() + 2 * n),
+        qdd(z.begin() + 2 * n, z.begin() + 3 * n);
+    if (!fill) {
+      for (int j = 0; j < m; ++j) forces[k][j] = z[3 * n + j];
+    } else {
       // F = A⁺ ID(q, q̇, q̈): the least-norm muscle forces producing the reference torques.
       const auto tau = arm_->InverseDynamics(q, qd, qdd);
       const auto a = (*moment_arms)({q})[0];
@@ -426,16 +541,15 @@ std::vector<std::vector<double>> ReachingProblem::MinimumJerkNodes(
       for (int j = 0; j < m; ++j) z[3 * n + j] = forces[k][j];
     }
   }
-  if (m > 0) {
+  {
     // Ḟ by finite differences of F along the motion (central inside, one-sided at the ends).
-    const double h = T / N;
+    const double h = spec_.duration / N;
     for (int k = 0; k <= N; ++k) {
       const int lo = std::max(0, k - 1), hi = std::min(N, k + 1);
       const Eigen::VectorXd fd = (forces[hi] - forces[lo]) / ((hi - lo) * h);
       for (int j = 0; j < m; ++j) nodes[k][4 * n + m + j] = fd[j];
     }
   }
-  return nodes;
 }
 
 Motion ReachingProblem::Extract(const double* x) const {

@@ -69,12 +69,26 @@ struct PlaneLimit {
 
 /// A constraint written as an expression (docs/dsl.md, `bounds.expressions`): at every node
 /// lower ≤ g(s, u) ≤ upper, an equality where lower == upper; each finite side is one one-sided
-/// path inequality (core/transcription.h), an equality one path constraint.
+/// path inequality (core/transcription.h), an equality one path constraint. With `at` (a
+/// via-point) or a window [from, to] it holds only at the nodes ExpressionLimitNodes gives, as
+/// node constraints (core/transcription.h). Times are fractions of the duration T.
 struct ExpressionLimit {
   std::string name;
   std::function<core::Expr(costs::ArmSymbols&)> expression;
   double lower = -core::kInf, upper = core::kInf;
+  double at = -1.0;             ///< ≥ 0: only at the node nearest to at·T (snapped)
+  double from = 0.0, to = 1.0;  ///< the window [from·T, to·T]: the nodes inside it
+  bool everywhere() const { return at < 0.0 && from <= 0.0 && to >= 1.0; }
 };
+
+/// The nodes (0…N) at which `limit` holds: every node; for `at` the node round(at·N) (the time
+/// snapped to the nearest node); for a window the nodes k with from·N ≤ k ≤ to·N (to 1e-9).
+/// Throws std::invalid_argument naming the limit when a window holds no node.
+std::vector<int> ExpressionLimitNodes(const ExpressionLimit& limit, int intervals);
+
+/// The symbol `t` (s, the time at a node) of expressions (dsl/node_expression.h): one symbol for
+/// every problem, which ReachingProblem hands to the transcription (OcpSpec::time).
+const core::Expr& NodeTime();
 
 /// Limits of the motion beyond the model's ranges and velocity limits. Per-joint vectors have
 /// one entry per active joint (+∞: none for that joint) or are empty.
@@ -89,6 +103,8 @@ struct MotionLimits {
   double VelocityLimit(const models::ArmModel& model, int i) const;
   double TorqueLimit(const models::ArmModel& model, int i) const;
 };
+
+struct Motion;
 
 struct ReachingSpec {
   models::ArmModel model;
@@ -112,6 +128,12 @@ struct ReachingSpec {
   /// It checks them against model, start and goal first and resolves afresh if they do not fit,
   /// so a caller that changes those need not reset this (but may, to save the check).
   std::optional<ReachPostures> postures;
+  /// An initial guess (docs/dsl.md, "Initial guesses"): a motion whose times cover the grid
+  /// [0, duration], interpolated onto the nodes (formulation/motion_resample.h, MotionAt): t and
+  /// q required; qd, qdd, qddd and forces where present, else central differences of the level
+  /// above on the grid (forces: A⁺ ID as for the reference motion); Ḟ by differences of F.
+  /// Null: the minimum-jerk motion.
+  std::shared_ptr<const Motion> initial_guess;
 };
 
 /// A motion sampled at the nodes: times, joint angles and each named point's positions, and —
@@ -163,6 +185,15 @@ class ReachingProblem {
 
   /// Changes the weights (no recompilation).
   void SetWeights(const std::vector<double>& w) { transcription_->SetWeights(w); }
+  /// The lower level's rows q_0,i − q_start,i = 0, one per active joint, and for a joint-angle
+  /// goal q_N,i − q_goal,i = 0 (empty for a position goal): the rows that free end postures
+  /// (formulation/identify_problem.h) relax.
+  std::vector<int> StartPostureRows() const;
+  std::vector<int> GoalPostureRows() const;
+  /// Sets the start posture and, for a joint-angle goal, the goal posture of the lower level
+  /// (parameters of its blocks: nothing is recompiled); start_q() and goal_q() keep the
+  /// resolved ones. `goal_q` is ignored for a position goal.
+  void SetEndPostures(const std::vector<double>& start_q, const std::vector<double>& goal_q);
   /// The motion of a solution vector x: every member of Motion at the nodes. Compiles the point
   /// velocities' function on each call (a few milliseconds): call it once per solution.
   Motion Extract(const double* x) const;
@@ -178,6 +209,10 @@ class ReachingProblem {
   void BuildReferenceMotion();
   /// Node values of the joint-space minimum-jerk motion from start_q_ to q_end, F = A⁺ ID.
   std::vector<std::vector<double>> MinimumJerkNodes(const std::vector<double>& q_end) const;
+  /// Node values of spec_.initial_guess on the grid (see ReachingSpec::initial_guess).
+  std::vector<std::vector<double>> GuessNodes(const Motion& guess) const;
+  /// Fills F = A⁺ ID(q, q̇, q̈) (when `forces`) and Ḟ by differences of F in node values.
+  void FillMuscleForces(std::vector<std::vector<double>>* nodes, bool forces) const;
 
   ReachingSpec spec_;
   std::unique_ptr<models::ArmFunctions> arm_;
@@ -185,15 +220,6 @@ class ReachingProblem {
   std::unique_ptr<core::Transcription> transcription_;
   std::vector<double> start_q_, goal_q_, reference_goal_q_, references_;
   std::vector<std::vector<double>> reference_nodes_, guess_nodes_;
-  /// The lower level's rows q_0,i − q_start,i = 0, one per active joint, and for a joint-angle
-  /// goal q_N,i − q_goal,i = 0 (empty for a position goal): the rows that free end postures
-  /// (formulation/identify_problem.h) relax.
-  std::vector<int> StartPostureRows() const;
-  std::vector<int> GoalPostureRows() const;
-  /// Sets the start posture and, for a joint-angle goal, the goal posture of the lower level
-  /// (parameters of its blocks: nothing is recompiled); start_q() and goal_q() keep the
-  /// resolved ones. `goal_q` is ignored for a position goal.
-  void SetEndPostures(const std::vector<double>& start_q, const std::vector<double>& goal_q);
 };
 
 }  // namespace invoc::formulation

@@ -5,6 +5,7 @@ add_library(invoc_problems
   dtw.cc
   csv_reader.cc
   trajectory_csv.cc
+  motion_csv.cc
   motion_onset.cc
   tum_kitchen.cc
   clustering.cc

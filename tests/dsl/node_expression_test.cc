@@ -22,6 +22,7 @@
 #include "dsl/problem_loader.h"
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
+#include "kkt_derivative_check.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
@@ -153,31 +154,10 @@ TEST(NodeExpression, KktOfUserTermsAndConstraintsPassesTheDerivativeCheck) {
   const std::string bounds =
       "  expressions:\n"
       "    - {expression: \"hand.pos.y + 0.1 * norm(hand.vel + [0.1, 0, 0])\", lower: -2}\n";
-  formulation::IdentifySpec spec;
-  spec.llp = Load(B1(costs, bounds, 6));
-  formulation::ReachingProblem forward(spec.llp);
-  const auto r = solvers::IpoptSolver(Tight()).Solve(forward.transcription().nlp());
-  ASSERT_TRUE(r.solved()) << r.Summary();
-  const formulation::Motion m = forward.Extract(r.x.data());
-  spec.data.t = m.t;
-  for (const auto& p : m.points.at("hand")) spec.data.hand.push_back({p[0], p[1], p[2]});
-  spec.distance = formulation::Distance::kTime;
-  spec.lower_level_limits = true;
-  formulation::IdentifyProblem problem(spec);
-  core::BlockNlp& llp = problem.reaching().transcription().nlp();
-  EXPECT_EQ(problem.reaching().transcription().num_path_inequalities(), 1);
-  const auto lower = core::CheckDerivatives(llp, r.x.data());
-  EXPECT_TRUE(lower.ok()) << lower.Summary();
-  auto kkt = problem.BuildKkt(r.x, std::vector<double>(llp.num_constraints(), 0.1),
-                              std::vector<double>(llp.num_variables(), 0.2),
-                              std::vector<double>(llp.num_variables(), 0.3));
-  std::vector<double> x(kkt->num_variables());
-  kkt->InitialGuess(x.data());
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
-  for (double& v : x) v += jitter(rng);
-  const core::DerivativeCheckReport report = core::CheckDerivatives(*kkt, x.data());
-  EXPECT_TRUE(report.ok()) << report.Summary();
+  ExpectKktDerivativesPass(Load(B1(costs, bounds, 6)), Tight(), 7,
+                           [](const core::Transcription& t) {
+                             EXPECT_EQ(t.num_path_inequalities(), 1);
+                           });
 }
 
 TEST(NodeExpression, TableEdgeExampleKeepsTheHandOutOfTheTable) {
