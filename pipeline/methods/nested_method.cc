@@ -71,16 +71,13 @@ class NestedSession : public MethodSession {
     out.figures.Integer("inner_failures", res.inner_failures);
     out.figures.Number("inner_s", res.inner_s);
     out.figures.Number("hypergradient_s", res.hypergradient_s);
-    if (use_gradient_ && !res.gradient_at_result.empty()) {
-      ReportHypergradient(res, &out);
+    if (use_gradient_) ReportHypergradient(res, &out);
+    if (use_gradient_ && !res.gradient_at_result.empty())
       observer.OnStage("hypergradient",
                        "hypergradient at the result: " + res.gradient_at_result +
                            (res.gradient_at_result == "two-sided"
                                 ? " (strict complementarity holds on the active set)"
                                 : "; fallback check: " + res.fallback_check));
-    } else if (use_gradient_) {
-      ReportHypergradient(res, &out);
-    }
     return out;
   }
 
