@@ -24,6 +24,7 @@
 #include "app/identify_run.h"
 #include "app/output_folder.h"
 #include "app/solve_limits.h"
+#include "dsl/initial_guess.h"
 #include "dsl/yaml_error.h"
 #include "problems/trajectory_csv.h"
 #include "solvers/solve_status.h"
@@ -45,6 +46,7 @@ struct IdentifyOptions {
   int bootstrap_jobs = 0;  ///< 0: the machine's hardware threads
   bool bootstrap_resume = false;
   bool no_single_terms = false;  ///< --no-single-terms
+  std::string warm_start;        ///< --warm-start RESULT: the lower level's initial guess
   SolveLimits limits;
 };
 
@@ -87,6 +89,15 @@ int RunIdentify(const IdentifyOptions& opts) {
     ApplySolveLimits(opts.limits, &input.spec);
     ApplySolveLimits(opts.limits, &input.identify);
     if (opts.no_single_terms) input.identify.single_terms = false;
+    if (!opts.warm_start.empty()) {
+      // The lower level's start (every lower-level solve, the KKT primal start), on the grid of
+      // the recording's duration; read in full before the output folder is opened.
+      dsl::ProblemSpec from = input.spec;
+      from.initial_guess = opts.warm_start;
+      from.initial_guess_where = {};
+      from.initial_guess_from = "--warm-start " + opts.warm_start;
+      input.problem.llp.initial_guess = dsl::LoadInitialGuess(from, input.problem.llp);
+    }
     ro.recording_name = input.spec.source->file;
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
@@ -153,6 +164,9 @@ void RegisterIdentifyCommand(CommandRegistry& registry) {
   cmd->add_flag("--no-single-terms", opts.no_single_terms,
                 "skip the single-term forward solves (identify.single_terms: false): no "
                 "single-term RMSDs, K forward solves fewer");
+  cmd->add_option("--warm-start", opts.warm_start,
+                  "start the lower level from an earlier result (its folder or trajectory.csv), "
+                  "interpolated onto the grid (docs/dsl.md, \"Initial guesses\")");
   cmd->add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   cmd->footer(
       "Writes result.json (weights, rmsd_mm, initial_weights, single_term_rmsd_mm, "

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "costs/arm_symbols.h"
+#include "dsl/initial_guess.h"
 #include "dsl/node_expression.h"
 #include "dsl/problem_schema.h"
 #include "dsl/robot_source_parser.h"
@@ -954,10 +955,7 @@ static std::function<core::Expr(costs::ArmSymbols&)> UserExpression(const Proble
   };
 }
 
-/// The initial guess of `spec` for the problem `r` (its model and grid): the file read (a folder:
-/// its trajectory.csv) and its times checked against the grid [0, duration], every error an
-/// InputError at the initial_guess key with the data file's own FILE:LINE inside.
-static std::shared_ptr<const formulation::Motion> LoadInitialGuess(
+std::shared_ptr<const formulation::Motion> LoadInitialGuess(
     const ProblemSpec& spec, const formulation::ReachingSpec& r) {
   namespace fs = std::filesystem;
   const std::string& from = spec.initial_guess_from;

@@ -40,6 +40,10 @@ if(TARGET invoc)
   # within 1e-6 m; then --warm-start from that result stops within 3 Ipopt iterations.
   add_test(NAME dsl.example_via_point
            COMMAND sh -c "out=$(mktemp -d) && inv=\"$<TARGET_FILE:invoc>\" && \"$inv\" solve \"${INVOC_ROOT}/examples/dsl/via-point.yaml\" --out \"$out/r\" --quiet && q=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i==\"t\")t=i;if($i==\"q_shoulder\")a=i;if($i==\"q_elbow\")b=i};next} ($t>0.4-1e-9 && $t<0.4+1e-9){print $a\",\"$b}' \"$out/r/trajectory.csv\") && \"$inv\" model planar-2link --fk \"$q\" | awk '$1==\"hand\"{dx=$2-0.25; dy=$3-0.45; ok=(dx*dx+dy*dy<1e-12)} END{exit !ok}' && \"$inv\" solve \"${INVOC_ROOT}/examples/dsl/via-point.yaml\" --out \"$out/w\" --warm-start \"$out/r\" --quiet && awk '/^  \"iterations\": /{gsub(/,/,\"\"); n=$2; seen=1} END{exit !(seen && n<=3)}' \"$out/w/result.json\"; s=$?; rm -rf \"$out\"; exit $s")
+  # identify --warm-start from its own result: the lower level starts at the identified motion
+  # and the weights are the truth's again (0.5, 0.3, 0.2) to 1e-6.
+  add_test(NAME dsl.cli_identify_warm_start
+           COMMAND sh -c "out=$(mktemp -d) && \"$<TARGET_FILE:invoc>\" identify \"${INVOC_ROOT}/examples/dsl/identify-user-term.yaml\" --out \"$out/r\" --quiet && \"$<TARGET_FILE:invoc>\" identify \"${INVOC_ROOT}/examples/dsl/identify-user-term.yaml\" --out \"$out/w\" --warm-start \"$out/r\" --quiet && awk '/^  \"weights\": [{]/{on=1;next} on&&/^  [}]/{on=0} on{gsub(/[\",:]/,\"\"); t[$1]=$2} END{d1=t[\"hand_jerk\"]-0.5; d2=t[\"my_joint_jerk\"]-0.3; d3=t[\"torque_change\"]-0.2; exit !(length(t)==3 && d1*d1<1e-12 && d2*d2<1e-12 && d3*d3<1e-12)}' \"$out/w/result.json\"; s=$?; rm -rf \"$out\"; exit $s")
   add_test(NAME dsl.cli_list_symbols
            COMMAND sh -c "\"$<TARGET_FILE:invoc>\" list symbols \"${INVOC_ROOT}/examples/dsl/table-edge.yaml\" | grep -q '^  qdd.elbow  *scalar  *rad/s^2 ' && \"$<TARGET_FILE:invoc>\" list symbols human-arm | grep -q '^  hand.jerk  *vector 3  *m/s^3 '")
 endif()
