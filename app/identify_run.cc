@@ -59,6 +59,9 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   std::printf("weights:");
   for (std::size_t i = 0; i < names.size(); ++i)
     std::printf(" %s %.6f", names[i].c_str(), r.weights[i]);
+  // A MAP estimate says so (identify.prior); the maximum likelihood one stays unlabelled.
+  if (!input.problem.prior.kind.empty())
+    std::printf("\nestimate: %s", formulation::PriorLabel(input.problem.prior).c_str());
   // distance: path compares at equal arc length along a smooth fit of the recorded path (its
   // residual bounds what the RMSD can reach); distance: time compares at equal times, no fit.
   // Both over the nodes (uniform in time); the arc-length figure samples both paths uniformly
@@ -88,7 +91,9 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   const pipeline::WeightUncertainty& u = r.weight_uncertainty;
   if (u.ok)
     for (const pipeline::WeightDirection& d : u.directions)
-      std::printf("weights: %s%s\n", d.text.c_str(), d.identifiable ? "" : "  (not identifiable)");
+      std::printf("weights: %s%s%s\n", d.text.c_str(),
+                  u.covariance_of == "likelihood" ? "" : "  (Laplace posterior)",
+                  d.identifiable ? "" : "  (not identifiable)");
   if (r.bootstrap) {
     const pipeline::WeightBootstrap& b = *r.bootstrap;
     std::printf("bootstrap: %d/%d replicas converged in %.2f s; sd bootstrap/linearised:",

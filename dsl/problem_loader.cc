@@ -737,7 +737,64 @@ class ProblemParser {
           throw Error(f["tolerance"], "identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
       }
     }
+    if (const YAML::Node p = i["prior"]) ParsePrior(p, i["noise"], *spec, &id);
     spec->identify = id;
+  }
+
+  // identify.prior: {gaussian: {mean: [w_1..w_K], sd: s}} | {dirichlet: {alpha: [α_1..α_K]}},
+  // one value per cost term in the file's order; needs identify.noise (σ scales the prior
+  // against the mean squared distance, docs/method.md, "MAP estimate").
+  void ParsePrior(const YAML::Node& p, const YAML::Node& noise, const ProblemSpec& spec,
+                  IdentifySpec* id) const {
+    id->prior_where = LocationOf(p);
+    Section(p, "identify.prior");
+    if (p.size() != 1)
+      throw Error(p, "identify.prior: expected exactly one of gaussian or dirichlet");
+    if (!noise)
+      throw Error(p, "identify.prior: needs identify.noise (the tracker's σ scales the prior "
+                     "against the distance)");
+    if (id->match_elbow && id->noise_elbow_mm != id->noise_hand_mm)
+      throw Error(p, "identify.prior: with match_elbow needs noise.elbow_mm equal to hand_mm "
+                     "(the distance weighs hand and elbow alike)");
+    const std::size_t k = spec.costs.size();
+    auto list = [&](const YAML::Node& n, const std::string& where) {
+      if (!n) throw Error(p, where + ": missing");
+      if (!n.IsSequence() || n.size() != k)
+        throw Error(n, where + ": expected a list of " + std::to_string(k) +
+                           " numbers, one per cost term");
+      std::vector<double> v;
+      for (std::size_t j = 0; j < n.size(); ++j)
+        v.push_back(Number(n[j], where + "[" + std::to_string(j) + "]"));
+      return v;
+    };
+    if (const YAML::Node g = p["gaussian"]) {
+      Section(g, "identify.prior.gaussian");
+      id->prior_kind = "gaussian";
+      id->prior_mean = list(g["mean"], "identify.prior.gaussian.mean");
+      double sum = 0.0;
+      for (std::size_t j = 0; j < k; ++j) {
+        if (id->prior_mean[j] < 0.0)
+          throw Error(g["mean"][j], "identify.prior.gaussian.mean: must be >= 0 (on the simplex)");
+        sum += id->prior_mean[j];
+      }
+      if (std::abs(sum - 1.0) > 1e-9)
+        throw Error(g["mean"], "identify.prior.gaussian.mean: must sum to 1 (on the simplex), "
+                               "sums to " + std::to_string(sum));
+      if (!g["sd"]) throw Error(g, "identify.prior.gaussian.sd: missing");
+      id->prior_sd = Number(g["sd"], "identify.prior.gaussian.sd");
+      if (!(id->prior_sd > 0.0) || id->prior_sd > 1e12)
+        throw Error(g["sd"], "identify.prior.gaussian.sd: must be > 0 and <= 1e12");
+    } else if (const YAML::Node d = p["dirichlet"]) {
+      Section(d, "identify.prior.dirichlet");
+      id->prior_kind = "dirichlet";
+      id->prior_alpha = list(d["alpha"], "identify.prior.dirichlet.alpha");
+      for (std::size_t j = 0; j < k; ++j)
+        if (!(id->prior_alpha[j] >= 1.0) || id->prior_alpha[j] > 1e12)
+          throw Error(d["alpha"][j], "identify.prior.dirichlet.alpha: must be >= 1 and <= 1e12 "
+                                     "(a mode inside the simplex or on its faces)");
+    } else {
+      throw Error(p, "identify.prior: expected gaussian or dirichlet");
+    }
   }
 
   // identify.trim: off | speed | {rule: speed, fraction, floor_m_s, min_duration_s, smoothing_s,

@@ -233,6 +233,16 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "standard deviation of each hand coordinate (mm), > 0"},
       {"identify.noise.elbow_mm", "number", "",
        "standard deviation of each elbow coordinate (mm), > 0; needed with match_elbow"},
+      {"identify.prior", "map", "",
+       "a prior on the weights for a MAP estimate (docs/method.md, \"MAP estimate\"); one of "
+       "gaussian or dirichlet; needs identify.noise; absent: maximum likelihood"},
+      {"identify.prior.gaussian", "map", "", "Gaussian prior N(mean, sd² I) on the weights"},
+      {"identify.prior.gaussian.mean", "list of numbers", "",
+       "the prior's mean, one weight per cost term, on the simplex (>= 0, sum 1)"},
+      {"identify.prior.gaussian.sd", "number", "", "the prior's standard deviation per weight, > 0"},
+      {"identify.prior.dirichlet", "map", "", "Dirichlet prior Dir(alpha) on the weights"},
+      {"identify.prior.dirichlet.alpha", "list of numbers", "",
+       "concentration per cost term, each >= 1"},
       {"identify.trim", "off, speed or map", "off",
        "drop the samples before the motion's onset and after its offset, found from the hand "
        "speed (docs/method.md, \"Onset and offset\"); speed: with the defaults below"},

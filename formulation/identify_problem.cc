@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "models/kinematics.h"
@@ -302,6 +303,7 @@ std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<doub
                                num_extra_constraints());
   AddDistanceBlocks(kkt.get(), layout_.x_offset(), layout_.extra_offset(), layout_.extra_row(),
                     1.0);
+  AddPriorBlocks(kkt.get());
   // Free end postures: −δ_j added to the primal row q_k,i − q_ref,i = 0, so that it reads
   // q_k,i = q_ref,i + δ_j with |δ_j| ≤ tolerance a bound of the upper level's own variable. The
   // stationarity rows ∇ₓL = 0 do not involve δ: the lower level still sees its ends as given
@@ -484,6 +486,103 @@ void IdentifyProblem::AddPathDistance(core::BlockNlp* kkt, const std::string& po
     in.coefs = {1.0};
     kkt->AddInstance(chord_kind, std::move(in));
   }
+}
+
+double IdentifyProblem::PriorScale() const {
+  // n = nodes × matched points, as in AddDistanceBlocks' coefficient.
+  const int points = spec_.use_elbow ? 2 : 1, n = reaching_->transcription().intervals();
+  const double sigma = spec_.prior.noise_mm;
+  return 2.0 * sigma * sigma / (points * (n + 1));
+}
+
+double IdentifyProblem::PriorTerm(const std::vector<double>& w,
+                                  std::vector<double>* gradient) const {
+  const WeightPrior& p = spec_.prior;
+  if (gradient) gradient->assign(w.size(), 0.0);
+  if (p.kind.empty()) return 0.0;
+  const double c = PriorScale();
+  double total = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (p.kind == "gaussian") {
+      // (c/2) (w_i − μ_i)² / s²: −log N up to a constant, times c.
+      const double a = c / (p.sd * p.sd);
+      total += 0.5 * a * (w[i] - p.mean[i]) * (w[i] - p.mean[i]);
+      if (gradient) (*gradient)[i] = a * (w[i] - p.mean[i]);
+    } else if (p.alpha[i] > 1.0) {
+      total -= c * (p.alpha[i] - 1.0) * std::log(w[i]);
+      if (gradient) (*gradient)[i] = -c * (p.alpha[i] - 1.0) / w[i];
+    }
+  }
+  return total;
+}
+
+void IdentifyProblem::AddPriorBlocks(core::BlockNlp* kkt) const {
+  const WeightPrior& p = spec_.prior;
+  if (p.kind.empty()) return;
+  const int k = layout_.num_weights;
+  if (static_cast<int>(p.kind == "gaussian" ? p.mean.size() : p.alpha.size()) != k)
+    throw std::invalid_argument("identify.prior: one value per cost term expected");
+  const double c = PriorScale();
+  const core::Expr w = core::Expr::Symbol("w_prior");
+  const core::Expr m = core::Expr::Symbol("prior_mean");
+  // One block per weight: the Expr's exact gradient and Hessian (1/s² or (α − 1)/w², times c).
+  if (p.kind == "gaussian") {
+    const int kind = kkt->AddKind(std::make_shared<core::BlockKind>(
+        "prior_gaussian", core::ExprVector{w}, core::ExprVector{m},
+        core::ExprVector{0.5 * (w - m) * (w - m)}));
+    for (int i = 0; i < k; ++i) {
+      core::BlockInstance in;
+      in.vars = {layout_.weight_offset() + i};
+      in.params = {p.mean[i]};
+      in.rows = {core::BlockInstance::kObjective};
+      in.coefs = {c / (p.sd * p.sd)};
+      kkt->AddInstance(kind, std::move(in));
+    }
+    return;
+  }
+  const int kind = kkt->AddKind(std::make_shared<core::BlockKind>(
+      "prior_dirichlet", core::ExprVector{w}, core::ExprVector{}, core::ExprVector{-core::log(w)}));
+  for (int i = 0; i < k; ++i) {
+    if (!(p.alpha[i] > 1.0)) continue;  // α = 1: a flat factor
+    core::BlockInstance in;
+    in.vars = {layout_.weight_offset() + i};
+    in.rows = {core::BlockInstance::kObjective};
+    in.coefs = {c * (p.alpha[i] - 1.0)};
+    kkt->AddInstance(kind, std::move(in));
+  }
+}
+
+namespace {
+
+std::string NumberList(const std::vector<double>& v) {
+  std::string s = "[";
+  char buf[32];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%g", i ? ", " : "", v[i]);
+    s += buf;
+  }
+  return s + "]";
+}
+
+}  // namespace
+
+std::string PriorLabel(const WeightPrior& prior) {
+  if (prior.kind.empty()) return "maximum likelihood";
+  char buf[32];
+  if (prior.kind == "gaussian") {
+    std::snprintf(buf, sizeof buf, "%g", prior.sd);
+    return "MAP (gaussian prior mean " + NumberList(prior.mean) + ", sd " + buf + ")";
+  }
+  return "MAP (dirichlet prior alpha " + NumberList(prior.alpha) + ")";
+}
+
+std::vector<double> NegLogPriorHessian(const WeightPrior& prior, const std::vector<double>& w) {
+  if (prior.kind.empty()) return {};
+  std::vector<double> h(w.size(), 0.0);
+  for (std::size_t i = 0; i < w.size(); ++i)
+    h[i] = prior.kind == "gaussian" ? 1.0 / (prior.sd * prior.sd)
+                                    : (prior.alpha[i] - 1.0) / (w[i] * w[i]);
+  return h;
 }
 
 std::vector<double> IdentifyProblem::Weights(const std::vector<double>& kkt_x) const {

@@ -32,6 +32,27 @@ enum class Distance { kPath, kTime };
 Distance ParseDistance(const std::string& name);
 const char* DistanceName(Distance d);
 
+/// A prior p(w) on the weights for a MAP estimate (docs/method.md, "MAP estimate"). Under white
+/// tracker noise σ (mm) per coordinate, −log L = n D / (2σ²) with D the mean squared distance
+/// (mm²) and n = nodes × matched points, so the MAP estimate minimises
+///   D + (2σ²/n) (−log p(w)):
+/// gaussian N(mean, sd² I): + (σ²/(n sd²)) ‖w − mean‖²; dirichlet(α), α_i ≥ 1:
+/// − (2σ²/n) Σ (α_i − 1) log w_i. kind "" (the default): none, the maximum likelihood estimate.
+struct WeightPrior {
+  std::string kind;           ///< "" | "gaussian" | "dirichlet"
+  std::vector<double> mean;   ///< gaussian: one per term, on the simplex
+  double sd = 0.0;            ///< gaussian
+  std::vector<double> alpha;  ///< dirichlet: one per term, ≥ 1
+  double noise_mm = 0.0;      ///< σ (mm), > 0 with a prior
+};
+
+/// "maximum likelihood", or "MAP (gaussian prior mean [0.5, 0.5], sd 0.1)" /
+/// "MAP (dirichlet prior alpha [2, 3])".
+std::string PriorLabel(const WeightPrior& prior);
+/// The Hessian of −log p(w) (unscaled, diagonal for both kinds): 1/sd² or (α_i − 1)/w_i².
+/// Empty without a prior.
+std::vector<double> NegLogPriorHessian(const WeightPrior& prior, const std::vector<double>& w);
+
 struct IdentifySpec {
   ReachingSpec llp;      ///< model, candidate terms (weights = initial weights), task, grid
   Recording data;
@@ -47,6 +68,8 @@ struct IdentifySpec {
   /// ± this tolerance (rad) per joint: KKT upper-level offsets δ in the start and goal rows,
   /// q_0 = q_start + δ_0, q_N = q_goal + δ_N. 0: fixed. The kkt method only.
   double free_ends_tolerance = 0.0;
+  /// A prior on the weights (MAP instead of maximum likelihood); the kkt method only.
+  WeightPrior prior;
 };
 
 class IdentifyProblem {
@@ -108,10 +131,17 @@ class IdentifyProblem {
   /// blocks — of a lower-level solution vector x, and its gradient ∂D/∂x if `gradient` is not
   /// null. For the nested methods.
   double Distance(const std::vector<double>& llp_x, std::vector<double>* gradient) const;
+  /// The prior's term of the KKT objective, (2σ²/n)(−log p(w)) up to a constant in w (0 without
+  /// a prior), and its gradient in w when asked.
+  double PriorTerm(const std::vector<double>& w, std::vector<double>* gradient) const;
+  /// 2σ²/n: the prior's scale against D (n = nodes × matched points).
+  double PriorScale() const;
   /// Max |residual| (mm) of the smooth fit of the recorded hand path.
   double fit_residual_mm() const { return fit_residual_mm_; }
 
  private:
+  /// The prior's blocks on the KKT NLP's weight variables (objective rows; none without one).
+  void AddPriorBlocks(core::BlockNlp* kkt) const;
   void AddTimeDistance(core::BlockNlp* kkt, const std::string& point,
                        const std::vector<std::array<double, 3>>& data, double coef, int x_offset);
   void AddPathDistance(core::BlockNlp* kkt, const std::string& point,

@@ -180,6 +180,7 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
     unc.smoothing_degree = in.smoothing.degree;
     unc.smoothing_rest_ends = in.identify.smoothing_rest_ends;
     unc.solver = solver_options;
+    unc.prior_hessian = formulation::NegLogPriorHessian(in.problem.prior, r.weights);
     r.weight_uncertainty = AnalyzeWeightUncertainty(*problem, in.recording, r.weights, r.x, unc,
                                                     r.identifiability.weak_direction);
     llp.SetWeights(r.weights);

@@ -138,6 +138,20 @@ IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model
                        "identify.free_ends: needs method kkt (the end postures are variables of "
                        "its one NLP; the nested methods search the weights only), not " +
                            in.identify.method);
+  if (!in.identify.prior_kind.empty()) {
+    // identify.prior (dsl checked σ, lengths and ranges): the MAP term is a block on the KKT
+    // NLP's weights; the nested methods' outer objective sees the lower-level point only.
+    if (in.identify.method != "kkt")
+      throw spec.ErrorAt(in.identify.prior_where,
+                         "identify.prior: needs method kkt (the MAP term is part of its one "
+                         "NLP; the nested methods do not take a prior), not " +
+                             in.identify.method);
+    ispec.prior.kind = in.identify.prior_kind;
+    ispec.prior.mean = in.identify.prior_mean;
+    ispec.prior.sd = in.identify.prior_sd;
+    ispec.prior.alpha = in.identify.prior_alpha;
+    ispec.prior.noise_mm = in.identify.noise_hand_mm;
+  }
   if (in.identify.match_elbow && in.recording.elbow.empty())
     throw spec.ErrorAt(in.identify.where, "identify.match_elbow: the recording " +
                                               (spec.source ? spec.source->file : "") +

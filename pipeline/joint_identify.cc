@@ -40,6 +40,11 @@ JointIdentifyResult JointIdentify(const std::vector<IdentifyInput>& inputs,
   r.representative = options.representative;
   const IdentifyInput& first = inputs[0];
   const dsl::ProblemSpec& spec = first.spec;
+  for (const IdentifyInput& in : inputs)
+    if (!in.problem.prior.kind.empty())
+      throw in.spec.ErrorAt(in.identify.prior_where,
+                            "identify.prior: joint identification does not take a prior (a MAP "
+                            "estimate is identify's, method kkt)");
   const Clock::time_point t_setup = Clock::now();
   std::vector<formulation::IdentifySpec> specs;
   for (const IdentifyInput& in : inputs) specs.push_back(in.problem);

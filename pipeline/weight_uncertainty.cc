@@ -314,6 +314,17 @@ void Summarize(const std::vector<const Part*>& parts, const std::vector<double>&
   const Eigen::MatrixXd Minv = M.ldlt().solve(Eigen::MatrixXd::Identity(k - 1, k - 1));
   Eigen::MatrixXd cov = Minv * N * Minv;
   cov = 0.5 * (cov + cov.transpose());
+  if (static_cast<int>(options.prior_hessian.size()) == k) {
+    // Laplace: the posterior's precision is the likelihood's plus the prior's, Bᵀ H B on the
+    // tangent space (docs/method.md, "MAP estimate").
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(k - 1, k - 1);
+    const Eigen::VectorXd h = Eigen::Map<const Eigen::VectorXd>(options.prior_hessian.data(), k);
+    const Eigen::MatrixXd precision =
+        cov.ldlt().solve(I) + B.transpose() * h.asDiagonal() * B;
+    cov = precision.ldlt().solve(I);
+    cov = 0.5 * (cov + cov.transpose());
+    u->covariance_of = "posterior (Laplace)";
+  }
   // RMSD change along a unit direction d of the weights: √(Σ_j ‖J_j d‖² / Σ_j count_j).
   auto rmsd_per_unit = [&](const Eigen::VectorXd& d) {
     double s2 = 0.0;

@@ -44,6 +44,10 @@ struct WeightUncertaintyOptions {
   /// width along it (max uᵢ − min uᵢ).
   double warn_fraction = 0.2;
   solvers::IpoptSolverOptions solver;  ///< the lower-level re-solve at ŵ (for its multipliers)
+  /// A MAP estimate's prior (formulation::WeightPrior): the diagonal Hessian H of −log p at ŵ
+  /// (formulation::NegLogPriorHessian); the region is then the Laplace posterior's,
+  /// Cov = (Cov_lik⁻¹ + Bᵀ H B)⁻¹ on the tangent space. Empty: the likelihood's.
+  std::vector<double> prior_hessian;
 };
 
 /// One eigen-direction of the covariance: an identifiable (or not) combination of the terms.
@@ -65,6 +69,8 @@ struct WeightUncertainty {
   std::vector<double> weights;  ///< ŵ
   /// "file" (noise given) or "smoothing residual" / "identification residual" (estimated).
   std::string noise_source;
+  /// "likelihood" (the ML estimate's sampling covariance) or "posterior (Laplace)" (with a prior).
+  std::string covariance_of = "likelihood";
   double hand_noise_mm = 0.0, elbow_noise_mm = 0.0;  ///< σ used
   int noise_dof = 0;                                 ///< degrees of freedom of an estimate
   double z = 0.0;

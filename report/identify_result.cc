@@ -104,6 +104,8 @@ nlohmann::json IdentifyResultJson(const pipeline::IdentifyInput& in,
   result["command"] = "identify";
   result["file"] = r.file;
   result["method"] = r.method;
+  // maximum likelihood, or MAP with its prior (identify.prior, docs/method.md, "MAP estimate").
+  result["estimate"] = formulation::PriorLabel(in.problem.prior);
   result["distance"] = id.distance;
   result["match_elbow"] = id.match_elbow;
   result["rmsd_mm"] = r.rmsd_mm;

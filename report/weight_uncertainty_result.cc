@@ -24,6 +24,7 @@ nlohmann::json WeightUncertaintyJson(const pipeline::WeightUncertainty& u) {
                 {"hand_mm", u.hand_noise_mm},
                 {"elbow_mm", u.elbow_noise_mm},
                 {"dof", u.noise_source == "file" ? nlohmann::json(nullptr) : nlohmann::json(u.noise_dof)}};
+  j["covariance_of"] = u.covariance_of;  // likelihood | posterior (Laplace), with a prior
   j["confidence"] = 1.0 - std::erfc(u.z / std::sqrt(2.0));
   j["z"] = u.z;
   j["warn_fraction"] = u.warn_fraction;

@@ -66,3 +66,10 @@ invoc_test_executable(pipeline_shortest_duration_test
 invoc_test_executable(pipeline_joint_weight_uncertainty_test
   SOURCES joint_weight_uncertainty_test.cc
   LIBS invoc::pipeline)
+
+# The MAP estimate (identify.prior, issue 16): negligible and strong priors, the KKT MAP weights
+# against a line search of the same objective, the Laplace posterior against its curvature, and
+# the file's located errors.
+invoc_test_executable(pipeline_map_prior_test
+  SOURCES map_prior_test.cc
+  LIBS invoc::pipeline)
