@@ -162,6 +162,8 @@ class IdentifyProblem {
   std::vector<PointDistance> distances_;
   core::KktLayout layout_;
   double fit_residual_mm_ = 0.0;
+  std::vector<int> free_end_rows_;  ///< llp rows of q_0 − q_start, then q_N − q_goal
+  int free_end_offset_ = -1;        ///< KKT variable of the first δ
 };
 
 /// Chebyshev least-squares fit of a 3-D path against its normalised arc length σ ∈ [0, 1]:
@@ -170,8 +172,6 @@ class IdentifyProblem {
 std::array<std::vector<double>, 3> FitPathByArcLength(
     const std::vector<std::array<double, 3>>& path, int degree, double* residual_mm);
 /// Normalised cumulative chord lengths of a path (0 … 1).
-  std::vector<int> free_end_rows_;  ///< llp rows of q_0 − q_start, then q_N − q_goal
-  int free_end_offset_ = -1;        ///< KKT variable of the first δ
 std::vector<double> NormalizedArcLength(const std::vector<std::array<double, 3>>& path);
 
 }  // namespace invoc::formulation

@@ -54,17 +54,17 @@ invoc_test_executable(pipeline_transfer_limits_test
   SOURCES transfer_limits_test.cc
   LIBS invoc::pipeline)
 
-# An infeasible fixed-duration solve names the shortest duration the limits allow, found by a
-# minimum-time solve; the same problem solves 1 % above it and is infeasible 3 % below (issue 21).
-invoc_test_executable(pipeline_shortest_duration_test
-  SOURCES shortest_duration_test.cc
-  LIBS invoc::pipeline)
-
 # The region of a joint identification (weight_uncertainty.h, issue 16): three planar reaches of
 # one motion type; the information of the recordings adds and the joint region lies inside each
 # recording's own.
 invoc_test_executable(pipeline_joint_weight_uncertainty_test
   SOURCES joint_weight_uncertainty_test.cc
+  LIBS invoc::pipeline)
+
+# An infeasible fixed-duration solve names the shortest duration the limits allow, found by a
+# minimum-time solve; the same problem solves 1 % above it and is infeasible 3 % below (issue 21).
+invoc_test_executable(pipeline_shortest_duration_test
+  SOURCES shortest_duration_test.cc
   LIBS invoc::pipeline)
 
 # The MAP estimate (identify.prior, issue 16): negligible and strong priors, the KKT MAP weights
