@@ -72,7 +72,7 @@ TEST(NewcomerCli, TimeDistanceIsNotCalledAPathFit) {
   const fs::path file = WriteFile(dir / "time.yaml", text);
   const CliRun r = Invoc("identify " + Quote(file) + " --out " + Quote(dir / "o"), dir.path());
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(Contains(r.out, "(at equal times)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "at equal times)")) << r.out;  // "(nodes uniform in time, at equal times)"
   EXPECT_FALSE(Contains(r.out, "path fit")) << r.out;
 }
 
