@@ -40,7 +40,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 if [[ " $STEPS " == *" tests "* ]]; then
   echo "ci-sanitize: CTest under ASan + UBSan"
-  # Excluded: the MPI sweep. Its plugin is dlopen'd with RTLD_DEEPBIND (solvers/sweep.cc: it
+  # Excluded: the MPI runs (the sweep's and the bootstrap's). The MPI plugin is dlopen'd with RTLD_DEEPBIND (solvers/sweep.cc: it
   # must bind to OpenMPI while MUMPS keeps its stub MPI), which the sanitizer runtime refuses
   # (google/sanitizers#611); the main build runs it. And the golden-output test: its
   # expectations are the gcc build's numbers before the re-cut (tests/data/golden), and clang's
@@ -48,7 +48,7 @@ if [[ " $STEPS " == *" tests "* ]]; then
   # (a transfer's goal error of 2.12e-9 mm came out 2.12e-9 ± 0.3 %); the main (gcc) build runs
   # it; the CLI, hostile and fault tests still run every command under the sanitizers here.
   ctest --test-dir "$BUILD" --output-on-failure -j2 --timeout 1800 \
-        -E '^app\.SweepCli\.MpiRanks|^app\.Cases/GoldenCli\.'
+        -E '^app\.SweepCli\.MpiRanks|^app\.IdentifyCli\.BootstrapOnMpiRanks|^app\.Cases/GoldenCli\.'
   # Not built here: the Python module (an instrumented extension needs the sanitizer runtime
   # preloaded into an uninstrumented /usr/bin/python3; the main build runs its tests).
   # The whole suite took 5 min 14 s here (2 cores shared with other builds), the slowest test
