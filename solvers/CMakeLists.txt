@@ -71,3 +71,6 @@ add_library(invoc_zoo
 add_library(invoc::zoo ALIAS invoc_zoo)
 target_include_directories(invoc_zoo PUBLIC ${INVOC_ROOT})
 target_link_libraries(invoc_zoo PUBLIC invoc::core)
+
+# The MA27-compatible LDLᵀ plug-in for Ipopt 3.11 (libhsl.so; docs/linear_solvers.md).
+add_subdirectory(hsl_ldl)
