@@ -14,3 +14,17 @@ invoc_test_executable(sparsity_report_test
 invoc_test_executable(lower_level_sensitivity_test
   SOURCES lower_level_sensitivity_test.cc
   LIBS invoc::solvers invoc::formulation invoc::dsl)
+
+# The MA27-compatible LDLᵀ plug-in (solvers/hsl_ldl): its entry points against dense
+# eigen-decompositions, and Ipopt's ma27 through it against MUMPS. Ipopt's loader finds
+# libhsl.so on LD_LIBRARY_PATH, as a user's run would: invoc_test_executable's steps, with that
+# environment.
+add_executable(hsl_ldl_test hsl_ldl_test.cc)
+target_link_libraries(hsl_ldl_test PRIVATE invoc::solvers invoc::zoo ${CMAKE_DL_LIBS}
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(hsl_ldl_test PRIVATE
+                           INVOC_HSL_LDL_PLUGIN="$<TARGET_FILE:invoc_hsl_ldl>")
+add_dependencies(hsl_ldl_test invoc_hsl_ldl)
+gtest_discover_tests(hsl_ldl_test TEST_PREFIX "solvers." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:invoc_hsl_ldl>")
