@@ -10,6 +10,7 @@ add_library(invoc_formulation
   identifiability.cc
   recording_smoothing.cc
   joint_identify_problem.cc
+  cost_of_time.cc
 )
 add_library(invoc::formulation ALIAS invoc_formulation)
 target_include_directories(invoc_formulation PUBLIC ${INVOC_ROOT})

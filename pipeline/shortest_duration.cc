@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "costs/cost_registry.h"
+#include "formulation/cost_of_time.h"
 #include "formulation/motion_limits.h"
 #include "solvers/solve_status.h"
 
@@ -33,9 +33,8 @@ ShortestDuration EstimateShortestDuration(const formulation::ReachingSpec& reach
   spec.duration_min = out.searched_min;
   spec.duration_max = out.searched_max;
   for (formulation::TermChoice& term : spec.terms) term.weight *= kTermScale;
-  // w T / T₀: the 'auto' reference of the duration term is T₀, the requested duration.
-  spec.terms.push_back(
-      {"duration", costs::CostRegistry::Builtin().Defaults("duration"), 1.0, {}});
+  // w T / T₀ with w = 1: the 'auto' reference of the duration term is T₀, the requested one.
+  formulation::AddCostOfTime(&spec, 1.0);
 
   solver_options.progress = nullptr;
   formulation::ReachingProblem problem(spec);
@@ -45,9 +44,10 @@ ShortestDuration EstimateShortestDuration(const formulation::ReachingSpec& reach
   out.iterations = report.iterations;
   out.found = report.solved() || report.status == solvers::status::kAcceptable;
   if (!out.found) {
-    out.sentence = "no duration in [" + Seconds(out.searched_min) + ", " +
-                   Seconds(out.searched_max) + "] meets the limits either (a minimum-time solve: " +
-                   report.status + "): the limits themselves, not the duration, leave no motion";
+    out.finding = "no duration in [" + Seconds(out.searched_min) + ", " +
+                  Seconds(out.searched_max) + "] meets the limits either (a minimum-time solve: " +
+                  report.status + "): the limits themselves, not the duration, leave no motion";
+    out.sentence = out.finding;
     return out;
   }
   out.seconds = problem.Duration(report.x.data());
@@ -57,10 +57,11 @@ ShortestDuration EstimateShortestDuration(const formulation::ReachingSpec& reach
   int most = 0;
   for (const formulation::LimitUse& u : check.limits)
     if (u.active_nodes > most) most = u.active_nodes, out.binding = u.kind + " of " + u.name;
-  out.sentence = "the shortest motion within the limits takes " + Seconds(out.seconds) +
-                 " (a minimum-time solve" + (out.binding.empty() ? "" : "; " + out.binding + " binds") +
-                 "), the problem asks for " + Seconds(t0) +
-                 ": lengthen discretization.duration or free it (duration: {free: true})";
+  out.finding = "the shortest motion within the limits takes " + Seconds(out.seconds) +
+                " (a minimum-time solve" + (out.binding.empty() ? "" : "; " + out.binding + " binds") +
+                "), the problem asks for " + Seconds(t0);
+  out.advice = "lengthen discretization.duration or free it (duration: {free: true})";
+  out.sentence = out.finding + ": " + out.advice;
   return out;
 }
 

@@ -33,7 +33,14 @@ struct ShortestDuration {
   /// The limit active at the shortest motion that ties most nodes ("velocity of elbow"), "" if
   /// none is within tolerance (then an end posture's range or a plane binds over the path).
   std::string binding;
-  /// One sentence for the result's message and the terminal.
+  /// What the minimum-time solve found: "the shortest motion within the limits takes 7.78 s (a
+  /// minimum-time solve; velocity of elbow binds), the problem asks for 1 s", or, when it found
+  /// none, that the limits themselves leave no motion. The transfer's message appends it alone.
+  std::string finding;
+  /// What to change, when found: "lengthen discretization.duration or free it (duration:
+  /// {free: true})" (a forward solve's file keys); "" when not found.
+  std::string advice;
+  /// finding, then ": " and the advice if there is one — the solve's warning and the terminal's.
   std::string sentence;
 };
 

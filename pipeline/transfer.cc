@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "formulation/cost_of_time.h"
 #include "pipeline/shortest_duration.h"
 #include "solvers/solve_status.h"
 
@@ -83,10 +84,9 @@ formulation::ReachingSpec TransferSpecFor(const TransferInput& input, const Tran
     rs.free_duration = true;
     rs.duration_min = r.duration_min;
     rs.duration_max = r.duration_max;
-    // The cost of time w_T ∫ 1 dt / T₀ = w_T T / T₀ ('auto' reference: T₀, the reference
-    // motion's duration), beside the file's terms normalised at T₀ too.
-    rs.terms.push_back({"duration", costs::CostRegistry::Builtin().Defaults("duration"),
-                        r.time_weight, {}});
+    // The cost of time w_T T / T₀ (T₀: the reference motion's duration), beside the file's
+    // terms normalised at T₀ too.
+    formulation::AddCostOfTime(&rs, r.time_weight);
   }
   return rs;
 }
@@ -275,8 +275,8 @@ TransferResult Transfer(const TransferInput& input, const TransferOptions& optio
     observer.OnStage("shortest-duration", "");
     const ShortestDuration shortest =
         EstimateShortestDuration(TransferSpecFor(input, r), dsl::MakeSolverOptions(spec));
-    r.message += "; " + (shortest.found ? shortest.sentence.substr(0, shortest.sentence.find(':'))
-                                        : shortest.sentence);
+    // The finding alone: the message's own advice (free or lengthen the duration) stands before.
+    r.message += "; " + shortest.finding;
   }
 
   solvers::DurationRound round;
