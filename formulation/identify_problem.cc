@@ -327,16 +327,24 @@ std::shared_ptr<core::BlockNlp> IdentifyProblem::BuildKkt(const std::vector<doub
           std::string(j < n ? "free_end.start[" : "free_end.goal[") + joints[j % n] + "]";
     }
   }
+  InitExtraVariables(kkt.get(), llp_x, layout_.extra_offset());
+  SetKktStart(kkt.get(), t.weights(), llp_x, llp_lambda, z_lower, z_upper);
+  kkt->Finalize();
+  return kkt;
+}
+
+void IdentifyProblem::SetKktStart(core::BlockNlp* kkt, const std::vector<double>& w,
+                                  const std::vector<double>& llp_x,
+                                  const std::vector<double>& llp_lambda,
+                                  const std::vector<double>& z_lower,
+                                  const std::vector<double>& z_upper) const {
   auto& x0 = kkt->x0();
-  const auto& w = t.weights();
   std::copy(w.begin(), w.end(), x0.begin() + layout_.weight_offset());
   std::copy(llp_x.begin(), llp_x.end(), x0.begin() + layout_.x_offset());
   std::copy(llp_lambda.begin(), llp_lambda.end(), x0.begin() + layout_.lambda_offset());
-  core::InitBoundMultipliers(kkt.get(), layout_, z_lower, z_upper);
-  InitExtraVariables(kkt.get(), llp_x, layout_.extra_offset());
-  for (int j = 0; j < nd; ++j) x0[free_end_offset_ + j] = 0.0;
-  kkt->Finalize();
-  return kkt;
+  core::InitBoundMultipliers(kkt, layout_, z_lower, z_upper);
+  SetArcLengthStart(&x0, llp_x, layout_.extra_offset());
+  for (int j = 0; j < num_free_end_offsets(); ++j) x0[free_end_offset_ + j] = 0.0;
 }
 
 std::vector<double> IdentifyProblem::EndOffsets(const std::vector<double>& kkt_x) const {
@@ -386,13 +394,12 @@ void IdentifyProblem::AddDistanceBlocks(core::BlockNlp* kkt, int x_offset, int e
   }
 }
 
-void IdentifyProblem::InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
-                                         int extra_offset) const {
+void IdentifyProblem::SetArcLengthStart(std::vector<double>* x0, const std::vector<double>& llp_x,
+                                        int extra_offset) const {
   if (spec_.distance != Distance::kPath) return;
   const int n = reaching_->transcription().intervals();
   const int points = spec_.use_elbow ? 2 : 1;
   const std::vector<std::string> names = {"hand", "elbow"};
-  auto& x0 = kkt->x0();
   const Motion m = reaching_->Extract(llp_x.data());
   for (int p = 0; p < points; ++p) {
     const auto& computed = m.points.at(names[p]);
@@ -403,8 +410,18 @@ void IdentifyProblem::InitExtraVariables(core::BlockNlp* kkt, const std::vector<
         for (int a = 0; a < 3; ++a) d2 += std::pow(computed[k][a] - computed[k - 1][a], 2);
         s += std::sqrt(d2 + kChordSmoothing * kChordSmoothing);
       }
-      x0[extra_offset + p * (n + 1) + k] = s;
+      (*x0)[extra_offset + p * (n + 1) + k] = s;
     }
+  }
+}
+
+void IdentifyProblem::InitExtraVariables(core::BlockNlp* kkt, const std::vector<double>& llp_x,
+                                         int extra_offset) const {
+  if (spec_.distance != Distance::kPath) return;
+  const int n = reaching_->transcription().intervals();
+  const int points = spec_.use_elbow ? 2 : 1;
+  SetArcLengthStart(&kkt->x0(), llp_x, extra_offset);
+  for (int p = 0; p < points; ++p) {
     // S_0 = 0 as a bound: it is the upper level's own variable, no complementarity arises.
     kkt->x_lower()[extra_offset + p * (n + 1)] = 0.0;
     kkt->x_upper()[extra_offset + p * (n + 1)] = 0.0;

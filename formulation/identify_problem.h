@@ -90,6 +90,14 @@ class IdentifyProblem {
                                            const std::vector<double>& z_lower = {},
                                            const std::vector<double>& z_upper = {});
   const core::KktLayout& layout() const { return layout_; }
+  /// The KKT NLP's initial point for a start — BuildKkt's, and the kkt method's at every later
+  /// start of the same NLP (a sweep re-uses one per worker), so that a solve is a function of
+  /// its start alone: the weights `w`, the lower-level x, λ and bound multipliers, the arc
+  /// lengths S_k of x's paths (distance path) and free-end offsets δ = 0. Sets x0 only.
+  void SetKktStart(core::BlockNlp* kkt, const std::vector<double>& w,
+                   const std::vector<double>& llp_x, const std::vector<double>& llp_lambda,
+                   const std::vector<double>& z_lower = {},
+                   const std::vector<double>& z_upper = {}) const;
 
   /// The pieces of BuildKkt, for a KKT NLP that holds this problem's lower level among others
   /// (formulation/joint_identify_problem.h): the upper-level variables (arc lengths S_k, path
@@ -140,6 +148,9 @@ class IdentifyProblem {
   double fit_residual_mm() const { return fit_residual_mm_; }
 
  private:
+  /// x0's arc lengths S_k of llp_x's matched paths at `extra_offset` (distance path; else none).
+  void SetArcLengthStart(std::vector<double>* x0, const std::vector<double>& llp_x,
+                         int extra_offset) const;
   /// The prior's blocks on the KKT NLP's weight variables (objective rows; none without one).
   void AddPriorBlocks(core::BlockNlp* kkt) const;
   void AddTimeDistance(core::BlockNlp* kkt, const std::string& point,

@@ -2,8 +2,8 @@
 // level is solved once at the start; its solution and multipliers start one NLP whose
 // constraints are the lower level's KKT conditions and whose objective is the distance to the
 // recording. The KKT NLP is built at the first solve (or by nlp()); later solves re-start the
-// same NLP, setting its initial point exactly as IdentifyProblem::BuildKkt would, so a solve is
-// a function of its start alone (a sweep re-uses one NLP per worker).
+// same NLP, its initial point set by the function BuildKkt uses (IdentifyProblem::SetKktStart),
+// so a solve is a function of its start alone (a sweep re-uses one NLP per worker).
 //
 // With limits in the lower level the KKT NLP is an MPCC (core/kkt.h), solved by Scholtes'
 // relaxation homotopy (solvers/bilevel_kkt.h); the result reports the final relaxation, the
@@ -224,34 +224,9 @@ class KktSession : public MethodSession {
           "): the KKT point is not the lower level's minimum there");
   }
 
-  /// The KKT NLP's initial point for a start (IdentifyProblem::BuildKkt's, without rebuilding).
+  /// The KKT NLP's initial point for a start: BuildKkt's own, without rebuilding.
   void Restart(const std::vector<double>& w, const solvers::SolveReport& lower) {
-    const std::vector<double>& x = lower.x;
-    const std::vector<double>& lambda = lower.lambda;
-    const core::KktLayout& l = problem_.layout();
-    auto& x0 = kkt_->x0();
-    std::copy(w.begin(), w.end(), x0.begin() + l.weight_offset());
-    std::copy(x.begin(), x.end(), x0.begin() + l.x_offset());
-    std::copy(lambda.begin(), lambda.end(), x0.begin() + l.lambda_offset());
-    core::InitBoundMultipliers(kkt_.get(), l, lower.z_lower, lower.z_upper);
-    if (problem_.spec().distance != formulation::Distance::kPath) return;
-    constexpr double kChordSmoothing = 1e-6;  // m, formulation/identify_problem.h
-    const formulation::Motion m = problem_.reaching().Extract(x.data());
-    const int n = problem_.reaching().transcription().intervals();
-    const std::vector<std::string> names = {"hand", "elbow"};
-    const int points = problem_.spec().use_elbow ? 2 : 1;
-    for (int p = 0; p < points; ++p) {
-      const auto& path = m.points.at(names[p]);
-      double s = 0.0;
-      for (int k = 0; k <= n; ++k) {
-        if (k > 0) {
-          double d2 = 0.0;
-          for (int a = 0; a < 3; ++a) d2 += std::pow(path[k][a] - path[k - 1][a], 2);
-          s += std::sqrt(d2 + kChordSmoothing * kChordSmoothing);
-        }
-        x0[l.extra_offset() + p * (n + 1) + k] = s;
-      }
-    }
+    problem_.SetKktStart(kkt_.get(), w, lower.x, lower.lambda, lower.z_lower, lower.z_upper);
   }
 
   formulation::IdentifyProblem& problem_;
