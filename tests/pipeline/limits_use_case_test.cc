@@ -10,11 +10,12 @@
 
 #include "pipeline/identify.h"
 #include "pipeline/identify_input.h"
+#include "tests/pipeline/load_problem.h"
 
 namespace invoc::pipeline {
 namespace {
 
-const std::string kExamples = std::string(INVOC_SOURCE_DIR) + "/examples/limits/";
+const std::string kExamples = testing::SourcePath("examples/limits/");
 const std::vector<double> kTruth = {0.6, 0.3, 0.1};
 
 double L1(const std::vector<double>& a, const std::vector<double>& b) {

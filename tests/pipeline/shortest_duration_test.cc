@@ -6,31 +6,19 @@
 #include <cmath>
 #include <string>
 
-#include "dsl/problem_loader.h"
 #include "pipeline/solve.h"
 #include "solvers/solve_status.h"
+#include "tests/pipeline/load_problem.h"
 
 namespace invoc::pipeline {
 namespace {
 
-const std::string kFile = std::string(INVOC_SOURCE_DIR) + "/tests/data/failures/infeasible-reach.yaml";
-
-struct Loaded {
-  dsl::ProblemSpec spec;
-  formulation::ReachingSpec reaching;
-};
-
-Loaded Load() {
-  Loaded l;
-  l.spec = dsl::LoadProblemFile(kFile);
-  models::ArmModel model = dsl::LoadProblemModel(l.spec);
-  dsl::CheckAgainstModel(l.spec, model);
-  l.reaching = dsl::MakeReachingSpec(l.spec, std::move(model));
-  return l;
+testing::LoadedProblem Load() {
+  return testing::LoadForwardProblem(testing::SourcePath("tests/data/failures/infeasible-reach.yaml"));
 }
 
 TEST(ShortestDuration, AnInfeasibleSolveSaysHowLongTheMotionMustBe) {
-  Loaded l = Load();
+  testing::LoadedProblem l = Load();
   const SolveResult r = Solve(l.spec, l.reaching);
   ASSERT_TRUE(r.status == solvers::status::kInfeasible ||
               r.status == solvers::status::kRestorationFailed) << r.status;
@@ -43,6 +31,13 @@ TEST(ShortestDuration, AnInfeasibleSolveSaysHowLongTheMotionMustBe) {
   EXPECT_LE(d.seconds, 1.2 * 7.0);
   EXPECT_EQ(d.binding, "velocity of elbow");
   EXPECT_NE(d.sentence.find("the shortest motion within the limits takes"), std::string::npos);
+  // The finding and the advice apart (the transfer's message takes the finding alone), and the
+  // warning is the two joined, as it was one sentence before (the golden result.json files).
+  EXPECT_EQ(d.finding.rfind("the shortest motion within the limits takes ", 0), 0u) << d.finding;
+  EXPECT_NE(d.finding.find("velocity of elbow binds), the problem asks for 1 s"), std::string::npos)
+      << d.finding;
+  EXPECT_EQ(d.advice, "lengthen discretization.duration or free it (duration: {free: true})");
+  EXPECT_EQ(d.sentence, d.finding + ": " + d.advice);
   bool warned = false;
   for (const std::string& w : r.warnings) warned = warned || w == d.sentence;
   EXPECT_TRUE(warned);
@@ -62,7 +57,7 @@ TEST(ShortestDuration, AnInfeasibleSolveSaysHowLongTheMotionMustBe) {
 }
 
 TEST(ShortestDuration, AFreeDurationSolveReportsTheSolvedDuration) {
-  Loaded l = Load();
+  testing::LoadedProblem l = Load();
   l.reaching.free_duration = true;
   l.reaching.duration_min = 1.0;
   l.reaching.duration_max = 20.0;

@@ -11,11 +11,12 @@
 #include "pipeline/identify_input.h"
 #include "pipeline/sparsity.h"
 #include "solvers/solve_status.h"
+#include "tests/pipeline/load_problem.h"
 
 namespace invoc::pipeline {
 namespace {
 
-const std::string kFile = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/planar-sweep.yaml";
+const std::string kFile = testing::SourcePath("tests/data/sweep/planar-sweep.yaml");
 
 TEST(GrowthFit, RecoversAKnownExponent) {
   // y = 3·N^1.5 exactly: the least-squares line through (log N, log y) is that line.

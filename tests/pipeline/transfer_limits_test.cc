@@ -24,14 +24,13 @@
 #include "dsl/problem_loader.h"
 #include "models/arm_functions.h"
 #include "pipeline/transfer.h"
+#include "tests/pipeline/load_problem.h"
 
 namespace invoc::pipeline {
 namespace {
 
-const std::string kSource = INVOC_SOURCE_DIR;
-
 TransferInput Load(const std::string& file) {
-  return LoadTransferInput(dsl::LoadProblemFile(kSource + "/" + file));
+  return LoadTransferInput(dsl::LoadProblemFile(testing::SourcePath(file)));
 }
 
 // Every sample of s within the model's ranges and velocity limits (a rounding's slack).
