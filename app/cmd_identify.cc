@@ -98,7 +98,7 @@ int RunIdentify(const IdentifyOptions& opts) {
       from.initial_guess_from = "--warm-start " + opts.warm_start;
       input.problem.llp.initial_guess = dsl::LoadInitialGuess(from, input.problem.llp);
     }
-    ro.recording_name = input.spec.source->file;
+    ro.recording_name = input.recording_name;  // the file (and a TUM reach's segment)
     // Locked until the command ends, and never over one of its inputs: --out at the
     // recording's folder would replace the recording with the identified trajectory.csv.
     if (writer) {

@@ -105,6 +105,7 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   IdentifyResult r;
   r.file = options.file;
   r.recording_name = !options.recording_name.empty() ? options.recording_name
+                     : !in.recording_name.empty()    ? in.recording_name
                      : in.spec.source                ? in.spec.source->file
                                                      : std::string();
   r.method = options.method.empty() ? in.identify.method : options.method;

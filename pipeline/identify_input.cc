@@ -63,11 +63,15 @@ IdentifyInput LoadIdentifyInput(const std::string& file, const std::string& meth
   if (!spec.source)
     throw spec.ErrorAt(spec.root_where,
                        "the problem file: identify needs a 'source' (the recorded motion)");
-  problems::Trajectory trajectory;
-  models::Recording recording;
-  LoadTrackingSource(spec, &trajectory, &recording);
-  return MakeIdentifyInput(std::move(spec), std::move(model), std::move(trajectory),
-                           std::move(recording), method);
+  dsl::SourceRecording source = dsl::LoadSourceRecording(spec);  // dsl/source_registry.h
+  // A TUM Kitchen file holds many reaches: the name says which one is the recording.
+  std::string name = spec.source->file;
+  if (dsl::SourceName(*spec.source) == "tum-kitchen") name += " segment " + source.name;
+  IdentifyInput in = MakeIdentifyInput(std::move(spec), std::move(model),
+                                       std::move(source.trajectory), std::move(source.recording),
+                                       method);
+  in.recording_name = std::move(name);
+  return in;
 }
 
 IdentifyInput MakeIdentifyInput(dsl::ProblemSpec problem, models::ArmModel model,

@@ -36,6 +36,10 @@ struct IdentifyInput {
   models::ArmModel model;
   dsl::IdentifySpec identify;          ///< the file's identify block (defaults where absent)
   models::Recording recording;         ///< as read, trimmed to `window` (figures show it)
+  /// What the recording is, for messages and result.json's recording.file: the source file,
+  /// and for a TUM Kitchen reach its segment, "…/poses.csv segment 10-39" (LoadIdentifyInput;
+  /// empty for a recording obtained elsewhere).
+  std::string recording_name;
   /// identify.trim: the motion's window found from the hand speed (problems/motion_onset.h);
   /// `trimmed` false: the whole recording (window unset).
   bool trimmed = false;
