@@ -13,6 +13,7 @@ add_library(invoc_core
   kkt.cc
   work_budget.cc
   atomic_file.cc
+  pattern_cells.cc
 )
 add_library(invoc::core ALIAS invoc_core)
 target_include_directories(invoc_core PUBLIC ${INVOC_ROOT})

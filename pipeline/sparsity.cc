@@ -178,6 +178,19 @@ SolverSettingResult SolveSetting(const SparsityInput& s, const SparsityCase& c,
   return r;
 }
 
+/// What the spy plot draws of a report's patterns; the full patterns are then released (the
+/// counts, regions and orderings computed from them stay).
+SpyPatterns Condense(solvers::SparsityReport* r) {
+  SpyPatterns spy;
+  spy.jacobian = core::CondensePattern(r->jacobian, false);
+  spy.hessian = core::CondensePattern(r->hessian, true);
+  spy.augmented = core::CondensePattern(r->kkt.pattern, true);
+  r->jacobian = core::Sparsity();
+  r->hessian = core::Sparsity();
+  r->kkt.pattern = core::Sparsity();
+  return spy;
+}
+
 /// Max |a − b| (∞ when the lengths differ).
 double MaxChange(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
@@ -297,7 +310,10 @@ SparsityResult Sparsity(const SparsityInput& s, const SparsityOptions& options,
     r.c = c;
     r.forward = solvers::AnalyzeSparsity(llp, "forward", nullptr, sopts);
     r.kkt = solvers::AnalyzeSparsity(*kkt, "kkt", &problem->layout(), sopts);
+    r.forward_spy = Condense(&r.forward);
+    r.kkt_spy = Condense(&r.kkt);
     if (options.solves) MeasureSettings(s, options, r, observer);
+    for (SolverSettingResult& setting : r.settings) std::vector<double>().swap(setting.x);
     observer.OnSparsityCase(r);
     result.cases.push_back(std::move(r));
   }

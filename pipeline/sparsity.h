@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pattern_cells.h"
 #include "core/transcription.h"
 #include "pipeline/identify_input.h"
 #include "pipeline/observer.h"
@@ -81,17 +82,29 @@ struct SolverSettingResult {
   double cpu_s = 0.0;  ///< the process's CPU time over the solve; the repeats' least is kept
   solvers::IpoptSolveStatistics ipopt_stats;  ///< summed over the solves, of that repeat
   std::vector<double> weights;  ///< identify files: the identified weights
-  std::vector<double> x;        ///< the solution (identify: the lower level's)
+  /// The solution (identify: the lower level's), compared with the file's setting's within the
+  /// case (max_x_change); emptied when the case is done (the report does not show it).
+  std::vector<double> x;
   double max_weight_change = 0.0;  ///< vs the file's setting (identify files)
   double max_x_change = 0.0;       ///< vs the file's setting, ∞-norm
   bool same_solution = false;      ///< see the file comment
   bool eligible = false;           ///< same status (converged) and same solution
 };
 
+/// A report's three patterns as its spy plot draws them (core/pattern_cells.h): the constraint
+/// Jacobian, the Hessian's lower triangle and the augmented system's (both mirrored).
+struct SpyPatterns {
+  core::PatternCells jacobian, hessian, augmented;
+};
+
 struct SparsityCaseResult {
   SparsityCase c;
-  solvers::SparsityReport forward;  ///< name "forward"
-  solvers::SparsityReport kkt;      ///< name "kkt"
+  /// name "forward" and "kkt". Their full patterns (jacobian, hessian, kkt.pattern) are emptied
+  /// once the case is analysed — O(nnz) each, kept for every case they made the peak memory
+  /// grow with the cases — and what the report draws of them is in forward_spy and kkt_spy.
+  solvers::SparsityReport forward;
+  solvers::SparsityReport kkt;
+  SpyPatterns forward_spy, kkt_spy;
   std::string solved_problem;       ///< "identify (method kkt)" or "forward"
   std::vector<SolverSettingResult> settings;  ///< [0]: the file's own setting
   int recommended = -1;                       ///< index into settings; −1: none measured

@@ -34,19 +34,18 @@ std::vector<SpyGroup> Spy(const std::vector<solvers::IndexGroup>& g) {
   return out;
 }
 
-std::string SpySvg(const solvers::SparsityReport& r, const std::string& title) {
+std::string SpySvg(const solvers::SparsityReport& r, const pipeline::SpyPatterns& spy,
+                   const std::string& title) {
   std::vector<SpyPanel> panels(3);
   panels[0].title = "constraint Jacobian";
-  panels[0].pattern = r.jacobian;
+  panels[0].cells = spy.jacobian;
   panels[0].row_groups = Spy(r.row_groups);
   panels[0].col_groups = Spy(r.variable_groups);
   panels[1].title = "Lagrangian Hessian";
-  panels[1].pattern = r.hessian;
-  panels[1].mirror = true;
+  panels[1].cells = spy.hessian;
   panels[1].row_groups = panels[1].col_groups = Spy(r.variable_groups);
   panels[2].title = "augmented system Ipopt factorises";
-  panels[2].pattern = r.kkt.pattern;
-  panels[2].mirror = true;
+  panels[2].cells = spy.augmented;
   panels[2].row_groups = panels[2].col_groups = Spy(r.kkt.groups);
   return SpyFigureSvg(panels, title);
 }
@@ -315,11 +314,11 @@ std::vector<std::pair<std::string, std::string>> SparsitySpyPlots(
     const pipeline::SparsityResult& result, const std::string& label) {
   std::vector<std::pair<std::string, std::string>> svgs;
   for (const pipeline::SparsityCaseResult& c : result.cases)
-    for (const solvers::SparsityReport* r : {&c.forward, &c.kkt})
+    for (const auto& [r, spy] : {std::pair(&c.forward, &c.forward_spy), std::pair(&c.kkt, &c.kkt_spy)})
       svgs.emplace_back("spy_" + r->name + "_" + CaseLabel(c.c) + ".svg",
-                        SpySvg(*r, label + ": " + r->name + " NLP, N = " +
-                                       std::to_string(c.c.intervals) + ", " +
-                                       core::SchemeName(c.c.scheme)));
+                        SpySvg(*r, *spy, label + ": " + r->name + " NLP, N = " +
+                                             std::to_string(c.c.intervals) + ", " +
+                                             core::SchemeName(c.c.scheme)));
   return svgs;
 }
 

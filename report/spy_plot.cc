@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 
 #include "report/svg_plot.h"
 
@@ -17,25 +16,21 @@ std::string Num(double v) {
 
 /// One panel at (left, top), the matrix drawn in a box of at most size × size pixels with the
 /// matrix's aspect ratio.
-std::string RenderPanel(const SpyPanel& p, double left, double top, double size, int max_cells) {
-  const int rows = std::max(1, p.pattern.rows()), cols = std::max(1, p.pattern.cols());
+std::string RenderPanel(const SpyPanel& p, double left, double top, double size) {
+  const core::PatternCells& c = p.cells;
+  const int rows = std::max(1, c.rows), cols = std::max(1, c.cols);
   const double scale = size / std::max(rows, cols);
   const double w = cols * scale, h = rows * scale;
   const double x0 = left + 70, y0 = top + 40;
-  // Cells: each covers ceil(rows / max_cells) rows and as many columns.
-  const int span = std::max(1, (std::max(rows, cols) + max_cells - 1) / max_cells);
-  std::map<std::pair<int, int>, int> count;
-  for (const auto& e : p.pattern.entries()) {
-    ++count[{e.row / span, e.col / span}];
-    if (p.mirror && e.row != e.col) ++count[{e.col / span, e.row / span}];
-  }
+  // Cells: each covers `span` rows and as many columns.
+  const int span = c.span;
   std::string s = "<g>\n";
   s += "<text x=\"" + Num(x0 + w / 2) + "\" y=\"" + Num(top + 18) +
        "\" text-anchor=\"middle\" font-size=\"13\" font-family=\"sans-serif\">" +
        XmlEscape(p.title) + "</text>\n";
   char sub[128];
-  std::snprintf(sub, sizeof sub, "%d × %d, %zu non-zeros%s", p.pattern.rows(), p.pattern.cols(),
-                p.pattern.nnz(), p.mirror ? " (lower triangle, drawn mirrored)" : "");
+  std::snprintf(sub, sizeof sub, "%d × %d, %zu non-zeros%s", c.rows, c.cols, c.nnz,
+                c.mirrored ? " (lower triangle, drawn mirrored)" : "");
   s += "<text x=\"" + Num(x0 + w / 2) + "\" y=\"" + Num(y0 + h + 18) +
        "\" text-anchor=\"middle\" font-size=\"11\" font-family=\"sans-serif\" fill=\"#444\">" +
        XmlEscape(sub) + "</text>\n";
@@ -43,10 +38,10 @@ std::string RenderPanel(const SpyPanel& p, double left, double top, double size,
        Num(h) + "\" fill=\"white\" stroke=\"#888\" stroke-width=\"0.8\"/>\n";
   const double cell = span * scale;
   const double full = static_cast<double>(span) * span;
-  for (const auto& [rc, n] : count) {
-    const double frac = std::min(1.0, n / full);
+  for (const core::PatternCells::Cell& e : c.cells) {
+    const double frac = std::min(1.0, e.count / full);
     const double opacity = span == 1 ? 1.0 : 0.3 + 0.7 * frac;
-    s += "<rect x=\"" + Num(x0 + rc.second * cell) + "\" y=\"" + Num(y0 + rc.first * cell) +
+    s += "<rect x=\"" + Num(x0 + e.col * cell) + "\" y=\"" + Num(y0 + e.row * cell) +
          "\" width=\"" + Num(std::max(cell, 0.6)) + "\" height=\"" + Num(std::max(cell, 0.6)) +
          "\" fill=\"#1f4e9c\" fill-opacity=\"" + Num(opacity) + "\"/>\n";
   }
@@ -81,8 +76,7 @@ std::string RenderPanel(const SpyPanel& p, double left, double top, double size,
 
 }  // namespace
 
-std::string SpyFigureSvg(const std::vector<SpyPanel>& panels, const std::string& title,
-                         int max_cells) {
+std::string SpyFigureSvg(const std::vector<SpyPanel>& panels, const std::string& title) {
   const double size = 360, panel_w = size + 100, panel_h = size + 80;
   const double width = std::max<double>(1, panels.size()) * panel_w + 20;
   const double height = panel_h + 40;
@@ -94,7 +88,7 @@ std::string SpyFigureSvg(const std::vector<SpyPanel>& panels, const std::string&
        "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-family=\"sans-serif\">" +
        XmlEscape(title) + "</text>\n";
   for (std::size_t i = 0; i < panels.size(); ++i)
-    s += RenderPanel(panels[i], 10 + i * panel_w, 30, size, std::max(1, max_cells));
+    s += RenderPanel(panels[i], 10 + i * panel_w, 30, size);
   s += "</svg>\n";
   return s;
 }

@@ -1,5 +1,5 @@
 // SVG spy plots of sparsity patterns: one panel per pattern, non-zeros binned into at most
-// `max_cells` × `max_cells` cells (a cell is exact — one entry — for patterns up to that size;
+// core::kSpyCells × core::kSpyCells cells (core/pattern_cells.h) (a cell is exact — one entry — for patterns up to that size;
 // larger ones shade each cell by its fill), block boundaries drawn as lines with their names.
 // Plain SVG, no dependency; for `invoc sparsity`.
 #ifndef INVOC_REPORT_SPY_PLOT_H_
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sparsity.h"
+#include "core/pattern_cells.h"
 
 namespace invoc::report {
 
@@ -21,14 +21,14 @@ struct SpyGroup {
 
 struct SpyPanel {
   std::string title;
-  core::Sparsity pattern;
-  bool mirror = false;             ///< a lower triangle: draw its transpose too (full matrix)
+  /// The pattern binned into cells (core::CondensePattern, at most core::kSpyCells a side;
+  /// mirrored: a lower triangle drawn as the full matrix).
+  core::PatternCells cells;
   std::vector<SpyGroup> row_groups, col_groups;
 };
 
 /// A complete SVG document with the panels side by side.
-std::string SpyFigureSvg(const std::vector<SpyPanel>& panels, const std::string& title,
-                         int max_cells = 300);
+std::string SpyFigureSvg(const std::vector<SpyPanel>& panels, const std::string& title);
 
 }  // namespace invoc::report
 
