@@ -11,15 +11,16 @@
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
 #include "pipeline/cluster.h"
+#include "pipeline/identify.h"
+#include "pipeline/identify_input.h"
 #include "pipeline/solve.h"
 #include "pipeline/sparsity.h"
 #include "problems/tracking_source.h"
 #include "solvers/solve_status.h"
+#include "tests/pipeline/load_problem.h"
 
 namespace invoc::pipeline {
 namespace {
-
-const std::string kRoot = INVOC_SOURCE_DIR;
 
 /// Counts the events; stops the solve at iteration `stop_at` when ≥ 0.
 class Recorder : public Observer {
@@ -40,22 +41,12 @@ class Recorder : public Observer {
   int stop_at_;
 };
 
-struct Loaded {
-  dsl::ProblemSpec spec;
-  formulation::ReachingSpec reaching;
-};
-
-Loaded Load(const std::string& file) {
-  Loaded l;
-  l.spec = dsl::LoadProblemFile(file);
-  models::ArmModel model = dsl::LoadProblemModel(l.spec);
-  dsl::CheckAgainstModel(l.spec, model);
-  l.reaching = dsl::MakeReachingSpec(l.spec, std::move(model));
-  return l;
-}
+using testing::LoadedProblem;
+using testing::LoadForwardProblem;
+using testing::SourcePath;
 
 TEST(PipelineSolve, PlanarReachSolvesWithOneStageAndEveryIteration) {
-  const Loaded l = Load(kRoot + "/examples/planar-reach.yaml");
+  const LoadedProblem l = LoadForwardProblem(SourcePath("examples/planar-reach.yaml"));
   Recorder rec;
   const SolveResult r = Solve(l.spec, l.reaching, {}, rec);
   EXPECT_EQ(r.status, solvers::status::kSolved);
@@ -76,7 +67,7 @@ TEST(PipelineSolve, PlanarReachSolvesWithOneStageAndEveryIteration) {
 }
 
 TEST(PipelineSolve, AnObserverStopsTheSolveAsAStatus) {
-  const Loaded l = Load(kRoot + "/examples/planar-reach.yaml");
+  const LoadedProblem l = LoadForwardProblem(SourcePath("examples/planar-reach.yaml"));
   Recorder rec(/*stop_at=*/2);
   const SolveResult r = Solve(l.spec, l.reaching, {}, rec);
   EXPECT_EQ(r.status, solvers::status::kUserStop);
@@ -90,7 +81,7 @@ TEST(PipelineSolve, AnUnreachableGoalIsALocatedInputError) {
   // dsl::MakeReachingSpec resolves the postures while loading, Solve builds the problem: either
   // way the error is a dsl::InputError at a line of the file, never a bare invalid_argument.
   try {
-    const Loaded l = Load(kRoot + "/tests/data/golden/inputs/goal-far.yaml");
+    const LoadedProblem l = LoadForwardProblem(SourcePath("tests/data/golden/inputs/goal-far.yaml"));
     Solve(l.spec, l.reaching);
     FAIL() << "no error";
   } catch (const dsl::InputError& e) {
@@ -100,7 +91,7 @@ TEST(PipelineSolve, AnUnreachableGoalIsALocatedInputError) {
 }
 
 TEST(PipelineSolve, LocateBuildErrorPlacesAMessageAtItsKey) {
-  const Loaded l = Load(kRoot + "/examples/planar-reach.yaml");
+  const LoadedProblem l = LoadForwardProblem(SourcePath("examples/planar-reach.yaml"));
   ASSERT_TRUE(l.spec.goal.has_value());
   const dsl::InputError at_goal = LocateBuildError(l.spec, "task.goal: out of reach");
   const dsl::InputError goal = l.spec.ErrorAt(l.spec.goal->where, "");
@@ -116,7 +107,7 @@ TEST(PipelineSolve, LocateBuildErrorPlacesAMessageAtItsKey) {
 
 TEST(PipelineCluster, TheShippedSetGivesAPartitionAndOneRepresentativePerCluster) {
   const dsl::ClusterFileSpec spec =
-      dsl::LoadClusterFile(kRoot + "/data/synthetic-kitchen/cluster.yaml");
+      dsl::LoadClusterFile(SourcePath("data/synthetic-kitchen/cluster.yaml"));
   std::vector<problems::NamedRecording> motions = problems::LoadTrackingSource(spec.tracking);
   const std::size_t n = motions.size();
   ClusterOptions options;
@@ -141,7 +132,7 @@ TEST(PipelineCluster, TheShippedSetGivesAPartitionAndOneRepresentativePerCluster
 }
 
 TEST(PipelineCluster, TooFewMotionsOrTooLargeAKAreInputErrorsBeforeAnyDtw) {
-  dsl::ClusterFileSpec spec = dsl::LoadClusterFile(kRoot + "/data/synthetic-kitchen/cluster.yaml");
+  dsl::ClusterFileSpec spec = dsl::LoadClusterFile(SourcePath("data/synthetic-kitchen/cluster.yaml"));
   std::vector<problems::NamedRecording> motions = problems::LoadTrackingSource(spec.tracking);
   Recorder rec;
   try {
@@ -156,7 +147,7 @@ TEST(PipelineCluster, TooFewMotionsOrTooLargeAKAreInputErrorsBeforeAnyDtw) {
 }
 
 TEST(PipelineSparsity, ASolveFileGivesTheForwardNlpOfTheSolve) {
-  const std::string file = kRoot + "/examples/planar-reach.yaml";
+  const std::string file = SourcePath("examples/planar-reach.yaml");
   const SparsityInput input = LoadSparsityInput(file);
   EXPECT_FALSE(input.identify_file);
   SparsityOptions options;
@@ -168,7 +159,7 @@ TEST(PipelineSparsity, ASolveFileGivesTheForwardNlpOfTheSolve) {
   EXPECT_EQ(r.cases[0].forward.name, "forward");
   EXPECT_EQ(r.cases[0].kkt.name, "kkt");
   // The forward NLP at the file's own intervals is the one the solve builds.
-  const Loaded l = Load(file);
+  const LoadedProblem l = LoadForwardProblem(file);
   SparsityOptions own;
   own.orderings = false;
   own.solves = false;
@@ -180,6 +171,44 @@ TEST(PipelineSparsity, ASolveFileGivesTheForwardNlpOfTheSolve) {
   // Twice the intervals, more variables; the KKT NLP is larger than the forward one.
   EXPECT_GT(r.cases[1].forward.variables, r.cases[0].forward.variables);
   EXPECT_GT(r.cases[0].kkt.variables, r.cases[0].forward.variables);
+  // Kept per case: the patterns binned for the spy plots, not the patterns. At N = 10 every
+  // side is under core::kSpyCells, so a cell is one entry: the Jacobian's cells are its nnz
+  // entries, within its rows × cols; the full patterns are released.
+  for (const SparsityCaseResult& c : r.cases) {
+    const core::PatternCells& j = c.forward_spy.jacobian;
+    EXPECT_EQ(j.span, 1);
+    EXPECT_EQ(j.rows, c.forward.constraints);
+    EXPECT_EQ(j.cols, c.forward.variables);
+    EXPECT_EQ(static_cast<long>(j.nnz), c.forward.jacobian_nnz);
+    EXPECT_EQ(static_cast<long>(j.cells.size()), c.forward.jacobian_nnz);
+    for (const core::PatternCells::Cell& e : j.cells) {
+      ASSERT_EQ(e.count, 1);
+      ASSERT_LT(e.row, j.rows);
+      ASSERT_LT(e.col, j.cols);
+    }
+    EXPECT_TRUE(c.kkt_spy.augmented.mirrored);
+    EXPECT_EQ(c.kkt_spy.augmented.rows, c.kkt.kkt.dimension);
+    EXPECT_EQ(c.forward.jacobian.nnz() + c.forward.hessian.nnz() + c.forward.kkt.pattern.nnz() +
+                  c.kkt.jacobian.nnz() + c.kkt.hessian.nnz() + c.kkt.kkt.pattern.nnz(),
+              0u);
+  }
+}
+
+TEST(PipelineIdentify, ATumKitchenReachIsNamedByItsSegment) {
+  // tests/data/sources/kitchen-reach.yaml takes reach 0 of data/synthetic-kitchen/poses.csv,
+  // segmented by labels.csv: its first run of right-hand "Reaching" is instances 10 to 39
+  // (rows 11–40 of labels.csv), a segment named "10-39" (problems/tum_kitchen.h).
+  const IdentifyInput in = LoadIdentifyInput(SourcePath("tests/data/sources/kitchen-reach.yaml"));
+  const std::string named = "data/synthetic-kitchen/poses.csv segment 10-39";
+  ASSERT_GE(in.recording_name.size(), named.size()) << in.recording_name;
+  EXPECT_EQ(in.recording_name.substr(in.recording_name.size() - named.size()), named);
+  EXPECT_EQ(in.recording_name.rfind(in.spec.source->file, 0), 0u) << in.recording_name;
+  // result.json's recording.file (report/identify_result.cc) is the result's recording_name.
+  const IdentifyResult r = Identify(in, {});
+  EXPECT_EQ(r.recording_name, in.recording_name);
+  // A trajectory CSV is one recording: its name is the file alone.
+  const IdentifyInput csv = LoadIdentifyInput(SourcePath("examples/identify-planar.yaml"));
+  EXPECT_EQ(csv.recording_name, csv.spec.source->file);
 }
 
 }  // namespace
