@@ -38,3 +38,9 @@ target_compile_definitions(transfer_benchmark PRIVATE INVOC_SOURCE_DIR="${INVOC_
 add_executable(scheme_convergence_benchmark scheme_convergence_benchmark.cc)
 target_link_libraries(scheme_convergence_benchmark PRIVATE invoc::formulation invoc::dsl
                       invoc::solvers)
+
+# The MA27-compatible LDLᵀ plug-in (solvers/hsl_ldl) against MUMPS on B1-inverse (issue 22):
+# iterations, Ipopt's timing split, the weights. Run with LD_LIBRARY_PATH=<build>/solvers/hsl_ldl.
+add_executable(hsl_ldl_benchmark hsl_ldl_benchmark.cc)
+target_link_libraries(hsl_ldl_benchmark PRIVATE invoc::formulation invoc::dsl invoc::solvers)
+add_dependencies(hsl_ldl_benchmark invoc_hsl_ldl)
