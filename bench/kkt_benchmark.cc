@@ -154,10 +154,15 @@ void Whole(benchmark::State& state, bool b2, const std::map<std::string, std::st
   }
 }
 
-/// A sweep run: the set-up shared, the KKT NLP re-started from the lower level's new solution.
-void SweepRun(benchmark::State& state, bool b2) {
+/// A sweep run: the set-up shared, the KKT NLP re-started from the lower level's new solution;
+/// with `shared_analysis` also MUMPS's symbolic analyses (solvers::IpoptSession, as the sweep's
+/// workers do): the first iteration analyses, the later ones reuse.
+void SweepRun(benchmark::State& state, bool b2, bool shared_analysis = false) {
   Built b = Build(b2, static_cast<int>(state.range(0)));
   const core::KktLayout& l = b.problem->layout();
+  solvers::IpoptSession session;
+  std::unique_ptr<solvers::IpoptSession::Scope> scope;
+  if (shared_analysis) scope = std::make_unique<solvers::IpoptSession::Scope>(session);
   for (auto _ : state) {
     Identify(state, *b.problem,
              [&](const std::vector<double>& x, const std::vector<double>& lam) {
@@ -170,12 +175,15 @@ void SweepRun(benchmark::State& state, bool b2) {
              },
              true);
   }
+  state.counters["analyses"] = static_cast<double>(session.analyses());
+  state.counters["analyses_shared"] = static_cast<double>(session.shared());
 }
 
 void BM_B1InverseSetup(benchmark::State& s) { Setup(s, false); }
 void BM_B1InverseHessian(benchmark::State& s) { Hessian(s, false); }
 void BM_B1InverseWhole(benchmark::State& s) { Whole(s, false); }
 void BM_B1InverseSweepRun(benchmark::State& s) { SweepRun(s, false); }
+void BM_B1InverseSweepRunShared(benchmark::State& s) { SweepRun(s, false, true); }
 void BM_B1InverseWholeAmd(benchmark::State& s) { Whole(s, false, {{"mumps_pivot_order", "0"}}); }
 void BM_B1InverseWholeNoLsq(benchmark::State& s) {
   Whole(s, false, {{"constr_mult_init_max", "0"}});
@@ -192,6 +200,7 @@ void BM_B2InverseSetup(benchmark::State& s) { Setup(s, true); }
 void BM_B2InverseHessian(benchmark::State& s) { Hessian(s, true); }
 void BM_B2InverseWhole(benchmark::State& s) { Whole(s, true); }
 void BM_B2InverseSweepRun(benchmark::State& s) { SweepRun(s, true); }
+void BM_B2InverseSweepRunShared(benchmark::State& s) { SweepRun(s, true, true); }
 
 // The goal's figures (issue 22): set-up from N = 25 to 400, the Hessian at N = 100, the whole
 // identification at B1 N = 100, 400 and B2 N = 40, 100, a sweep run at B1 N = 100.
@@ -203,6 +212,7 @@ BENCHMARK(BM_B1InverseWholeAmd)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecon
 BENCHMARK(BM_B1InverseWholeNoLsq)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseWholeNoLsqKkt)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B1InverseSweepRun)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_B1InverseSweepRunShared)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_B2InverseSetup)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_B2InverseHessian)->Arg(40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_B2InverseWhole)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -212,6 +222,7 @@ BENCHMARK(BM_B2InverseWholeNoLsq)->Arg(40)->Arg(100)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_B2InverseWholeNoLsqKkt)->Arg(40)->Arg(100)->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 BENCHMARK(BM_B2InverseSweepRun)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_B2InverseSweepRunShared)->Arg(40)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

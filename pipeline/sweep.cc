@@ -27,7 +27,8 @@ double Seconds(Clock::time_point a) {
 /// One worker: its own IdentifyProblem and method session, built once and solved from every
 /// start it is given. The session's NLP is built here (kkt: the KKT NLP at the lower level's
 /// initial guess, re-started for every run), so that a run is a function of its start alone,
-/// as the sweep requires (pipeline/method_registry.h).
+/// as the sweep requires (pipeline/method_registry.h). Its solves share MUMPS's symbolic
+/// analyses (solvers::IpoptSession: same pattern, same factorisations, same results).
 class IdentifySweepWorker : public solvers::SweepWorker {
  public:
   IdentifySweepWorker(const IdentifyInput& input, const solvers::IpoptSolverOptions& options,
@@ -44,6 +45,8 @@ class IdentifySweepWorker : public solvers::SweepWorker {
   solvers::SweepRun Run(int index, const std::vector<double>& start) override {
     // Workers run in forked processes (or on other ranks): their events could not reach the
     // caller's observer, and the run's record carries what they would say.
+    // The runs share MUMPS's analyses of their matrices (the same patterns from every start).
+    const solvers::IpoptSession::Scope scope(ipopt_session_);
     const MethodResult m = session_->Solve(start, SilentObserver());
     solvers::SweepRun run;
     run.index = index;
@@ -62,6 +65,7 @@ class IdentifySweepWorker : public solvers::SweepWorker {
   std::unique_ptr<formulation::IdentifyProblem> problem_;
   std::unique_ptr<MethodSession> session_;
   const core::Nlp* nlp_ = nullptr;
+  solvers::IpoptSession ipopt_session_;
 };
 
 TimeStats Stats(std::vector<double> v) {

@@ -6,6 +6,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <dlfcn.h>
+#include <dmumps_c.h>
 #if __has_include(<HSLLoader.h>) && __has_include(<PardisoLoader.h>)
 #include <HSLLoader.h>
 #include <PardisoLoader.h>
@@ -22,11 +23,14 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "solvers/ipopt_statistics.h"
 
@@ -40,6 +44,9 @@ double Seconds(Clock::time_point since) {
 }
 
 thread_local IpoptStatisticsRecorder* current_recorder = nullptr;
+
+/// Analyses shared so far by the current IpoptSession of this thread (0 without one).
+long SessionShared();
 
 /// Reads the MUMPS interface's J_DETAILED lines of J_LINEAR_ALGEBRA (ipopt_statistics.h):
 /// "MUMPS used permuting_scaling %d and pivot_order %d." after each analysis and "Number of
@@ -618,6 +625,7 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   IpoptStatisticsRecorder* recorder = IpoptStatisticsRecorder::Current();
   IpoptSolveStatistics statistics;
   if (recorder) app->Jnlst()->AddJournal(new MumpsJournal(&statistics));
+  const long shared_before = SessionShared();
   const auto ipopt_start = Clock::now();
   Ipopt::ApplicationReturnStatus code;
   try {
@@ -705,6 +713,7 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
     statistics.status = report.status;
     statistics.iterations = report.iterations;
     statistics.function_wall_s = adapter->callback_seconds();
+    statistics.symbolic_shared = static_cast<int>(SessionShared() - shared_before);
     Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject();
     if (Ipopt::IsValid(data)) {
       Ipopt::TimingStatistics& t = data->TimingStats();
@@ -727,6 +736,204 @@ SolveReport IpoptSolver::Solve(core::Nlp& nlp, const WarmStart& warm) const {
   return report;
 }
 
+// ---- IpoptSession: MUMPS's analyses shared across solves (ipopt_solver.h) -----------------
+
+namespace {
+
+using DmumpsFn = void (*)(DMUMPS_STRUC_C*);
+
+/// MUMPS's own dmumps_c: the next definition after invoc's in the lookup order.
+DmumpsFn RealDmumps() {
+  static const DmumpsFn real = [] {
+    void* f = dlsym(RTLD_NEXT, "dmumps_c");
+    if (!f) {
+      std::fprintf(stderr, "invoc: MUMPS's dmumps_c not found (%s)\n", dlerror());
+      std::abort();
+    }
+    return reinterpret_cast<DmumpsFn>(f);
+  }();
+  return real;
+}
+
+thread_local IpoptSession::State* current_session = nullptr;
+
+}  // namespace
+
+struct IpoptSession::State {
+  /// What identifies an analysis: the pattern and every control MUMPS reads at job 1.
+  struct AnalysisKey {
+    MUMPS_INT sym = 0, par = 0, n = 0, nz = 0;
+    std::vector<MUMPS_INT> irn, jcn;
+    std::vector<MUMPS_INT> icntl;
+    std::vector<double> cntl;
+    bool operator==(const AnalysisKey& o) const {
+      return sym == o.sym && par == o.par && n == o.n && nz == o.nz && icntl == o.icntl &&
+             cntl == o.cntl && irn == o.irn && jcn == o.jcn;
+    }
+  };
+
+  /// The outputs of job 1, handed back when an analysis is shared.
+  struct AnalysisOutputs {
+    MUMPS_INT info[80], infog[80];
+    double rinfo[40], rinfog[40];
+    explicit AnalysisOutputs(const DMUMPS_STRUC_C& id) {
+      std::memcpy(info, id.info, sizeof info);
+      std::memcpy(infog, id.infog, sizeof infog);
+      std::memcpy(rinfo, id.rinfo, sizeof rinfo);
+      std::memcpy(rinfog, id.rinfog, sizeof rinfog);
+    }
+    void RestoreInto(DMUMPS_STRUC_C* id) const {
+      std::memcpy(id->info, info, sizeof info);
+      std::memcpy(id->infog, infog, sizeof infog);
+      std::memcpy(id->rinfo, rinfo, sizeof rinfo);
+      std::memcpy(id->rinfog, rinfog, sizeof rinfog);
+    }
+  };
+
+  struct Analysed {
+    AnalysisKey key;
+    AnalysisOutputs outputs;
+  };
+  struct Kept {
+    DMUMPS_STRUC_C id;  ///< the instance (MUMPS's Fortran side is keyed by id.instance_number)
+    Analysed analysis;
+  };
+  int max_kept = 4;
+  long analyses = 0, shared = 0;
+  std::unordered_map<DMUMPS_STRUC_C*, Analysed> live;  ///< Ipopt's instances with an analysis
+  std::deque<Kept> kept;                                ///< oldest first
+
+  /// An analysis that reads the pattern alone (ipopt_solver.h): ICNTL(6) = 0, ICNTL(8) = 0,
+  /// ICNTL(7) ≠ 1, ICNTL(12) ≤ 1, ICNTL(5) = 0 (assembled), ICNTL(18) = 0 (centralised),
+  /// ICNTL(19) = 0 (no Schur complement), ICNTL(22) = 0 (in core), PAR = 1, no PERM_IN.
+  static bool Shareable(const DMUMPS_STRUC_C& id) {
+    const MUMPS_INT* c = id.icntl;
+    return id.par == 1 && id.perm_in == nullptr && id.irn != nullptr && id.jcn != nullptr &&
+           id.n > 0 && id.nz > 0 && c[5] == 0 && c[7] == 0 && c[6] != 1 && c[11] >= 0 &&
+           c[11] <= 1 && c[4] == 0 && c[17] == 0 && c[18] == 0 && c[21] == 0;
+  }
+  static AnalysisKey KeyOf(const DMUMPS_STRUC_C& id) {
+    AnalysisKey k;
+    k.sym = id.sym, k.par = id.par, k.n = id.n, k.nz = id.nz;
+    k.irn.assign(id.irn, id.irn + id.nz);
+    k.jcn.assign(id.jcn, id.jcn + id.nz);
+    k.icntl.assign(id.icntl, id.icntl + 60);
+    k.cntl.assign(id.cntl, id.cntl + 15);
+    return k;
+  }
+  static void End(DMUMPS_STRUC_C* id) {
+    id->job = -2;
+    id->irn = id->jcn = nullptr;
+    id->a = id->rhs = nullptr;
+    RealDmumps()(id);
+  }
+  /// Ipopt is done with `id` (job −2, or it is about to be replaced): keep it when it holds an
+  /// analysis, else end it.
+  void Release(DMUMPS_STRUC_C* id) {
+    const auto it = live.find(id);
+    if (it == live.end()) {
+      id->job = -2;
+      RealDmumps()(id);
+      return;
+    }
+    Kept k{*id, std::move(it->second)};
+    live.erase(it);
+    k.id.irn = k.id.jcn = nullptr;  // Ipopt's arrays: about to be freed
+    k.id.a = k.id.rhs = nullptr;
+    kept.push_back(std::move(k));
+    while (static_cast<int>(kept.size()) > max_kept) {
+      End(&kept.front().id);
+      kept.pop_front();
+    }
+  }
+  void Call(DMUMPS_STRUC_C* id) {
+    switch (id->job) {
+      case -1:
+        live.erase(id);
+        RealDmumps()(id);
+        return;
+      case -2:
+        Release(id);
+        return;
+      case 1:
+        Analyse(id);
+        return;
+      case 2:
+      case 3:
+      case 5:
+        RealDmumps()(id);
+        return;
+      default:  // jobs that analyse among other things (4, 6), or others: not shared
+        live.erase(id);
+        RealDmumps()(id);
+        return;
+    }
+  }
+  void Analyse(DMUMPS_STRUC_C* id) {
+    if (!Shareable(*id)) {
+      live.erase(id);
+      ++analyses;
+      RealDmumps()(id);
+      return;
+    }
+    AnalysisKey key = KeyOf(*id);
+    const auto it = live.find(id);
+    if (it != live.end() && it->second.key == key) {  // the same instance, the same pattern
+      it->second.outputs.RestoreInto(id);
+      ++shared;
+      return;
+    }
+    for (auto k = kept.begin(); k != kept.end(); ++k) {
+      if (!(k->analysis.key == key)) continue;
+      // Hand Ipopt the kept instance with Ipopt's own inputs; Ipopt's fresh one is released.
+      const DMUMPS_STRUC_C mine = *id;
+      Kept adopted = std::move(*k);
+      kept.erase(k);
+      Release(id);
+      *id = adopted.id;
+      id->job = mine.job, id->sym = mine.sym, id->par = mine.par;
+      id->comm_fortran = mine.comm_fortran;
+      std::memcpy(id->icntl, mine.icntl, sizeof id->icntl);
+      std::memcpy(id->cntl, mine.cntl, sizeof id->cntl);
+      id->n = mine.n, id->nz = mine.nz, id->nnz = mine.nnz;
+      id->irn = mine.irn, id->jcn = mine.jcn, id->a = mine.a, id->rhs = mine.rhs;
+      id->nrhs = mine.nrhs, id->lrhs = mine.lrhs;
+      adopted.analysis.outputs.RestoreInto(id);
+      live.insert_or_assign(id, std::move(adopted.analysis));
+      ++shared;
+      return;
+    }
+    ++analyses;
+    RealDmumps()(id);
+    if (id->info[0] >= 0)
+      live.insert_or_assign(id, Analysed{std::move(key), AnalysisOutputs(*id)});
+    else
+      live.erase(id);
+  }
+};
+
+namespace {
+long SessionShared() { return current_session ? current_session->shared : 0; }
+}  // namespace
+
+IpoptSession::IpoptSession(int max_kept) : state_(new State) {
+  state_->max_kept = std::max(1, max_kept);
+}
+
+IpoptSession::~IpoptSession() {
+  for (State::Kept& k : state_->kept) State::End(&k.id);
+  delete state_;
+}
+
+IpoptSession::Scope::Scope(IpoptSession& session) : outer_(current_session) {
+  current_session = session.state_;
+}
+
+IpoptSession::Scope::~Scope() { current_session = outer_; }
+
+long IpoptSession::analyses() const { return state_->analyses; }
+long IpoptSession::shared() const { return state_->shared; }
+
 IpoptStatisticsRecorder::IpoptStatisticsRecorder() : outer_(current_recorder) {
   current_recorder = this;
 }
@@ -747,6 +954,7 @@ IpoptSolveStatistics IpoptStatisticsRecorder::Total() const {
     t.backsolve_cpu_s += s.backsolve_cpu_s, t.backsolve_wall_s += s.backsolve_wall_s;
     t.function_wall_s += s.function_wall_s;
     t.symbolic_count += s.symbolic_count, t.numeric_count += s.numeric_count;
+    t.symbolic_shared += s.symbolic_shared;
     if (s.pivot_order_used >= 0) t.pivot_order_used = s.pivot_order_used;
     t.factor_doubles = std::max(t.factor_doubles, s.factor_doubles);
     t.factor_integers = std::max(t.factor_integers, s.factor_integers);
@@ -755,3 +963,18 @@ IpoptSolveStatistics IpoptStatisticsRecorder::Total() const {
 }
 
 }  // namespace invoc::solvers
+
+// invoc's dmumps_c (IpoptSession, ipopt_solver.h): Ipopt's calls to MUMPS come here when the
+// executable exports this definition; without a current session they go straight to MUMPS.
+extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
+  invoc::solvers::IpoptSession::State* s = invoc::solvers::current_session;
+  if (!s) {
+    invoc::solvers::RealDmumps()(id);
+    return;
+  }
+  s->Call(id);
+}
+
+bool invoc::solvers::IpoptSession::Active() {
+  return dlsym(RTLD_DEFAULT, "dmumps_c") == reinterpret_cast<void*>(&dmumps_c);
+}

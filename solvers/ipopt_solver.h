@@ -138,6 +138,69 @@ std::vector<std::string> IpoptLinearSolvers();
 /// The names of every option in the installed Ipopt's registry, sorted (for "did you mean").
 const std::vector<std::string>& IpoptOptionNames();
 
+/// Shares MUMPS's symbolic analysis across Ipopt solves of matrices with one sparsity pattern:
+/// the solves of a sweep worker (the lower level, the KKT NLP and the verifying re-solve, from
+/// every start) or of one identification (the lower level, its re-solves, the single terms).
+///
+/// Why not Ipopt's own warm start: with `warm_start_same_structure yes` Ipopt 3.11's
+/// ReOptimizeTNLP keeps its spaces and the triplet structure, but its MUMPS interface still
+/// analyses again on every solve (MumpsSolverInterface::InitializeImpl sets
+/// have_symbolic_factorization_ = false unconditionally, and MultiSolve analyses whenever that
+/// flag is false), and it also keeps the first solve's gradient-based NLP scaling
+/// (OrigIpoptNLP::InitializeStructures calls DetermineScaling only without that option), which
+/// would change the later solves. So every solve stays a fresh Ipopt solve and the sharing is
+/// done one level down: invoc defines `dmumps_c`, which the executable exports and Ipopt's
+/// libipopt therefore calls, and passes every call through to MUMPS's (dlsym RTLD_NEXT) except
+/// while a session is current on the calling thread (Scope). Then
+///   - job −2 (Ipopt ends its MUMPS instance) of an instance that holds an analysis keeps the
+///     instance (its C structure; MUMPS's Fortran side is keyed by its instance number) instead
+///     of ending it, at most `max_kept` of them (the oldest is ended);
+///   - job 1 (analysis) of a matrix whose order, entries' positions (IRN, JCN), SYM, PAR, ICNTL
+///     and CNTL equal a kept instance's ends Ipopt's fresh instance and hands Ipopt the kept one
+///     with Ipopt's own inputs (ICNTL, CNTL, N, NZ, IRN, JCN, A, RHS) and the outputs of its
+///     analysis (INFO, INFOG, RINFO, RINFOG): MUMPS then factorises on the kept analysis.
+/// Only analyses that depend on the pattern alone are shared: ICNTL(6) = 0 (no permutation from
+/// the values), ICNTL(8) = 0 (no scaling), ICNTL(7) ≠ 1 (no user ordering), ICNTL(12) ≤ 1,
+/// assembled centralised in-core input without Schur complement — invoc's defaults
+/// (IpoptSolver::Defaults); any other setting is passed through and analysed as usual. With
+/// those settings MUMPS's analysis reads no values, so a shared one is one a fresh solve could
+/// have computed: on the Hock–Schittkowski problems the results are the same to the last bit
+/// (tests/solvers/ipopt_solver_test.cc); on B1/B2-inverse sweep runs iterations and statuses are
+/// equal and the weights agree to 1.3e-12, the spread that fresh solves of the same start show
+/// from run to run in one process (docs/benchmarks.md, "Sweeps"). Kept instances
+/// hold their last factors until the session ends: memory grows by at most `max_kept` factors.
+/// Not thread-safe (neither is MUMPS): one session per thread, current on that thread only.
+class IpoptSession {
+ public:
+  explicit IpoptSession(int max_kept = 4);
+  ~IpoptSession();  ///< ends the kept MUMPS instances
+  IpoptSession(const IpoptSession&) = delete;
+  IpoptSession& operator=(const IpoptSession&) = delete;
+
+  struct State;  ///< the kept instances (solvers/ipopt_solver.cc)
+
+  /// Makes `session` the current one of this thread while it lives (scopes nest).
+  class Scope {
+   public:
+    explicit Scope(IpoptSession& session);
+    ~Scope();
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    State* outer_;
+  };
+
+  long analyses() const;  ///< MUMPS analyses run while current
+  long shared() const;    ///< analyses not run: a kept one was handed over
+  /// True when Ipopt's calls to MUMPS reach invoc's dmumps_c (the executable exports it), so
+  /// that a session can share; false e.g. in a module loaded with its own MUMPS binding.
+  static bool Active();
+
+ private:
+  State* state_;
+};
+
 /// Ipopt with invoc's defaults. Options the caller sets (in `ipopt`) override the defaults:
 ///
 ///   hessian_approximation exact, print_level 0, linear_solver mumps,

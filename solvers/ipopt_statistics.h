@@ -32,7 +32,10 @@ struct IpoptSolveStatistics {
   double numeric_cpu_s = 0.0, numeric_wall_s = 0.0;
   double backsolve_cpu_s = 0.0, backsolve_wall_s = 0.0;    ///< LinearSystemBackSolve
   double function_wall_s = 0.0;  ///< invoc's callbacks (f, ∇f, g, J_g, ∇²L), measured by invoc
-  int symbolic_count = 0;       ///< MUMPS analyses (journal lines)
+  int symbolic_count = 0;       ///< MUMPS analyses (journal lines), shared ones included
+  /// Of those, analyses not run because a kept one of the same pattern was handed over
+  /// (IpoptSession, solvers/ipopt_solver.h); their time is not in symbolic_*_s.
+  int symbolic_shared = 0;
   int numeric_count = 0;        ///< MUMPS numeric factorisations (journal lines)
   int pivot_order_used = -1;    ///< INFOG(7) of the last analysis; −1: not reported (no MUMPS)
   long factor_doubles = 0;      ///< max over the factorisations of INFO(9)

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "solvers/zoo/hs_problems.h"
 #include "tests/solvers/test_nlps.h"
@@ -172,6 +174,84 @@ TEST(IpoptSolver, WarmStartFromTheSolutionConvergesFaster) {
   ASSERT_TRUE(r.solved()) << r.Summary();
   EXPECT_LT(r.iterations, cold.iterations);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], cold.x[i], 1e-7);
+}
+
+// IpoptSession (ipopt_solver.h): solves that share MUMPS's analysis return what fresh solves
+// return, to the last bit. The reason is structural, not a tolerance: with invoc's MUMPS
+// settings (ICNTL(6) = ICNTL(8) = 0) the analysis reads only the pattern, so a kept analysis
+// equals the one a fresh solve would compute, and the factorisations that follow are the same
+// arithmetic on the same numbers.
+std::vector<SolveReport> SolvesFromStarts(core::Nlp& nlp, const IpoptSolverOptions& o, int count) {
+  std::vector<double> x0(nlp.num_variables());
+  nlp.InitialGuess(x0.data());
+  std::vector<SolveReport> out;
+  for (int k = 0; k < count; ++k) {
+    WarmStart start;
+    start.x = x0;
+    for (std::size_t i = 0; i < x0.size(); ++i) start.x[i] += 0.1 * k * (i % 2 ? -1.0 : 1.0);
+    out.push_back(IpoptSolver(o).Solve(nlp, start));
+  }
+  return out;
+}
+
+void ExpectSameSolves(const std::vector<SolveReport>& a, const std::vector<SolveReport>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].status, b[k].status) << "solve " << k;
+    EXPECT_EQ(a[k].iterations, b[k].iterations) << "solve " << k;
+    EXPECT_EQ(a[k].x, b[k].x) << "solve " << k;  // bitwise
+    EXPECT_EQ(a[k].lambda, b[k].lambda) << "solve " << k;
+  }
+}
+
+TEST(IpoptSession, SharedAnalysesGiveTheSameSolvesBitForBit) {
+  ASSERT_TRUE(IpoptSession::Active()) << "Ipopt's MUMPS calls do not reach invoc's dmumps_c";
+  for (const char* name : {"hs071", "hs076", "rosenbrock"}) {
+    core::SymbolicNlp nlp(zoo::HockSchittkowskiProblem(name).spec);
+    const std::vector<SolveReport> fresh = SolvesFromStarts(nlp, {}, 4);
+    IpoptSession session;
+    std::vector<SolveReport> shared;
+    {
+      const IpoptSession::Scope scope(session);
+      shared = SolvesFromStarts(nlp, {}, 4);
+    }
+    ExpectSameSolves(fresh, shared);
+    // One pattern: the first solve analyses, the three others reuse its analysis.
+    EXPECT_EQ(session.analyses(), 1) << name;
+    EXPECT_EQ(session.shared(), 3) << name;
+    for (const SolveReport& r : shared) EXPECT_TRUE(r.solved()) << name << ": " << r.Summary();
+  }
+}
+
+TEST(IpoptSession, KeepsOnePerPatternUpToItsLimitAndSharesOnlyPatternOnlyAnalyses) {
+  core::SymbolicNlp a(zoo::HockSchittkowskiProblem("hs071").spec);
+  core::SymbolicNlp b(zoo::HockSchittkowskiProblem("hs076").spec);
+  auto alternate = [&](IpoptSession* session, const IpoptSolverOptions& o) {
+    std::unique_ptr<IpoptSession::Scope> scope;
+    if (session) scope = std::make_unique<IpoptSession::Scope>(*session);
+    std::vector<SolveReport> out;
+    for (int k = 0; k < 2; ++k)
+      for (core::Nlp* nlp : {static_cast<core::Nlp*>(&a), static_cast<core::Nlp*>(&b)})
+        out.push_back(IpoptSolver(o).Solve(*nlp));
+    return out;
+  };
+  const std::vector<SolveReport> fresh = alternate(nullptr, {});
+  IpoptSession two(2), one(1);
+  ExpectSameSolves(fresh, alternate(&two, {}));
+  EXPECT_EQ(two.analyses(), 2);  // a, b analysed; the second a and b reuse
+  EXPECT_EQ(two.shared(), 2);
+  ExpectSameSolves(fresh, alternate(&one, {}));
+  EXPECT_EQ(one.analyses(), 4);  // b's instance pushes a's out, and so on
+  EXPECT_EQ(one.shared(), 0);
+  // Automatic permutation and scaling from the values (ICNTL(6) = 7, ICNTL(8) = 77): the
+  // analysis reads the matrix, so it is never shared.
+  IpoptSolverOptions values;
+  values.ipopt["mumps_permuting_scaling"] = "7";
+  values.ipopt["mumps_scaling"] = "77";
+  IpoptSession session;
+  ExpectSameSolves(alternate(nullptr, values), alternate(&session, values));
+  EXPECT_EQ(session.analyses(), 4);
+  EXPECT_EQ(session.shared(), 0);
 }
 
 TEST(IpoptSolver, WarmStartOfTheWrongLengthIsAStatus) {
