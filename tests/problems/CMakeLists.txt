@@ -1,6 +1,7 @@
 invoc_test_executable(problems_tests
   SOURCES dtw_test.cc loaders_test.cc clustering_test.cc synthetic_test.cc
           source_loader_test.cc tum_origin_test.cc robot_source_test.cc work_budget_test.cc
+          csv_reader_test.cc
   LIBS invoc::problems invoc::dsl nlohmann_json::nlohmann_json)
 
 # invoc dtw end to end (docs/cli.md, "Contracts"): the distance alone on stdout; exit 2 with
