@@ -106,6 +106,12 @@ Transcription::Transcription(const OcpSpec& spec)
   const std::vector<double> weights = spec.weights.empty() ? std::vector<double>(nt_, 1.0) : spec.weights;
   if (static_cast<int>(scales_.size()) != nt_ || static_cast<int>(weights.size()) != nt_)
     throw std::invalid_argument("transcription: term_scales/weights must match the terms");
+  term_nodes_ = spec.term_nodes.empty() ? std::vector<int>(nt_, -1) : spec.term_nodes;
+  if (static_cast<int>(term_nodes_.size()) != nt_)
+    throw std::invalid_argument("transcription: term_nodes must match the terms");
+  for (int node : term_nodes_)
+    if (node < -1 || node > n_)
+      throw std::invalid_argument("transcription: a term's node must be in 0..N (or -1)");
 
   const ExprVector z = Concat({&spec.state, &spec.control});
   const ExprVector& par = spec.parameters;
@@ -120,6 +126,13 @@ Transcription::Transcription(const OcpSpec& spec)
     if (!free_) return v;
     ExprVector out;
     for (const Expr& e : v) out.push_back(T * e);
+    return out;
+  };
+  // The terms' node outputs: integrands times T with a free duration, point terms as they are.
+  auto scaled_terms = [&](const ExprVector& v) {
+    ExprVector out = v;
+    for (int i = 0; free_ && i < nt_; ++i)
+      if (term_nodes_[i] < 0) out[i] = T * v[i];
     return out;
   };
   // The time at a node: t = τ T with τ a parameter of each instance (see the header).
@@ -159,7 +172,7 @@ Transcription::Transcription(const OcpSpec& spec)
 
   // Node kind: [terms…, r, path…] of (z[, T]; p); with a free duration the integrands times T.
   {
-    ExprVector out = scaled(spec.terms);
+    ExprVector out = scaled_terms(spec.terms);
     out.push_back(free_ ? T * spec.regularization : spec.regularization);
     out.insert(out.end(), spec.path.begin(), spec.path.end());
     out.insert(out.end(), spec.path_inequality.begin(), spec.path_inequality.end());
@@ -176,7 +189,8 @@ Transcription::Transcription(const OcpSpec& spec)
                        spec.parameter_values.end());
       for (int i = 0; i < nt_; ++i) {
         in.rows.push_back(BlockInstance::kObjective);
-        in.coefs.push_back(beta_[k] * scales_[i]);
+        const int node = term_nodes_[i];
+        in.coefs.push_back(node < 0 ? beta_[k] * scales_[i] : node == k ? scales_[i] : 0.0);
         in.weight_index.push_back(i);
       }
       in.rows.push_back(BlockInstance::kObjective);
@@ -215,7 +229,12 @@ Transcription::Transcription(const OcpSpec& spec)
       const ExprVector fc = Substitute(spec.dynamics, z, zc);
       for (int i = 0; i < ns_; ++i)
         out.push_back(z1[i] - z0[i] - h / 6.0 * (f0[i] + 4.0 * fc[i] + f1[i]));
-      mid_terms = timed_at(scaled(Substitute(spec.terms, z, zc)), t_of_tau);
+      // A point term has no midpoint value (its coefficient there is 0): output 0, so that it
+      // costs nothing and cannot make a NaN between nodes.
+      ExprVector integrated = spec.terms;
+      for (int i = 0; i < nt_; ++i)
+        if (term_nodes_[i] >= 0) integrated[i] = Expr(0.0);
+      mid_terms = timed_at(scaled(Substitute(integrated, z, zc)), t_of_tau);
       mid_reg = timed_at({Substitute(spec.regularization, z, zc)}, t_of_tau)[0];
       if (free_) mid_reg = T * mid_reg;
     } else {
@@ -257,7 +276,7 @@ Transcription::Transcription(const OcpSpec& spec)
       if (hs) {
         for (int i = 0; i < nt_; ++i) {
           in.rows.push_back(BlockInstance::kObjective);
-          in.coefs.push_back(4.0 * hq / 6.0 * scales_[i]);
+          in.coefs.push_back(term_nodes_[i] < 0 ? 4.0 * hq / 6.0 * scales_[i] : 0.0);
           in.weight_index.push_back(i);
         }
         in.rows.push_back(BlockInstance::kObjective);
@@ -426,13 +445,18 @@ std::vector<double> Transcription::TermIntegrals(const double* x) const {
   const int no = nlp_->kind(node_kind_).num_outputs();
   std::vector<double> integral(nt_, 0.0);
   for (int k = 0; k <= n_; ++k)
-    for (int i = 0; i < nt_; ++i)
-      integral[i] += beta_[k] * scales_[i] * outputs[node_kind_][k * no + i];
+    for (int i = 0; i < nt_; ++i) {
+      const int node = term_nodes_[i];
+      if (node < 0 || node == k)
+        integral[i] += (node < 0 ? beta_[k] : 1.0) * scales_[i] * outputs[node_kind_][k * no + i];
+    }
   if (scheme_ == Scheme::kHermiteSimpson) {
     const int ni = nlp_->kind(interval_kind_).num_outputs();
     for (int k = 0; k < n_; ++k)
       for (int i = 0; i < nt_; ++i)
-        integral[i] += 4.0 * quad_h_ / 6.0 * scales_[i] * outputs[interval_kind_][k * ni + ns_ + i];
+        if (term_nodes_[i] < 0)
+          integral[i] +=
+              4.0 * quad_h_ / 6.0 * scales_[i] * outputs[interval_kind_][k * ni + ns_ + i];
   }
   return integral;
 }

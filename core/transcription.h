@@ -33,6 +33,11 @@
 // fixed duration, or the variable T), so t costs no variable and its derivatives in T are exact;
 // a Hermite–Simpson midpoint has τ = (k + ½)/N.
 //
+// Point terms (OcpSpec::term_nodes): a term i with term_nodes[i] = k ≥ 0 is evaluated at node k
+// instead of integrated, σᵢ ℓᵢ(z_k) in place of σᵢ ∫ ℓᵢ dt: a coefficient σᵢ at node k's instance
+// and none elsewhere (no quadrature weight, no factor T with a free duration, no Simpson
+// midpoint), so its derivatives are those of the block core like every other term's.
+//
 // Node constraints (OcpSpec::node_constraint): lower ≤ g(s, u) ≤ upper at a chosen subset of the
 // nodes only (a via-point at one node, a path constraint over a time window), an equality where
 // lower == upper, else one-sided like the path inequalities. Each is a block kind of its own whose
@@ -69,6 +74,9 @@ struct OcpSpec {
   ExprVector terms;           ///< ℓᵢ(s, u)
   std::vector<double> term_scales;   ///< σᵢ (empty: all 1)
   std::vector<double> weights;       ///< wᵢ (empty: all 1)
+  /// Per term: −1 integrated, k in 0…N evaluated at node k only (a point term, see above);
+  /// empty: all integrated.
+  std::vector<int> term_nodes;
   Expr regularization = Expr(0.0);   ///< r(s, u), weight 1
   ExprVector path;            ///< c(s, u) = 0 at every node
   /// One-sided path inequalities at every node: lower ≤ c_I(s, u) (upper = +∞) or
@@ -151,6 +159,7 @@ class Transcription {
   std::vector<double> Times(const double* x) const;
 
   /// ∫ σᵢ ℓᵢ dt under the scheme's quadrature (unweighted, scaled), per term, at x.
+  /// (A point term's entry is its scaled value at its node.)
   std::vector<double> TermIntegrals(const double* x) const;
   /// ∫ r dt at x.
   double RegularizationIntegral(const double* x) const;
@@ -178,6 +187,7 @@ class Transcription {
   double h_;
   double quad_h_;  ///< the step in the quadrature coefficients: h, or 1/N with a free duration
   std::vector<double> beta_, scales_;
+  std::vector<int> term_nodes_;  ///< OcpSpec::term_nodes, −1 filled in
   std::vector<int> node_constraint_row0_;
   int node_kind_ = -1, interval_kind_ = -1, start_kind_ = -1, goal_kind_ = -1;
 };

@@ -341,7 +341,7 @@ class ProblemParser {
     return l;
   }
 
-  /// A user-defined term, `NAME: {expression: TEXT[, weight, reference]}`; the expression is
+  /// A user-defined term, `NAME: {expression: TEXT[, weight, reference, at]}`; the expression is
   /// compiled against the model in CheckAgainstModel and MakeReachingSpec.
   CostSpec ParseUserTerm(const YAML::Node& key, const std::string& name,
                          const YAML::Node& options) const {
@@ -352,7 +352,7 @@ class ProblemParser {
     for (char c : name)
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
         throw Error(key, where + ": a term's name takes letters, digits, '_' and '-'");
-    CheckMapKeys(file_, options, where, {"expression", "weight", "reference"});
+    CheckMapKeys(file_, options, where, {"expression", "weight", "reference", "at"});
     CostSpec term;
     term.name = name;
     term.where = LocationOf(key);
@@ -368,6 +368,14 @@ class ProblemParser {
       const double x = Number(v, where + ".reference (a positive number or 'auto')");
       if (!(x > 0.0)) throw Error(v, where + ".reference: must be positive or 'auto'");
       term.reference = x;
+    }
+    // `at`: a point term, at a fraction of the duration as bounds.expressions' at (same range).
+    if (const YAML::Node v = options["at"]) {
+      const double f = Number(v, where + ".at");
+      if (!(f >= 0.0 && f <= 1.0))
+        throw Error(v, where + ".at: a fraction of the duration, in [0, 1]; got " + v.Scalar() +
+                           " (0.4 is 40 % of the motion)");
+      term.at = f;
     }
     return term;
   }
@@ -1058,6 +1066,7 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
     r.terms.push_back({c.name, c.options, w[i], c.reference});
     if (!c.expression.empty()) r.terms.back().integrand = UserExpression(spec, c.expression,
         c.expression_where, "costs." + c.name + ".expression", r.model);
+    r.terms.back().at = c.at;
   }
   auto endpoint = [](const EndpointSpec& e) {
     formulation::Endpoint out;

@@ -43,7 +43,8 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "position of `point` (m, model base frame)"},
       {"costs", "map or list", "",
        "required: cost terms, name: options (a map), or a list of names (default options); a "
-       "user-defined term is NAME: {expression: TEXT[, weight, reference]}"},
+       "user-defined term is NAME: {expression: TEXT[, weight, reference, at]} (at: evaluated at "
+       "that fraction of the duration instead of integrated)"},
       {"regularization", "number", "1e-4",
        "epsilon of the fixed regularisation of the modes no term sees (|jerk|^2, and with "
        "muscles |F|^2 and |dF/dt|^2), relative to each quantity's value on the reference motion; "

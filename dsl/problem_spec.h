@@ -48,6 +48,9 @@ struct CostSpec {
   /// A user-defined term's integrand (dsl/node_expression.h); "": the registry's term `name`.
   std::string expression;
   Location expression_where;  ///< the expression's first character
+  /// A user-defined term's `at` (fraction of the duration, in [0, 1]): evaluated at the node
+  /// nearest to at·T instead of integrated (formulation::TermChoice::at); −1: integrated.
+  double at = -1.0;
 };
 
 /// One `bounds.expressions` entry: lower <= expression <= upper at every node (equal: both), or

@@ -112,6 +112,7 @@ Motion MotionAt(const Motion& motion, const std::vector<double>& times) {
   out.qddd = column(motion.qddd, nullptr);
   out.tau = column(motion.tau, nullptr);
   out.forces = column(motion.forces, nullptr);
+  out.force_rates = column(motion.force_rates, nullptr);
   out.muscle_names = motion.muscle_names;
   for (const auto& [name, positions] : motion.points) {
     const auto v = motion.point_velocities.find(name);

@@ -126,6 +126,15 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   else
     ocp.terms = core::Substitute(ocp.terms, {arm.final_time()}, {core::Expr(spec_.duration)});
   if (m > 0) ocp.path = Minus(arm.MuscleTorque(), arm.Torque());
+  // Point terms: the node nearest to at·T, as for a via-point (ExpressionLimitNodes).
+  std::vector<int> term_nodes;
+  for (const TermChoice& t : spec_.terms) {
+    ExpressionLimit when;
+    when.name = t.name;
+    when.at = t.at;
+    term_nodes.push_back(t.at >= 0.0 ? ExpressionLimitNodes(when, spec_.intervals).front() : -1);
+  }
+  ocp.term_nodes = term_nodes;
 
   // Start and goal as parameters, so that they can change without recompiling.
   const core::ExprVector q_start = core::Expr::Symbols("q_start", n);
@@ -172,7 +181,12 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
   for (int k = 0; k <= nodes; ++k) {
     const double beta = (k == 0 || k == nodes) ? h / 2 : h;
     const auto values = measure({reference_nodes_[k], ocp.parameter_values, {k * h}})[0];
-    for (std::size_t i = 0; i < values.size(); ++i) integrals[i] += beta * values[i];
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      // A point term's reference is its value at its node, not an integral.
+      const int node = i < term_nodes.size() ? term_nodes[i] : -1;
+      if (node < 0) integrals[i] += beta * values[i];
+      else if (node == k) integrals[i] = values[i];
+    }
   }
   references_.clear();
   for (std::size_t i = 0; i < spec_.terms.size(); ++i) {
@@ -586,6 +600,7 @@ Motion ReachingProblem::Extract(const double* x) const {
     motion.tau.push_back(arm_->InverseDynamics(q, qd, qdd));
     if (m > 0) motion.forces.push_back(at(3 * n, m));
     motion.qddd.push_back(at(3 * n + m, n));
+    if (m > 0) motion.force_rates.push_back(at(4 * n + m, m));
     motion.q.push_back(std::move(q));
     motion.qd.push_back(std::move(qd));
     motion.qdd.push_back(std::move(qdd));

@@ -42,6 +42,10 @@ struct TermChoice {
   /// A user-defined term (docs/dsl.md, "Expressions"): its integrand, built from the node's
   /// symbols; empty: the registry's term `name`.
   std::function<core::Expr(costs::ArmSymbols&)> integrand = {};
+  /// ≥ 0: a point term (docs/dsl.md, "Terms at a time"), evaluated at the node nearest to at·T
+  /// (a fraction of the duration, snapped as ExpressionLimit::at) instead of integrated; its
+  /// 'auto' reference is its value there on the reference motion. −1: integrated.
+  double at = -1.0;
 };
 
 /// Start or goal: joint angles (rad, active joints) or a position of `point` (m, base frame).
@@ -139,7 +143,8 @@ struct ReachingSpec {
 /// A motion sampled at the nodes: times, joint angles and each named point's positions, and —
 /// where the motion comes from a solution (ReachingProblem::Extract) — the rest of the node:
 /// joint velocities to jerks, the torques τ = ID(q, q̇, q̈) of the model's inverse dynamics
-/// (equal to A(q) F with muscles, the path constraint), the muscle pairs' net forces F and each
+/// (equal to A(q) F with muscles, the path constraint), the muscle pairs' net forces F and their
+/// rates Ḟ (the control), and each
 /// point's velocity ṗ = J_p(q) q̇. A motion built from a recording fills only t, q and points;
 /// every other member is then empty (writers skip empty members).
 struct Motion {
@@ -150,6 +155,7 @@ struct Motion {
   std::vector<std::vector<double>> tau;            ///< [k][joint] (N m)
   std::vector<std::string> muscle_names;           ///< the model's muscle pairs, in order
   std::vector<std::vector<double>> forces;         ///< [k][pair] signed net force F (N)
+  std::vector<std::vector<double>> force_rates;    ///< [k][pair] their rates Ḟ (N/s)
   std::map<std::string, std::vector<std::vector<double>>> point_velocities;  ///< [k][xyz] (m/s)
 };
 

@@ -220,6 +220,7 @@ std::string TrajectoryCsv(const formulation::Motion& motion, const std::vector<s
   add(motion.qddd, joints, "qddd_", "rad/s^3");
   add(motion.tau, joints, "tau_", "Nm");
   add(motion.forces, motion.muscle_names, "F_", "N");
+  add(motion.force_rates, motion.muscle_names, "Fd_", "N/s");
   // Point velocities and speeds |ṗ|.
   std::vector<std::vector<std::vector<double>>> velocity_blocks;
   for (const char* point : {"hand", "elbow"}) {

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "core/derivative_check.h"
@@ -23,6 +24,7 @@
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
 #include "kkt_derivative_check.h"
+#include "models/arm_functions.h"
 #include "solvers/bilevel_kkt.h"
 #include "solvers/ipopt_solver.h"
 
@@ -106,7 +108,7 @@ TEST(NodeExpression, UserTermsEqualToBuiltinGiveTheSameObjectiveGradientAndOptim
 std::vector<double> IdentifyKkt(const std::string& costs, const models::Recording& data) {
   formulation::IdentifySpec spec;
   spec.llp = Load(B1(costs));
-  for (auto& t : spec.llp.terms) t.weight = 1.0 / 3.0;
+  for (auto& t : spec.llp.terms) t.weight = 1.0 / static_cast<double>(spec.llp.terms.size());
   spec.data = data;
   spec.distance = formulation::Distance::kTime;
   formulation::IdentifyProblem problem(spec);
@@ -123,14 +125,22 @@ std::vector<double> IdentifyKkt(const std::string& costs, const models::Recordin
   return problem.Weights(result.upper.x);
 }
 
-TEST(NodeExpression, UserTermsIdentifyTheSameWeightsAsTheBuiltinOnes) {
-  formulation::ReachingProblem truth(Load(B1(kBuiltin)));
+/// The hand of B1's optimum with `costs` as a recording (empty if the solve fails).
+models::Recording RecordingOfOptimum(const std::string& costs) {
+  formulation::ReachingProblem truth(Load(B1(costs)));
   const auto r = solvers::IpoptSolver(Tight()).Solve(truth.transcription().nlp());
-  ASSERT_TRUE(r.solved()) << r.Summary();
-  const formulation::Motion m = truth.Extract(r.x.data());
+  EXPECT_TRUE(r.solved()) << r.Summary();
   models::Recording data;
+  if (!r.solved()) return data;
+  const formulation::Motion m = truth.Extract(r.x.data());
   data.t = m.t;
   for (const auto& p : m.points.at("hand")) data.hand.push_back({p[0], p[1], p[2]});
+  return data;
+}
+
+TEST(NodeExpression, UserTermsIdentifyTheSameWeightsAsTheBuiltinOnes) {
+  const models::Recording data = RecordingOfOptimum(kBuiltin);
+  ASSERT_FALSE(data.t.empty());
   const auto wa = IdentifyKkt(kBuiltin, data);
   const auto wb = IdentifyKkt(kUser, data);
   ASSERT_EQ(wa.size(), 3u);
@@ -142,18 +152,140 @@ TEST(NodeExpression, UserTermsIdentifyTheSameWeightsAsTheBuiltinOnes) {
   EXPECT_NEAR(wb[2], 0.1, 1e-3);
 }
 
+// ---- Terms at a time (`at`, docs/dsl.md "Terms at a time") ----------------------------------
+
+// B1 with its discretization replaced (scheme, duration) and its goal given.
+std::string B1With(const std::string& costs, const std::string& discretization,
+                   const std::string& goal = "{q: [0.9, 1.2]}", int n = 20) {
+  std::string yaml = B1(costs, "", n);
+  const std::string old = "discretization: {intervals: " + std::to_string(n) + ", duration: 1.0}";
+  yaml.replace(yaml.find(old), old.size(),
+               "discretization: {intervals: " + std::to_string(n) + ", " + discretization + "}");
+  const std::string old_goal = "goal: {q: [0.9, 1.2]}";
+  yaml.replace(yaml.find(old_goal), old_goal.size(), "goal: " + goal);
+  return yaml;
+}
+
+TEST(NodeExpression, ATermAtATimeIsTheValueThereWhereTheIntegratedOneIsTheIntegral) {
+  // On a constant c the integrated term is c T (every scheme's quadrature weights sum to T, with
+  // a free T too) and the term at a time is c; q.elbow at 0 and at 1 are the start and goal
+  // angles 1.9 and 1.2, which the initial guess meets exactly. References 1; with 'auto' each
+  // term's reference is its own value on the reference motion, so both normalise to 1.
+  const std::string costs =
+      "  c_int: {expression: '3', reference: 1}\n"
+      "  c_at: {expression: '3', at: 0.5, reference: 1}\n"
+      "  q_end: {expression: 'q.elbow', at: 1, reference: 1}\n"
+      "  q_start: {expression: 'q.elbow', at: 0, reference: 1}\n"
+      "  c_int_auto: {expression: '3'}\n"
+      "  c_at_auto: {expression: '3', at: 0.3}\n";
+  for (const char* discretization :
+       {"duration: 1.5", "duration: 1.5, scheme: hermite-simpson", "duration: 1.5, scheme: euler",
+        "duration: {free: true, min: 1.0, max: 2.0, initial: 1.5}"}) {
+    formulation::ReachingProblem p(Load(B1With(costs, discretization, "{q: [0.9, 1.2]}", 10)));
+    std::vector<double> x(p.transcription().nlp().num_variables());
+    p.transcription().nlp().InitialGuess(x.data());
+    const std::vector<double> v = p.NormalizedTermValues(x.data());
+    ASSERT_EQ(v.size(), 6u);
+    EXPECT_NEAR(v[0], 3.0 * 1.5, 1e-12) << discretization;
+    EXPECT_NEAR(v[1], 3.0, 1e-15) << discretization;
+    EXPECT_NEAR(v[2], 1.2, 1e-12) << discretization;
+    EXPECT_NEAR(v[3], 1.9, 1e-12) << discretization;
+    EXPECT_NEAR(v[4], 1.0, 1e-12) << discretization;
+    EXPECT_NEAR(v[5], 1.0, 1e-15) << discretization;
+    EXPECT_NEAR(p.references()[4], 4.5, 1e-12);
+    EXPECT_NEAR(p.references()[5], 3.0, 1e-15);
+  }
+  // `at` is a fraction in [0, 1], located like a via-point's.
+  try {
+    Load(B1("  mine: {expression: 'q.elbow', at: 1.5}\n"));
+    ADD_FAILURE() << "at: 1.5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:6:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("costs.mine.at"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NodeExpression, KktOfTermsAtATimePassesTheDerivativeCheck) {
+  // Non-polynomial terms at node 3 and at the goal node of 6, in the trapezoidal and the
+  // Hermite-Simpson scheme (a point term has no midpoint): the KKT NLP's Hessian holds their
+  // third derivatives.
+  const std::string costs =
+      "  torque_change: {}\n"
+      "  near: {expression: 'sqnorm(hand.pos - [0.1, 0.5, 0]) + sqnorm(hand.vel) * t^2', "
+      "at: 0.5, reference: 0.01}\n"
+      "  bent: {expression: 'exp(q.elbow / 2) * sin(q.shoulder) * (1 + qd.elbow^2 t^2)', at: 1}\n";
+  for (const char* scheme : {"trapezoidal", "hermite-simpson"})
+    ExpectKktDerivativesPass(
+        Load(B1With(costs, std::string("duration: 1.0, scheme: ") + scheme, "{q: [0.9, 1.2]}", 6)),
+        Tight(), 5);
+}
+
+TEST(NodeExpression, ATermAtTheFinalTimeDrivesTheHandToItsTarget) {
+  // The goal fixes the elbow's position only (q.shoulder = 0.9 at rest): the final elbow angle,
+  // hence the hand, is free. A term at the final time, the squared distance of the hand to the
+  // point forward kinematics gives for q = (0.9, 1.2), with reference 1e-8 m^2, brings it there:
+  // checked by forward kinematics of the solved final joints, and against the solve without it.
+  const models::ArmModel model = LoadModel("planar-2link");
+  const models::ArmFunctions fk(model);
+  const std::vector<double> points = fk.PointPositions({0.9, 1.2});  // 3 per named point
+  auto point = [&](const std::vector<double>& all, const char* name) {
+    const int i = model.PointIndex(name);
+    return std::vector<double>(all.begin() + 3 * i, all.begin() + 3 * i + 3);
+  };
+  const std::vector<double> hand = point(points, "hand"), elbow = point(points, "elbow");
+  auto list = [](const std::vector<double>& v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+    return os.str();
+  };
+  const std::string goal = "{position: " + list(elbow) + ", point: elbow}";
+  const std::string target = "sqnorm(hand.pos - " + list(hand) + ")";
+  auto final_hand_error = [&](const std::string& costs) {
+    formulation::ReachingProblem p(Load(B1With(costs, "duration: 1.0", goal)));
+    const auto r = solvers::IpoptSolver(Tight()).Solve(p.transcription().nlp());
+    EXPECT_TRUE(r.solved()) << r.Summary();
+    const formulation::Motion m = p.Extract(r.x.data());
+    const std::vector<double> at_end = point(fk.PointPositions(m.q.back()), "hand");
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) d2 += (at_end[a] - hand[a]) * (at_end[a] - hand[a]);
+    return std::sqrt(d2);
+  };
+  const double free_error = final_hand_error(kBuiltin);
+  const double driven = final_hand_error(std::string(kBuiltin) + "  reach: {expression: '" +
+                                         target + "', at: 1, weight: 1, reference: 1.0e-8}\n");
+  EXPECT_GT(free_error, 0.01);  // without the term the hand ends elsewhere
+  EXPECT_LT(driven, 1e-4) << "free " << free_error;
+}
+
+TEST(NodeExpression, ATermAtATimeJoinsTheCandidateSetOfAnIdentification) {
+  // A soft via-point (the hand near (0.25, 0.45) m at 40 %, reference 1 cm^2) with hand jerk at
+  // weights (0.7, 0.3): the recording of that optimum gives the weights back.
+  const std::string costs =
+      "  hand_jerk: {weight: 0.7, reference: 25.0}\n"
+      "  via: {expression: 'sqnorm([hand.pos.x - 0.25, hand.pos.y - 0.45])', at: 0.4, "
+      "weight: 0.3, reference: 1.0e-4}\n";
+  const models::Recording data = RecordingOfOptimum(costs);
+  ASSERT_FALSE(data.t.empty());
+  const auto w = IdentifyKkt(costs, data);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], 0.7, 1e-3);
+  EXPECT_NEAR(w[1], 0.3, 1e-3);
+}
+
 TEST(NodeExpression, KktOfUserTermsAndConstraintsPassesTheDerivativeCheck) {
   // Non-polynomial user terms (sqrt, exp, smooth_max, cross, a division) and an expression
   // constraint: the KKT NLP's Hessian holds their third derivatives contracted with the
   // multipliers; the checker compares it with differences of the exact gradient and Jacobian.
   const std::string costs =
-      "  wrist: {expression: \"sqrt(1 + qd.elbow^2) * exp(0.1 * q.shoulder) + "
-      "smooth_max(qdd.elbow, -qdd.shoulder, 0.1)^2\"}\n"
+      "  wrist: {expression: \"sqrt(1 + qd.elbow^4) * exp(0.1 * q.shoulder) + "
+      "smooth_max(qdd.elbow, -qdd.shoulder, 0.1)^2 * t^2\"}\n"
       "  spin: {expression: \"sqnorm(cross(hand.vel, hand.acc)) / (2 + cos(q.elbow))\"}\n"
       "  torque_change: {}\n";
   const std::string bounds =
       "  expressions:\n"
-      "    - {expression: \"hand.pos.y + 0.1 * norm(hand.vel + [0.1, 0, 0])\", lower: -2}\n";
+      "    - {expression: \"hand.pos.y * (1 + 0.1 * norm(hand.vel + [0.1, 0, 0]))\", "
+      "lower: -2}\n";
   ExpectKktDerivativesPass(Load(B1(costs, bounds, 6)), Tight(), 7,
                            [](const core::Transcription& t) {
                              EXPECT_EQ(t.num_path_inequalities(), 1);
@@ -249,7 +381,7 @@ TEST(NodeExpression, ErrorsPointIntoTheExpression) {
   for (int i = 0; i < 3000; ++i) longer += "q.elbow + ";
   e = ErrorOf(longer + "0");
   EXPECT_NE(e.find("longer than 20000 characters"), std::string::npos) << e;
-  EXPECT_EQ(ErrorOf("q.elbow^2 + 30 deg * qd[1]^2 + sum(hand.pos)"), "");
+  EXPECT_EQ(ErrorOf("(q.elbow^2 + 30 deg * qd[1] * t) * sum(hand.pos)"), "");
   // A built-in name is not a user term's.
   try {
     Load(B1("  hand_jerk: {expression: \"q.elbow^2\"}\n"));
@@ -263,6 +395,72 @@ TEST(NodeExpression, ErrorsPointIntoTheExpression) {
     ADD_FAILURE() << "hand.pos.w was accepted";
   } catch (const InputError& ex) {
     EXPECT_NE(std::string(ex.what()).find("test.yaml:13:21: "), std::string::npos) << ex.what();
+  }
+}
+
+TEST(NodeExpression, UnitsAreCheckedWhereKnown) {
+  // Unit-consistent expressions load: a bare number takes its partner's unit (0.3 and
+  // "0.3 sin(...)" as lengths), products and quotients combine dimensions (m/s · s = m), sqrt
+  // halves them (√(m²) = m), atan2 gives rad, a model parameter (l1: no unit) silences the check,
+  // and a cost term may have any unit (N m · rad/s).
+  for (const char* good :
+       {"hand.pos.z - 0.3 * sin(q.elbow) + 0.1", "hand.vel.x * t + hand.pos.x - hand.acc.y * t^2",
+        "sqrt(sqnorm(hand.pos)) + norm(hand.pos) - hand.pos.x",
+        "atan2(hand.pos.y, hand.pos.x) + q.elbow - 30 deg", "hand.pos.x + l1 * q.elbow",
+        "tau.elbow * qd.elbow", "dot(hand.vel, hand.pos) * t + sqnorm(hand.pos)",
+        "smooth_max(hand.pos.x, hand.vel.y * t, 0.01) + hand.pos.y",
+        "cross(hand.pos, hand.vel)[2] * t + hand.pos.x^2", "exp(q.elbow / q.shoulder) * q.elbow",
+        "(qd.elbow * t)^3 + q.elbow^3", "taud.elbow * t + tau.shoulder"})
+    EXPECT_EQ(ErrorOf(good), "") << good;
+  // Each kind of mismatch: located at its operator or argument (the text starts at column 23
+  // of line 6), naming both sides with their units.
+  struct Case {
+    const char* expression;
+    const char* where;
+    const char* message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"hand.pos.z + q.elbow", ":6:34: ", "unit mismatch: hand.pos.z (m) + q.elbow (rad)"},
+           {"sqnorm(hand.pos - hand.vel)", ":6:39: ",
+            "unit mismatch: hand.pos[0] (m) - hand.vel[0] (m/s)"},
+           {"tau.elbow - qd.elbow", ":6:33: ", "unit mismatch: tau.elbow (N m) - qd.elbow (rad/s)"},
+           {"hand.pos.z + sin(q.elbow)", ":6:34: ",
+            "unit mismatch: hand.pos.z (m) + sin(q.elbow) (dimensionless)"},
+           {"sqrt(sqnorm(hand.pos)) + q.elbow", ":6:46: ",
+            "unit mismatch: sqrt(sqnorm(hand.pos)) (m) + q.elbow (rad)"},
+           {"dot(hand.pos, hand.vel) + sqnorm(hand.pos)", ":6:47: ",
+            "unit mismatch: dot(hand.pos, hand.vel) (m^2/s) + sqnorm(hand.pos) (m^2)"},
+           {"qdd.elbow * t^2 + q.elbow / t", ":6:39: ",
+            "unit mismatch: qdd.elbow * t^2 (rad) + q.elbow / t (rad/s)"},
+           {"sin(hand.pos.x)", ":6:27: ",
+            "unit mismatch: sin of hand.pos.x (m); its argument must be dimensionless or in rad"},
+           {"q.elbow^t", ":6:31: ", "the exponent t is in s (an exponent must be dimensionless)"},
+           {"hand.pos.x^(q.elbow / q.shoulder)", ":6:34: ",
+            "unit mismatch: hand.pos.x (m) to the power (q.elbow / q.shoulder), which is not a "
+            "constant"},
+           {"norm([hand.pos.x, q.elbow])", ":6:28: ",
+            "unit mismatch in norm: the components of [hand.pos.x, q.elbow] differ (m, rad at "
+            "[1])"},
+           {"atan2(hand.pos.y, q.elbow)", ":6:41: ",
+            "unit mismatch: hand.pos.y (m) vs q.elbow (rad)"},
+           {"smooth_max(hand.pos.x, t, 0.01)", ":6:46: ", "unit mismatch: hand.pos.x (m) vs t (s)"},
+           {"cross(hand.pos, hand.vel)[0] + q.elbow", ":6:52: ",
+            "(m^2/s) + q.elbow (rad)"},
+       }) {
+    const std::string e = ErrorOf(c.expression);
+    EXPECT_NE(e.find(std::string("test.yaml") + c.where + "costs.mine.expression: "),
+              std::string::npos)
+        << c.expression << ": " << e;
+    EXPECT_NE(e.find(c.message), std::string::npos) << c.expression << ": " << e;
+  }
+  // In a constraint too (line 13, the text from column 21); a bound against a number is fine.
+  try {
+    Load(B1(kBuiltin, "  expressions:\n    - {expression: \"hand.pos.y - t\", lower: 0}\n"));
+    ADD_FAILURE() << "hand.pos.y - t was accepted";
+  } catch (const InputError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("test.yaml:13:32: "), std::string::npos) << ex.what();
+    EXPECT_NE(std::string(ex.what()).find("unit mismatch: hand.pos.y (m) - t (s)"),
+              std::string::npos) << ex.what();
   }
 }
 
