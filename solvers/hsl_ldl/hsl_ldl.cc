@@ -16,6 +16,14 @@
 //     again), INFO(15) (negative eigenvalues) and MAXFRT;
 //   per right-hand side: MA27CD(N, A, LA, IW, LIW, W(MAXFRT), MAXFRT, RHS, IW1(NSTEPS), NSTEPS,
 //     ICNTL, CNTL), the solution overwriting RHS. MA27CD has no status argument.
+// With linear_solver=ma27 Ipopt's default linear_system_scaling is mc19, applied on demand (when
+// a solve's quality is poor, TSymLinearSolver::IncreaseQuality switches it on); the loader's
+// MC19AD stub ends the process ("HSL routine MC19AD not found") if the library lacks it. So
+// MC19AD(N, NZ, A, IRN, ICN, R, C, W) is provided too, as a symmetric equilibration: Ipopt
+// scales row and column i by exp((R(i) + C(i))/2), and R = C = log d with d from Ruiz's
+// iteration d_i ← d_i / sqrt(max_j |d_i a_ij d_j|) (40 sweeps: the log of each scaled row
+// maximum halves per sweep, so entries spanning 1e±12 end within double round-off of 1). It is not HSL MC19's Curtis–Reid least-squares scaling.
+//
 // So the whole factor lives in Ipopt's arrays A and IW (no state in this library):
 //   IKEEP = [P (AMD order) | Parent (elimination tree) | Lnz (column counts)], from MA27AD;
 //   A     = [the NZ input values, kept | L's off-diagonal values | D];
@@ -56,6 +64,7 @@ constexpr ipfint kMagic = 0x4C444C54;  // "LDLT": marks IW as this library's fac
 constexpr int kHeader = 5;             // magic, n, nz, lnz, number of perturbed pivots
 constexpr double kStaticPivot = 1e-8;  // τ_k = kStaticPivot · max_j |K_kj|
 constexpr int kRefinementSteps = 5;
+constexpr int kEquilibrationSweeps = 40;
 
 /// The full symmetric pattern (both triangles, entries out of 1..n dropped) as CSC, with, for
 /// every stored entry, the index of the input triplet it comes from.
@@ -376,6 +385,27 @@ void ma27cd_(ipfint* N, double* A, ipfint* /*LA*/, ipfint* IW, ipfint* /*LIW*/, 
     }
   }
   std::copy(best.begin(), best.end(), rhs);
+}
+
+/// MC19AD: scaling factors, here a symmetric ∞-norm equilibration (file comment). Ipopt passes
+/// both triangles; R, C and W are single precision (W, 5N, is not used).
+void mc19ad_(ipfint* N, ipfint* NZ, double* A, ipfint* irn, ipfint* icn, float* R, float* C,
+             float* /*W*/) {
+  const ipfint n = *N, nz = *NZ;
+  std::vector<double> d(std::max<ipfint>(n, 0), 1.0), rowmax(d.size());
+  for (int sweep = 0; sweep < kEquilibrationSweeps; ++sweep) {
+    std::fill(rowmax.begin(), rowmax.end(), 0.0);
+    for (ipfint e = 0; e < nz; ++e) {
+      const ipfint i = irn[e] - 1, j = icn[e] - 1;
+      if (i < 0 || i >= n || j < 0 || j >= n) continue;
+      const double v = std::abs(d[i] * A[e] * d[j]);
+      rowmax[i] = std::max(rowmax[i], v);
+      rowmax[j] = std::max(rowmax[j], v);
+    }
+    for (ipfint i = 0; i < n; ++i)
+      if (rowmax[i] > 0.0 && std::isfinite(rowmax[i])) d[i] /= std::sqrt(rowmax[i]);
+  }
+  for (ipfint i = 0; i < n; ++i) R[i] = C[i] = static_cast<float>(std::log(d[i]));
 }
 
 }  // extern "C"

@@ -32,6 +32,7 @@ using Ma27bd = void (*)(int*, int*, const int*, const int*, double*, int*, int*,
                         int*, int*, int*, double*, int*);
 using Ma27cd = void (*)(int*, double*, int*, int*, int*, double*, int*, double*, int*, int*,
                         int*, double*);
+using Mc19ad = void (*)(int*, int*, double*, int*, int*, float*, float*, float*);
 
 struct Plugin {
   void* handle = nullptr;
@@ -39,6 +40,7 @@ struct Plugin {
   Ma27ad ad = nullptr;
   Ma27bd bd = nullptr;
   Ma27cd cd = nullptr;
+  Mc19ad mc19 = nullptr;
 };
 
 const Plugin& Load() {
@@ -50,6 +52,7 @@ const Plugin& Load() {
     q.ad = reinterpret_cast<Ma27ad>(dlsym(q.handle, "ma27ad_"));
     q.bd = reinterpret_cast<Ma27bd>(dlsym(q.handle, "ma27bd_"));
     q.cd = reinterpret_cast<Ma27cd>(dlsym(q.handle, "ma27cd_"));
+    q.mc19 = reinterpret_cast<Mc19ad>(dlsym(q.handle, "mc19ad_"));
     return q;
   }();
   return p;
@@ -164,6 +167,35 @@ TEST(HslLdlPlugin, LoadsWithTheSymbolsIpoptsLoaderTakes) {
   EXPECT_NE(p.ad, nullptr);
   EXPECT_NE(p.bd, nullptr);
   EXPECT_NE(p.cd, nullptr);
+  EXPECT_NE(p.mc19, nullptr);
+}
+
+// MC19AD's scaling, as Ipopt applies it (both triangles in, factor exp((R+C)/2) per index):
+// Ruiz's symmetric equilibration makes every row's largest scaled entry 1 (the log of a row
+// maximum halves per sweep: after 40 sweeps a spread of e^±30 is below 1e-10); R and C are
+// single precision, |log d| ≤ 15 here, so exp((R+C)/2) is exact to ~15·6e-8 ≈ 1e-6 and a row
+// maximum (d_i·d_j) to ~2e-6: tolerance 1e-5. The KKT matrix's entries span 1e-6 … 1e6.
+TEST(HslLdlPlugin, Mc19ScalingEquilibratesRows) {
+  ASSERT_NE(Load().mc19, nullptr);
+  Eigen::MatrixXd K = Kkt(30, 10, 0.5, 0.0, 4);
+  for (int i = 0; i < 40; ++i) {
+    const double s = std::pow(10.0, (i % 7) - 3);
+    K.row(i) *= s;
+    K.col(i) *= s;
+  }
+  int n = 40;
+  std::vector<int> irn, jcn;
+  std::vector<double> val;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (K(i, j) != 0.0) irn.push_back(i + 1), jcn.push_back(j + 1), val.push_back(K(i, j));
+  int nz = static_cast<int>(val.size());
+  std::vector<float> r(n), c(n), w(5 * n);
+  Load().mc19(&n, &nz, val.data(), irn.data(), jcn.data(), r.data(), c.data(), w.data());
+  Eigen::VectorXd d(n);
+  for (int i = 0; i < n; ++i) d(i) = std::exp((static_cast<double>(r[i]) + c[i]) / 2);
+  const Eigen::MatrixXd S = d.asDiagonal() * K * d.asDiagonal();
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(S.row(i).cwiseAbs().maxCoeff(), 1.0, 1e-5) << i;
 }
 
 // Nonsingular KKT matrices: the inertia is the dense eigen-decomposition's, and the solve
@@ -238,20 +270,25 @@ TEST(HslLdlPlugin, IpoptWithMa27ReachesMumpsSolution) {
   ASSERT_NE(std::find(available.begin(), available.end(), "ma27"), available.end())
       << "libhsl.so not found by Ipopt's loader: run with LD_LIBRARY_PATH=<build>/solvers/hsl_ldl";
   for (const char* name : {"hs071", "hs035", "hs040", "hs076", "rosenbrock"}) {
-    SolveReport r[2];
-    const char* solver[2] = {"mumps", "ma27"};
-    for (int s = 0; s < 2; ++s) {
+    // MUMPS; ma27 (the plug-in) as Ipopt sets it up; ma27 with MC19 scaling in every solve
+    // (linear_scaling_on_demand no), the path Ipopt takes on demand.
+    SolveReport r[3];
+    for (int s = 0; s < 3; ++s) {
       zoo::ZooProblem p = zoo::HockSchittkowskiProblem(name);
       core::SymbolicNlp nlp(p.spec);
       IpoptSolverOptions o;
-      o.ipopt["linear_solver"] = solver[s];
+      o.ipopt["linear_solver"] = s == 0 ? "mumps" : "ma27";
+      if (s == 2) o.ipopt["linear_scaling_on_demand"] = "no";
       r[s] = IpoptSolver(o).Solve(nlp);
     }
-    std::printf("%-10s iterations: mumps %d, ma27 (plug-in) %d\n", name, r[0].iterations,
-                r[1].iterations);
+    std::printf("%-10s iterations: mumps %d, ma27 (plug-in) %d, with mc19 scaling %d\n", name,
+                r[0].iterations, r[1].iterations, r[2].iterations);
     ASSERT_TRUE(r[0].solved()) << name;
-    ASSERT_TRUE(r[1].solved()) << name << ": " << r[1].status << " " << r[1].message;
-    for (size_t i = 0; i < r[0].x.size(); ++i) EXPECT_NEAR(r[1].x[i], r[0].x[i], 1e-6) << name;
+    for (int s = 1; s < 3; ++s) {
+      ASSERT_TRUE(r[s].solved()) << name << ": " << r[s].status << " " << r[s].message;
+      for (size_t i = 0; i < r[0].x.size(); ++i)
+        EXPECT_NEAR(r[s].x[i], r[0].x[i], 1e-6) << name;
+    }
   }
 }
 
