@@ -5,18 +5,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
 #include "app/solve_limits.h"
 #include "core/derivative_check.h"
-#include "core/kkt.h"
-#include "formulation/reaching_problem.h"
-#include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
-#include "pipeline/identify_input.h"
+#include "pipeline/derivative_check.h"
 #include "problems/trajectory_csv.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/zoo/hs_problems.h"
@@ -36,41 +32,11 @@ struct CheckOptions {
   SolveLimits limits;  ///< with --solve
 };
 
-// The start x0 shifted by pseudo-random amounts in [0.05, 0.3], to stay off special values (zeros,
-// active bounds) where a wrong derivative can look right.
-std::vector<double> CheckPoint(const core::Nlp& nlp) {
-  std::vector<double> x(nlp.num_variables());
-  nlp.InitialGuess(x.data());
-  std::mt19937 rng(2011);
-  std::uniform_real_distribution<double> shift(0.05, 0.3);
-  for (double& v : x) v += shift(rng);
-  return x;
-}
-
 // Checks the forward NLP of a problem file (and its KKT reformulation with --kkt).
 int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& check_options) {
   std::unique_ptr<formulation::ReachingProblem> problem;
   try {
-    const dsl::ProblemSpec spec = dsl::LoadProblemFile(opts.file);
-    formulation::ReachingSpec reaching;
-    bool keeps_limits = false;  // the KKT NLP is an MPCC (core/kkt.h)
-    if (spec.identify || (spec.source && !spec.source->robot)) {
-      // An identify file: its lower level, with start, goal and duration from the recording
-      // exactly as `invoc identify` resolves them — the problem whose KKT conditions it solves,
-      // with its limits when identify keeps them.
-      const formulation::IdentifySpec ispec = pipeline::LoadIdentifyInput(opts.file).problem;
-      reaching = ispec.llp;
-      keeps_limits = ispec.lower_level_limits;
-    } else {
-      models::ArmModel model = dsl::LoadProblemModel(spec);
-      dsl::CheckAgainstModel(spec, model);
-      reaching = dsl::MakeReachingSpec(spec, std::move(model));
-    }
-    if (opts.kkt && !keeps_limits) {
-      reaching.joint_bounds = reaching.velocity_bounds = false;
-      reaching.limits = formulation::MotionLimits{};
-    }
-    problem = std::make_unique<formulation::ReachingProblem>(reaching);
+    problem = pipeline::MakeCheckedProblem(opts.file, opts.kkt);
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
@@ -81,33 +47,22 @@ int CheckFile(const CheckOptions& opts, const core::DerivativeCheckOptions& chec
     std::cerr << opts.file << ": " << e.what() << '\n';
     return kExitBadInput;
   }
-  core::BlockNlp& nlp = problem->transcription().nlp();
-  const std::vector<double> x = CheckPoint(nlp);
-  const core::DerivativeCheckReport r = core::CheckDerivatives(nlp, x.data(), check_options);
+  const pipeline::NlpDerivativeCheck f = pipeline::CheckForwardDerivatives(*problem, check_options);
   std::printf("%s forward problem: %d variables, %d constraints: %s\n", opts.file.c_str(),
-              nlp.num_variables(), nlp.num_constraints(), r.ok() ? "ok" : "FAILED");
-  std::cout << r.Summary().substr(r.Summary().find('\n') + 1);
-  bool ok = r.ok();
+              f.variables, f.constraints, f.report.ok() ? "ok" : "FAILED");
+  std::cout << f.report.Summary().substr(f.report.Summary().find('\n') + 1);
+  bool ok = f.report.ok();
   if (opts.kkt) {
-    // The KKT reformulation (third derivatives of the lower level in its Hessian), at the
-    // shifted guess with multipliers 0.1 and the file's weights.
-    core::KktLayout layout;
-    auto kkt = core::BuildKktNlp(nlp, &layout);
-    kkt->Finalize();
-    std::vector<double> y(layout.num_variables(), 0.1);
-    const auto& w = nlp.weights();
-    std::copy(w.begin(), w.end(), y.begin() + layout.weight_offset());
-    std::copy(x.begin(), x.end(), y.begin() + layout.x_offset());
-    const core::DerivativeCheckReport rk = core::CheckDerivatives(*kkt, y.data(), check_options);
-    std::printf("%s KKT reformulation: %d variables, %d constraints%s: %s\n",
-                opts.file.c_str(), kkt->num_variables(), kkt->num_constraints(),
-                layout.num_complementarity() > 0
-                    ? (" (an MPCC: " + std::to_string(layout.num_complementarity()) +
+    const pipeline::NlpDerivativeCheck k = pipeline::CheckKktDerivatives(*problem, check_options);
+    std::printf("%s KKT reformulation: %d variables, %d constraints%s: %s\n", opts.file.c_str(),
+                k.variables, k.constraints,
+                k.complementarity_pairs > 0
+                    ? (" (an MPCC: " + std::to_string(k.complementarity_pairs) +
                        " complementarity pairs)").c_str()
                     : "",
-                rk.ok() ? "ok" : "FAILED");
-    std::cout << rk.Summary().substr(rk.Summary().find('\n') + 1);
-    ok = ok && rk.ok();
+                k.report.ok() ? "ok" : "FAILED");
+    std::cout << k.report.Summary().substr(k.report.Summary().find('\n') + 1);
+    ok = ok && k.report.ok();
   }
   return ok ? kExitSuccess : kExitNotConverged;
 }
@@ -141,7 +96,7 @@ int RunCheck(const CheckOptions& opts) {
   int failed = 0, unsolved = 0;
   for (const solvers::zoo::ZooProblem& p : problems) {
     core::SymbolicNlp nlp(p.spec);
-    const std::vector<double> x = CheckPoint(nlp);
+    const std::vector<double> x = pipeline::CheckPoint(nlp);
     const core::DerivativeCheckReport r = core::CheckDerivatives(nlp, x.data(), check_options);
     std::printf("%-11s %d variables, %d constraints: %s\n", p.name.c_str(), nlp.num_variables(),
                 nlp.num_constraints(), r.ok() ? "ok" : "FAILED");

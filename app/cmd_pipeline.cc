@@ -51,13 +51,8 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 /// (the error printed) for bad input.
 bool LoadInput(const PipelineOptions& opts, pipeline::KitchenPipelineInput* input) {
   try {
-    input->spec = dsl::LoadPipelineFile(opts.file);
+    *input = pipeline::LoadKitchenPipelineInput(opts.file);
     ApplySolveLimits(opts.limits, &input->spec.problem);
-    input->model = dsl::LoadProblemModel(input->spec.problem);
-    dsl::CheckAgainstModel(input->spec.problem, input->model);
-    if (!input->spec.ground_truth.empty())
-      input->truth = pipeline::ReadGroundTruth(input->spec.ground_truth);
-    input->motions = problems::LoadTrackingSource(input->spec.cluster.tracking);
     return true;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -32,10 +32,9 @@
 #include "app/command.h"
 #include "app/output_folder.h"
 #include "app/solve_limits.h"
-#include "core/atomic_file.h"
-#include "core/work_budget.h"
 #include "pipeline/identify_input.h"
 #include "pipeline/sweep.h"
+#include "pipeline/sweep_plan.h"
 #include "report/sweep_result.h"
 #include "solvers/solve_status.h"
 #include "solvers/sweep.h"
@@ -71,25 +70,6 @@ std::string Duration(double s) {
   else std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60,
                      static_cast<int>(s) % 60);
   return buf;
-}
-
-/// What determines the runs besides their starts (the journal header's identity): the content
-/// of every file the problem reads, and the options that change a run's result. Not --jobs,
-/// --quiet or --stop-after, which do not.
-std::string SweepIdentity(const pipeline::IdentifyInput& input, const SweepCommandOptions& opts) {
-  nlohmann::json id;
-  id["problem_file"] = core::Fnv1a64HexOfFile(input.spec.file);
-  id["model_file"] = core::Fnv1a64HexOfFile(input.spec.model_path);
-  if (input.spec.source) id["recording_file"] = core::Fnv1a64HexOfFile(input.spec.source->file);
-  id["inits"] = opts.inits;
-  id["init"] = solvers::SweepInitName(solvers::ParseSweepInit(opts.init));
-  id["seed"] = opts.seed;
-  id["method"] = input.identify.method;
-  id["max_iter"] = input.spec.solver.max_iter;
-  id["max_wall_time"] = input.spec.solver.max_wall_time;
-  id["max_evaluations"] = input.identify.max_evaluations;
-  id["max_time"] = input.identify.max_time;
-  return id.dump();
 }
 
 /// The command's side of a sweep: each finished run's record appended to the journal
@@ -130,23 +110,16 @@ class SweepPrinter : public pipeline::SweepObserver {
   solvers::SweepJournalWriter* journal_;
 };
 
-/// The input, the limits of the command line and the starts; exit status 2 printed on failure.
+/// The input, the limits of the command line and the plan (the starts); exit status 2 printed
+/// on failure.
 bool LoadSweep(const SweepCommandOptions& opts, pipeline::IdentifyInput* input,
-               solvers::SweepInit* init, std::vector<std::vector<double>>* starts) {
+               pipeline::SweepPlan* plan) {
   try {
-    *init = solvers::ParseSweepInit(opts.init);
+    const solvers::SweepInit init = solvers::ParseSweepInit(opts.init);
     *input = pipeline::LoadIdentifyInput(opts.file);
     ApplySolveLimits(opts.limits, &input->spec);
     ApplySolveLimits(opts.limits, &input->identify);
-    // --inits sizes the starts and one result record (~1 KiB) per run: checked before any
-    // allocation (core/work_budget.h).
-    const std::string excess = core::MemoryExcess(
-        core::NestedVectorBytes(opts.inits, input->spec.costs.size()) + 1024.0 * opts.inits,
-        "--inits " + std::to_string(opts.inits) + " (the runs' starts and results)",
-        "give fewer --inits");
-    if (!excess.empty()) throw std::invalid_argument(excess);
-    *starts = solvers::SweepStarts(*init, static_cast<int>(input->spec.costs.size()),
-                                   opts.inits, opts.seed);
+    *plan = pipeline::PlanSweep(*input, init, opts.inits, opts.seed);
     return true;
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
@@ -164,16 +137,16 @@ bool LoadSweep(const SweepCommandOptions& opts, pipeline::IdentifyInput* input,
 /// it.
 std::unique_ptr<solvers::SweepJournalWriter> OpenJournal(
     const SweepCommandOptions& opts, const pipeline::IdentifyInput& input,
-    const std::vector<std::vector<double>>& starts, const fs::path& out, bool mpi) {
+    const pipeline::SweepPlan& plan, const fs::path& out, bool mpi) {
   solvers::SweepOptions jopts;
   jopts.resume = opts.resume;
   jopts.overwrite = opts.overwrite;
-  jopts.identity = SweepIdentity(input, opts);
+  jopts.identity = pipeline::SweepIdentity(input, plan);
   jopts.max_attempts = kMaxAttempts;
   jopts.note = SweepPrinter::Note;
   try {
-    return std::make_unique<solvers::SweepJournalWriter>((out / "results.jsonl").string(), starts,
-                                                         jopts);
+    return std::make_unique<solvers::SweepJournalWriter>((out / "results.jsonl").string(),
+                                                         plan.starts, jopts);
   } catch (const std::exception& e) {
     std::cerr << "invoc sweep" << (mpi ? " (rank 0)" : "") << ": " << e.what() << "\n";
     return nullptr;
@@ -202,11 +175,11 @@ void PrintSummary(const pipeline::SweepResult& r, const fs::path& out, bool mpi)
 /// result.json and weights.svg, the summary, and the exit status: 0 all runs solved, 1 not,
 /// 2 the files cannot be written, 128 + the signal when interrupted.
 int Finish(const SweepCommandOptions& opts, const pipeline::IdentifyInput& input,
-           solvers::SweepInit init, const pipeline::SweepResult& result, const fs::path& out,
-           bool mpi, double total_s) {
+           const pipeline::SweepPlan& plan, const pipeline::SweepResult& result,
+           const fs::path& out, bool mpi, double total_s) {
   report::SweepReportInfo info;
   info.file = opts.file;
-  info.init = solvers::SweepInitName(init);
+  info.init = solvers::SweepInitName(plan.init);
   info.seed = opts.seed;
   info.cluster_tolerance = opts.cluster_tolerance;
   info.total_s = total_s;
@@ -241,9 +214,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     return kExitBadInput;
   }
   pipeline::IdentifyInput input;
-  solvers::SweepInit init;
-  std::vector<std::vector<double>> starts;
-  if (!LoadSweep(opts, &input, &init, &starts)) return kExitBadInput;
+  pipeline::SweepPlan plan;
+  if (!LoadSweep(opts, &input, &plan)) return kExitBadInput;
   const fs::path out = OutputPath(opts.out, opts.file);
   if (opts.resume && opts.overwrite) {
     std::cerr << "invoc sweep: --resume and --overwrite contradict each other\n";
@@ -256,7 +228,10 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   if (writer) {
     folder = OpenOutputFolder("sweep", out, InputFilesOf(input.spec),
                               {"results.jsonl", "result.json", "weights.svg", "report.html"});
-    if (!folder) return kExitBadInput;
+    if (!folder) {
+      if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
+      return kExitBadInput;
+    }
   }
   pipeline::SweepOptions sweep;
   sweep.workers = opts.jobs > 0 ? opts.jobs
@@ -269,7 +244,8 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     std::printf("invoc sweep %s: model %s, %d intervals, method %s, %zu runs (%s, seed %llu) on "
                 "%d worker process%s\n",
                 opts.file.c_str(), input.model.name.c_str(), input.problem.llp.intervals,
-                input.identify.method.c_str(), starts.size(), solvers::SweepInitName(init),
+                input.identify.method.c_str(), plan.starts.size(),
+                solvers::SweepInitName(plan.init),
                 static_cast<unsigned long long>(opts.seed), sweep.workers,
                 sweep.workers == 1 ? "" : "es");
 
@@ -277,13 +253,17 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   try {
     std::unique_ptr<solvers::SweepJournalWriter> journal;
     if (writer) {
-      journal = OpenJournal(opts, input, starts, out, mpi);
-      if (!journal) return kExitBadInput;
+      journal = OpenJournal(opts, input, plan, out, mpi);
+      if (!journal) {
+        if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
+        return kExitBadInput;
+      }
       sweep.finished = journal->runs();
     }
     SweepPrinter printer(opts.quiet, journal.get());
-    result = pipeline::Sweep(input, starts, sweep, printer);
-    if (!result.root) return kExitSuccess;  // MPI ranks ≠ 0 write nothing
+    result = pipeline::Sweep(input, plan.starts, sweep, printer);
+    // MPI ranks ≠ 0 write nothing; rank 0's refusal is their exit status too.
+    if (!result.root) return result.refused_status != 0 ? result.refused_status : kExitSuccess;
     if (!opts.quiet && printer.tty()) std::fprintf(stderr, "\n");
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
@@ -293,7 +273,7 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     return kExitBadInput;
   }
 
-  return Finish(opts, input, init, result, out, mpi,
+  return Finish(opts, input, plan, result, out, mpi,
                 std::chrono::duration<double>(Clock::now() - t_begin).count());
 }
 

@@ -7,8 +7,8 @@
 
 #include "app/output_folder.h"
 #include "app/progress_printer.h"
-#include "dsl/plausibility.h"
 #include "pipeline/identify.h"
+#include "pipeline/identify_warnings.h"
 #include "report/identify_result.h"
 
 namespace invoc::app {
@@ -114,23 +114,7 @@ void PrintSummary(const pipeline::IdentifyInput& input, const pipeline::Identify
   std::printf("wrote %s/{%s}\n", out.string().c_str(), JoinNames(written).c_str());
 }
 
-std::string RecordingName(const pipeline::IdentifyInput& input, const std::string& name) {
-  if (!name.empty()) return name;
-  return input.spec.source ? input.spec.source->file : std::string("the recording");
-}
-
 }  // namespace
-
-std::vector<std::string> IdentifyPlausibilityWarnings(const pipeline::IdentifyInput& input) {
-  std::vector<std::string> w = dsl::ProblemWarnings(input.spec, input.model);
-  // trajectory.csv is in the model's base frame; a column-mapped file in a lab's.
-  const bool model_frame = input.spec.source && !input.spec.source->columns &&
-                           input.spec.source->format == "csv";
-  const std::vector<std::string> rec = dsl::RecordingWarnings(
-      input.recording, input.model, RecordingName(input, ""), model_frame);
-  w.insert(w.end(), rec.begin(), rec.end());
-  return w;
-}
 
 IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
                                      const IdentifyRunOptions& ro) {
@@ -147,11 +131,7 @@ IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,
   pipeline::IdentifyResult r = pipeline::Identify(input, options, observer);
   // The recording against the model's scales and the fit against the recording's extent
   // (dsl/plausibility.h), first in the warnings: a unit mix-up explains the rest.
-  std::vector<std::string> plausibility = IdentifyPlausibilityWarnings(input);
-  const std::string rmsd =
-      dsl::RmsdWarning(r.rmsd_mm, input.recording, RecordingName(input, ro.recording_name));
-  if (!rmsd.empty()) plausibility.push_back(rmsd);
-  r.warnings.insert(r.warnings.begin(), plausibility.begin(), plausibility.end());
+  pipeline::AddPlausibilityWarnings(input, ro.recording_name, &r);
   printer.Flush();  // the solve's last iteration, when it was not printed
   IdentifyRunSummary summary;
   summary.status = r.report.status;

@@ -43,11 +43,6 @@ struct IdentifyRunSummary {
   nlohmann::json result;
 };
 
-/// The plausibility warnings of an identify input (dsl/plausibility.h): the file's numbers and
-/// the recording against the model's scales. RunIdentification puts them first in the result's
-/// warnings, with the RMSD against the recording's extent after the solve.
-std::vector<std::string> IdentifyPlausibilityWarnings(const pipeline::IdentifyInput& input);
-
 /// Runs the identification and writes the four files. Throws dsl::InputError for input the
 /// problem rejects (FILE:LINE:COL) and std::runtime_error when a file cannot be written.
 IdentifyRunSummary RunIdentification(const pipeline::IdentifyInput& input,

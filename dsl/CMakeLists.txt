@@ -23,4 +23,7 @@ target_link_libraries(invoc_dsl PUBLIC invoc::problems)
 target_sources(invoc_dsl PRIVATE source_loader.cc pipeline_loader.cc)
 # Problem sources by name and the one path from a problem file's source to its recording.
 target_sources(invoc_dsl PRIVATE source_registry.cc)
+# The ground_truth.json of invoc synth (the kitchen pipeline's comparison): dsl/ground_truth.h.
+target_sources(invoc_dsl PRIVATE ground_truth.cc)
+target_link_libraries(invoc_dsl PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)

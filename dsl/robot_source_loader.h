@@ -1,7 +1,8 @@
 // Transfer files (docs/transfer.md): what `invoc transfer` resolves from a parsed problem file
 // before it solves (the robot, start, goal, map and initial duration) and the robot's forward
 // problem. The blocks themselves are parsed by dsl/robot_source_parser.h (included here, so
-// that a caller of this header sees both).
+// that a caller of this header sees both). The resolved task is a value of its own,
+// dsl/transfer_task.h.
 #ifndef INVOC_DSL_ROBOT_SOURCE_LOADER_H_
 #define INVOC_DSL_ROBOT_SOURCE_LOADER_H_
 
@@ -14,6 +15,7 @@
 #include "formulation/reaching_problem.h"
 #include "dsl/problem_loader.h"
 #include "dsl/robot_source_parser.h"
+#include "dsl/transfer_task.h"
 #include "models/arm_model.h"
 #include "problems/robot_source.h"
 
@@ -21,15 +23,6 @@ namespace invoc::dsl {
 
 /// A problems::RobotSourceError placed at the option it names (or the source block).
 InputError RobotSourceErrorAt(const ProblemSpec& spec, const problems::RobotSourceError& e);
-
-/// What `invoc transfer` resolves from a file before it solves. `invoc validate` runs it on
-/// transfer files too, so that what validate accepts transfer does not refuse.
-struct TransferTask {
-  models::ArmModel robot;  ///< the OCP's robot: the model's joint ranges shrunk by joint_margin
-  problems::RobotTask task;
-  TransferSpec transfer;  ///< the file's `transfer` block, or the defaults
-  double initial_duration = 0.0;  ///< s: discretization.duration, else the human reach's
-};
 
 /// Loads the robot (checking the file against it), resolves start, goal and map
 /// (problems::ResolveRobotTask: the start within the ranges, the goal inside the workspace and

@@ -14,9 +14,13 @@ target_sources(invoc_pipeline PRIVATE identify_input.cc method_registry.cc metho
 
 # Sweeps and transfer.
 target_sources(invoc_pipeline PRIVATE transfer.cc sweep.cc)
+# A sweep's starts and its journal identity (a JSON object: solvers::SweepOptions::identity).
+target_sources(invoc_pipeline PRIVATE sweep_plan.cc)
+target_link_libraries(invoc_pipeline PRIVATE nlohmann_json::nlohmann_json)
+# The cases of invoc sparsity --vary; the derivative check of invoc check FILE; invoc validate.
+target_sources(invoc_pipeline PRIVATE sparsity_cases.cc derivative_check.cc
+                                      validate.cc identify_warnings.cc model_query.cc)
 
 # Clustering, the kitchen pipeline, solve, sparsity, synthesize.
 target_sources(invoc_pipeline PRIVATE solve.cc shortest_duration.cc cluster.cc synthesize.cc sparsity.cc
                                       kitchen_pipeline.cc)
-# The kitchen pipeline reads the ground_truth.json of invoc synth.
-target_link_libraries(invoc_pipeline PRIVATE nlohmann_json::nlohmann_json)

@@ -1,12 +1,10 @@
 #include "pipeline/kitchen_pipeline.h"
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <utility>
 
-#include <nlohmann/json.hpp>
-
+#include "dsl/problem_loader.h"
 #include "dsl/yaml_error.h"
 #include "solvers/solve_status.h"
 
@@ -64,7 +62,7 @@ std::string RepresentativeText(const ClusterResult& cl, int c, bool joint) {
 
 /// The members' majority type and, when it has hidden weights and the cluster was identified,
 /// their comparison with the identified ones.
-void CompareWithTruth(const GroundTruth& truth, const std::vector<std::string>& type_of,
+void CompareWithTruth(const dsl::GroundTruth& truth, const std::vector<std::string>& type_of,
                       const std::vector<int>& labels, KitchenCluster* k) {
   std::map<std::string, int> votes;
   for (std::size_t i = 0; i < labels.size(); ++i)
@@ -155,32 +153,14 @@ void IdentifyCluster(const KitchenPipelineInput& input, const ClusterResult& cl,
 
 }  // namespace
 
-GroundTruth ReadGroundTruth(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw dsl::InputError(path, 0, 0, "cannot read the file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw dsl::InputError(path, 0, 0, std::string("not valid JSON: ") + e.what());
-  }
-  GroundTruth g;
-  try {
-    for (const auto& t : j.at("types")) {
-      auto& w = g.weights[t.at("name").get<std::string>()];
-      for (auto it = t.at("weights").begin(); it != t.at("weights").end(); ++it)
-        w[it.key()] = it->get<double>();
-    }
-    for (const auto& s : j.at("segments")) {
-      const std::string type = s.at("type").get<std::string>();
-      g.type_of[s.at("name").get<std::string>()] = type;
-      g.segment_types.push_back(type);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw dsl::InputError(path, 0, 0,
-                          std::string("expected the ground_truth.json of invoc synth: ") + e.what());
-  }
-  return g;
+KitchenPipelineInput LoadKitchenPipelineInput(const std::string& file) {
+  KitchenPipelineInput input;
+  input.spec = dsl::LoadPipelineFile(file);
+  input.model = dsl::LoadProblemModel(input.spec.problem);
+  dsl::CheckAgainstModel(input.spec.problem, input.model);
+  if (!input.spec.ground_truth.empty()) input.truth = dsl::ReadGroundTruth(input.spec.ground_truth);
+  input.motions = problems::LoadTrackingSource(input.spec.cluster.tracking);
+  return input;
 }
 
 void KitchenPipelineObserver::OnClustered(const ClusterResult&, double) {}

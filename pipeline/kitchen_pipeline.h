@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/ground_truth.h"
 #include "dsl/pipeline_loader.h"
 #include "models/arm_model.h"
 #include "pipeline/cluster.h"
@@ -31,26 +32,22 @@
 
 namespace invoc::pipeline {
 
-/// A ground_truth.json of `invoc synth`: each segment's type and each type's hidden weights.
-struct GroundTruth {
-  std::map<std::string, std::string> type_of;  ///< segment name -> type
-  std::vector<std::string> segment_types;      ///< in segment order
-  std::map<std::string, std::map<std::string, double>> weights;  ///< type -> term -> weight
-};
-
-/// Reads a ground_truth.json. Throws dsl::InputError "PATH: …" for a file that cannot be read,
-/// is not JSON, or lacks the types' weights or the segments' types.
-GroundTruth ReadGroundTruth(const std::string& path);
-
 /// What the kitchen pipeline starts from: the pipeline file (its problem's limits applied), the
 /// problem's model (checked against the problem), the ground truth (empty when the file names
 /// none) and the recorded motions of the file's source.
 struct KitchenPipelineInput {
   dsl::PipelineFileSpec spec;
   models::ArmModel model;
-  GroundTruth truth;
+  dsl::GroundTruth truth;
   std::vector<problems::NamedRecording> motions;
 };
+
+/// The input of a pipeline file: dsl::LoadPipelineFile, the problem's model (dsl::LoadProblemModel,
+/// checked against the problem), the ground truth where the file names one
+/// (dsl::ReadGroundTruth) and the motions of the file's tracking source
+/// (problems::LoadTrackingSource). Throws dsl::InputError or problems::DataError at the input
+/// concerned. The one load path of `invoc pipeline` and the Python module.
+KitchenPipelineInput LoadKitchenPipelineInput(const std::string& file);
 
 struct KitchenPipelineOptions {
   int threads = 0;  ///< > 0: threads of the DTW matrix instead of the file's cluster.threads

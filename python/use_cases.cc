@@ -236,13 +236,7 @@ py::object KitchenPipeline(const py::object& file, int threads, const py::object
   out->file = path;
   return RunObserved<PyKitchenObserver>(
       std::move(out), progress, [&](KitchenOut& o, PyKitchenObserver& observer) {
-        pipeline::KitchenPipelineInput input;  // as app/cmd_pipeline.cc's LoadInput
-        input.spec = dsl::LoadPipelineFile(path);
-        input.model = dsl::LoadProblemModel(input.spec.problem);
-        dsl::CheckAgainstModel(input.spec.problem, input.model);
-        if (!input.spec.ground_truth.empty())
-          input.truth = pipeline::ReadGroundTruth(input.spec.ground_truth);
-        input.motions = problems::LoadTrackingSource(input.spec.cluster.tracking);
+        pipeline::KitchenPipelineInput input = pipeline::LoadKitchenPipelineInput(path);
         pipeline::KitchenPipelineOptions options;
         options.threads = threads;
         o.r = pipeline::RunKitchenPipeline(input, options, observer);

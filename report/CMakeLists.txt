@@ -2,6 +2,7 @@
 # writes with a manifest, SVG figures and spy plots. Never solves; never reads YAML.
 add_library(invoc_report
   result_files.cc
+  output_folder.cc
   svg_plot.cc
   spy_plot.cc
   transfer_result.cc

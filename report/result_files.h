@@ -59,7 +59,7 @@ void AddFileManifest(nlohmann::json* result,
                      const std::vector<std::pair<std::string, std::string>>& companions);
 
 /// Registers a file this command read: WriteFileAtomically and WriteFilesTogether refuse to
-/// replace it (std::filesystem::equivalent, any name). app/output_folder.h registers a
+/// replace it (std::filesystem::equivalent, any name). report/output_folder.h registers a
 /// command's inputs.
 void ProtectInputFile(const std::filesystem::path& input);
 /// Throws std::runtime_error when `target` exists and is one of the protected inputs.

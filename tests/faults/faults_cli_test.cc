@@ -239,6 +239,48 @@ TEST(Faults, ResumeWithAnotherProblemOrSeedIsRefused) {
   EXPECT_EQ(Slurp(out / "results.jsonl"), journal) << "a refused resume changed the journal";
 }
 
+// A TUM Kitchen recording is two files: poses.csv and labels.csv, whose labels segment the poses
+// into reaches and name them. Another labels.csv is another recording, so --resume refuses it and
+// names the key (labels_file); with the original labels back, the same resume is accepted (the
+// identity hashes content, not dates). No identification runs: --stop-after 0 writes the journal
+// header only (~0.3 s in all).
+TEST(Faults, ResumeWithAnotherTumKitchenLabelsFileIsRefused) {
+  TestFolder dir;
+  const fs::path kitchen = fs::path(kSourceDir) / "data/synthetic-kitchen";
+  for (const char* name : {"poses.csv", "labels.csv"})
+    fs::copy_file(kitchen / name, dir / name, fs::copy_options::overwrite_existing);
+  const fs::path file = dir / "reach.yaml", out = dir / "out";
+  std::ofstream(file) << "model: human-arm\n"
+                         "discretization: { intervals: 20, scheme: trapezoidal }\n"
+                         "source:\n"
+                         "  tracking: { file: poses.csv, format: tum-kitchen, "
+                         "segmentation: labels, rate: 50, segment: 0 }\n"
+                         "costs: [hand_jerk, joint_jerk, torque_change]\n"
+                         "identify: { method: kkt }\n";
+  const std::string args = "sweep " + Quote(file) + " --inits 2 --jobs 1 --quiet --stop-after 0 " +
+                           "--out " + Quote(out);
+  ASSERT_EQ(Invoc(args, dir.path()).status, 0);
+  const std::string journal = Slurp(out / "results.jsonl");
+  ASSERT_NE(journal.find("\"labels_file\""), std::string::npos) << journal;
+  // Row 0's trunk label changed: the poses file and the problem file are the same bytes, and the
+  // reach (segment 0, cut by the right hand's labels) still loads.
+  const std::string labels = Slurp(dir / "labels.csv");
+  std::string changed = labels;
+  const std::string row0 = "0,Idle,ReleasingGraspOfSomething,StandingStill\n";
+  const auto at = changed.find(row0);
+  ASSERT_NE(at, std::string::npos) << "the synthetic set's first labels row changed";
+  changed.replace(at, row0.size(), "0,Idle,ReleasingGraspOfSomething,Walking\n");
+  std::ofstream(dir / "labels.csv", std::ios::trunc) << changed;
+  CliRun r = Invoc(args + " --resume", dir.path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("labels_file: journal"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("recording_file"), std::string::npos) << "only the labels differ: " << r.err;
+  EXPECT_EQ(Slurp(out / "results.jsonl"), journal) << "a refused resume changed the journal";
+  std::ofstream(dir / "labels.csv", std::ios::trunc) << labels;
+  r = Invoc(args + " --resume", dir.path());
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 // Damaged journal lines. Decided: a torn last line (no newline: a kill inside a write) is
 // dropped with a note and its run runs again; any other damage is an error naming FILE:LINE
 // (exit 2, the journal untouched), since resuming past it would lose or repeat runs silently.
