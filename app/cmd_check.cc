@@ -11,7 +11,7 @@
 #include "app/command.h"
 #include "app/solve_limits.h"
 #include "core/derivative_check.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "pipeline/derivative_check.h"
 #include "problems/trajectory_csv.h"
 #include "solvers/ipopt_solver.h"

@@ -17,7 +17,7 @@
 #include "app/command.h"
 #include "app/output_folder.h"
 #include "dsl/source_loader.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "pipeline/cluster.h"
 #include "problems/tracking_source.h"
 #include "report/cluster_result.h"

@@ -12,7 +12,7 @@
 #include "app/command.h"
 #include "app/output_folder.h"
 #include "dsl/source_loader.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "pipeline/synthesize.h"
 #include "report/synth_result.h"
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/key_error.h"
 #include "costs/arm_symbols.h"
 #include "dsl/initial_guess.h"
 #include "dsl/node_expression.h"
@@ -29,10 +30,6 @@ namespace invoc::dsl {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Upper bound of discretization.intervals (docs/formats.md, "Input limits"); the benchmarks
-/// use N ≤ 200.
-constexpr int kMaxIntervals = 10000;
 
 /// Largest joint angle of an endpoint (rad): 159 turns, far beyond any joint.
 constexpr double kMaxJointAngle = 1000.0;
@@ -76,11 +73,8 @@ class ProblemParser {
     ParseDiscretization(root["discretization"], &spec);
     ParseTask(root["task"], &spec);
     ParseCosts(RequireKey(file_, root, "the problem file", "costs"), &spec);
-    if (root["regularization"]) {
-      spec.regularization = Number(root["regularization"], "regularization");
-      if (spec.regularization < 0.0)
-        throw Error(root["regularization"], "regularization: must be >= 0");
-    }
+    if (root["regularization"])
+      spec.regularization = RangedNumber(root["regularization"], "regularization");
     ParseBounds(root["bounds"], &spec);
     if (const YAML::Node g = root["initial_guess"]) {
       // A trajectory.csv or a result folder (docs/dsl.md, "Initial guesses"); read when the
@@ -101,34 +95,58 @@ class ProblemParser {
   }
 
  private:
-  InputError Error(const YAML::Node& n, const std::string& message) const {
-    return dsl::ErrorAt(file_, n, message);
+  InputError Error(const YAML::Node& n, const std::string& message,
+                   ErrorCode code = ErrorCode::kInvalid, const std::string& key = "") const {
+    return dsl::ErrorAt(file_, n, message, code, key);
+  }
+  InputError TypeError(const YAML::Node& n, const std::string& where,
+                       const std::string& message) const {
+    return Error(n, where + ": " + message, ErrorCode::kBadType, where);
+  }
+
+  /// `v` (read from `n`, labelled `where` in messages) inside the range of schema key `path`
+  /// (dsl/problem_schema.cc), else "where: <the range's message>" at `n` (kOutOfRange).
+  template <typename T>
+  T InRange(const YAML::Node& n, const std::string& path, const std::string& where, T v) const {
+    const SchemaRange& r = RangeOf(path);
+    if (r.Contains(static_cast<double>(v))) return v;
+    std::string message = r.message;
+    if (const std::size_t at = message.find("{got}"); at != std::string::npos)
+      message.replace(at, 5, n.Scalar());
+    throw Error(n, where + ": " + message, ErrorCode::kOutOfRange, where);
+  }
+  /// A number or integer key of the schema, read and checked against its range.
+  double RangedNumber(const YAML::Node& n, const std::string& path) const {
+    return InRange(n, path, path, Number(n, path));
+  }
+  int RangedInteger(const YAML::Node& n, const std::string& path) const {
+    return InRange(n, path, path, Integer(n, path));
   }
 
   // --- scalars ---------------------------------------------------------------------------------
   std::string String(const YAML::Node& n, const std::string& where) const {
-    if (!n.IsScalar()) throw Error(n, where + ": expected a string");
+    if (!n.IsScalar()) throw TypeError(n, where, "expected a string");
     return n.Scalar();
   }
   double Number(const YAML::Node& n, const std::string& where) const {
-    if (!n.IsScalar()) throw Error(n, where + ": expected a number");
+    if (!n.IsScalar()) throw TypeError(n, where, "expected a number");
     const std::string& s = n.Scalar();
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(s.c_str(), &end);
     if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-      throw Error(n, where + ": expected a number, got '" + s + "'");
+      throw TypeError(n, where, "expected a number, got '" + s + "'");
     return v;
   }
   int Integer(const YAML::Node& n, const std::string& where) const {
-    if (!n.IsScalar()) throw Error(n, where + ": expected an integer");
+    if (!n.IsScalar()) throw TypeError(n, where, "expected an integer");
     const std::string& s = n.Scalar();
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(s.c_str(), &end, 10);
     if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v > 1000000000L ||
         v < -1000000000L)
-      throw Error(n, where + ": expected an integer, got '" + s + "'");
+      throw TypeError(n, where, "expected an integer, got '" + s + "'");
     return static_cast<int>(v);
   }
   bool Bool(const YAML::Node& n, const std::string& where) const {
@@ -137,15 +155,15 @@ class ProblemParser {
       if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
       if (s == "false" || s == "False" || s == "no" || s == "off") return false;
     }
-    throw Error(n, where + ": expected true or false");
+    throw TypeError(n, where, "expected true or false");
   }
   std::vector<double> Numbers(const YAML::Node& n, const std::string& where,
                               int size = -1) const {
     const std::string what =
         size < 0 ? "a list of numbers" : "a list of " + std::to_string(size) + " numbers";
-    if (!n.IsSequence()) throw Error(n, where + ": expected " + what);
+    if (!n.IsSequence()) throw TypeError(n, where, "expected " + what);
     if (size >= 0 && static_cast<int>(n.size()) != size)
-      throw Error(n, where + ": expected " + what + ", got " + std::to_string(n.size()));
+      throw TypeError(n, where, "expected " + what + ", got " + std::to_string(n.size()));
     std::vector<double> v;
     for (std::size_t i = 0; i < n.size(); ++i)
       v.push_back(Number(n[i], where + "[" + std::to_string(i) + "]"));
@@ -156,7 +174,8 @@ class ProblemParser {
     const std::string s = String(n, where);
     if (!Contains(allowed, s))
       throw Error(n, where + ": unknown value '" + s + "' (allowed: " + Join(allowed, " | ") +
-                         ")" + DidYouMean(s, allowed));
+                         ")" + DidYouMean(s, allowed),
+                  ErrorCode::kUnknownName, where);
     return s;
   }
   std::string Path(const std::string& p) const {
@@ -206,13 +225,11 @@ class ProblemParser {
     Section(d, "discretization");
     spec->discretization_where = LocationOf(d);
     if (d["intervals"]) {
-      spec->intervals = Integer(d["intervals"], "discretization.intervals");
-      spec->intervals_where = LocationOf(d["intervals"]);
       // The NLP has O(N) variables and a KKT system of O(N) non-zeros per variable block: a
-      // mistyped 1e9 would exhaust memory long before Ipopt could report anything.
-      if (spec->intervals < 1 || spec->intervals > kMaxIntervals)
-        throw Error(d["intervals"], "discretization.intervals: must be in 1.." +
-                                        std::to_string(kMaxIntervals));
+      // mistyped 1e9 would exhaust memory long before Ipopt could report anything (the range,
+      // 1..10000, is the schema's; docs/formats.md, "Input limits"; the benchmarks use N ≤ 200).
+      spec->intervals = RangedInteger(d["intervals"], "discretization.intervals");
+      spec->intervals_where = LocationOf(d["intervals"]);
     }
     if (d["scheme"]) {
       const std::string s =
@@ -238,7 +255,7 @@ class ProblemParser {
     const std::string w = "discretization.duration";
     Section(d, w);
     spec->duration_where = LocationOf(d);
-    const bool free = d["free"] ? Bool(d["free"], w + ".free") : true;
+    const bool free = d["free"] ? Bool(d["free"], w + ".free") : DefaultBool(w + ".free");
     auto positive = [&](const char* key) {
       const YAML::Node n = RequireKey(file_, d, w, key);
       const double t = Number(n, w + "." + key);
@@ -370,13 +387,8 @@ class ProblemParser {
       term.reference = x;
     }
     // `at`: a point term, at a fraction of the duration as bounds.expressions' at (same range).
-    if (const YAML::Node v = options["at"]) {
-      const double f = Number(v, where + ".at");
-      if (!(f >= 0.0 && f <= 1.0))
-        throw Error(v, where + ".at: a fraction of the duration, in [0, 1]; got " + v.Scalar() +
-                           " (0.4 is 40 % of the motion)");
-      term.at = f;
-    }
+    if (const YAML::Node v = options["at"])
+      term.at = InRange(v, "bounds.expressions.at", where + ".at", Number(v, where + ".at"));
     return term;
   }
 
@@ -464,7 +476,8 @@ class ProblemParser {
         if (!pl.IsMap()) throw Error(pl, where + ": expected a map {point, normal, offset}");
         CheckMapKeys(file_, pl, "bounds.planes", SectionKeys("bounds.planes"));
         formulation::PlaneLimit plane;
-        if (pl["point"]) plane.point = String(pl["point"], where + ".point");
+        plane.point = pl["point"] ? String(pl["point"], where + ".point")
+                                  : DefaultString("bounds.planes.point");
         const std::vector<double> n =
             Numbers(RequireKey(file_, pl, where, "normal"), where + ".normal", 3);
         const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -514,11 +527,8 @@ class ProblemParser {
       }
       // Where in time (fractions of the duration): a point, a window, or (neither) every node.
       auto fraction = [&](const char* key) {
-        const double f = Number(c[key], where + "." + key);
-        if (!(f >= 0.0 && f <= 1.0))
-          throw Error(c[key], where + "." + key + ": a fraction of the duration, in [0, 1]; got " +
-                                  c[key].Scalar() + " (0.4 is 40 % of the motion)");
-        return f;
+        const std::string w = where + "." + key;
+        return InRange(c[key], std::string("bounds.expressions.") + key, w, Number(c[key], w));
       };
       if (c["at"]) {
         if (c["from"] || c["to"]) throw Error(c["at"], where + ": give either at or from/to");
@@ -555,26 +565,13 @@ class ProblemParser {
     Section(s, "solver");
     if (const YAML::Node ip = s["ipopt"])
       spec->solver.ipopt = ParseIpoptOptions(file_, ip, "solver.ipopt");
-    if (s["max_iter"]) {
-      spec->solver.max_iter = Integer(s["max_iter"], "solver.max_iter");
-      if (spec->solver.max_iter < 0 || spec->solver.max_iter > 1000000)
-        throw Error(s["max_iter"], "solver.max_iter: must be in 0..1000000");
-    }
-    if (s["max_cpu_time"]) {
-      spec->solver.max_cpu_time = Number(s["max_cpu_time"], "solver.max_cpu_time");
-      if (!(spec->solver.max_cpu_time > 0.0))
-        throw Error(s["max_cpu_time"], "solver.max_cpu_time: must be positive (s)");
-    }
-    if (s["max_wall_time"]) {
-      spec->solver.max_wall_time = Number(s["max_wall_time"], "solver.max_wall_time");
-      if (!(spec->solver.max_wall_time > 0.0))
-        throw Error(s["max_wall_time"], "solver.max_wall_time: must be positive (s)");
-    }
-    if (s["print_level"]) {
-      spec->solver.print_level = Integer(s["print_level"], "solver.print_level");
-      if (spec->solver.print_level < 0 || spec->solver.print_level > 12)
-        throw Error(s["print_level"], "solver.print_level: must be in 0..12");
-    }
+    if (s["max_iter"]) spec->solver.max_iter = RangedInteger(s["max_iter"], "solver.max_iter");
+    if (s["max_cpu_time"])
+      spec->solver.max_cpu_time = RangedNumber(s["max_cpu_time"], "solver.max_cpu_time");
+    if (s["max_wall_time"])
+      spec->solver.max_wall_time = RangedNumber(s["max_wall_time"], "solver.max_wall_time");
+    if (s["print_level"])
+      spec->solver.print_level = RangedInteger(s["print_level"], "solver.print_level");
   }
 
   void ParseSource(const YAML::Node& s, ProblemSpec* spec) const {
@@ -670,20 +667,11 @@ class ProblemParser {
     if (i["nlopt_algorithm"])
       id.nlopt_algorithm = Enum(i["nlopt_algorithm"], "identify.nlopt_algorithm",
                                 solvers::NloptAlgorithmNames());
-    if (i["max_evaluations"]) {
-      id.max_evaluations = Integer(i["max_evaluations"], "identify.max_evaluations");
-      if (id.max_evaluations < 1 || id.max_evaluations > 1000000)
-        throw Error(i["max_evaluations"], "identify.max_evaluations: must be in 1..1000000");
-    }
-    if (i["max_time"]) {
-      id.max_time = Number(i["max_time"], "identify.max_time");
-      if (!(id.max_time > 0.0)) throw Error(i["max_time"], "identify.max_time: must be positive (s)");
-    }
-    if (i["path_fit_degree"]) {
-      id.path_fit_degree = Integer(i["path_fit_degree"], "identify.path_fit_degree");
-      if (id.path_fit_degree < 3 || id.path_fit_degree > 40)
-        throw Error(i["path_fit_degree"], "identify.path_fit_degree: must be in 3..40");
-    }
+    if (i["max_evaluations"])
+      id.max_evaluations = RangedInteger(i["max_evaluations"], "identify.max_evaluations");
+    if (i["max_time"]) id.max_time = RangedNumber(i["max_time"], "identify.max_time");
+    if (i["path_fit_degree"])
+      id.path_fit_degree = RangedInteger(i["path_fit_degree"], "identify.path_fit_degree");
     if (const YAML::Node w = i["initial_weights"]) {
       if (w.IsScalar()) {
         id.initial_weights = Enum(w, "identify.initial_weights", {"costs", "equal"});
@@ -717,10 +705,7 @@ class ProblemParser {
       Section(noise, "identify.noise");
       for (const char* key : {"hand_mm", "elbow_mm"}) {
         if (!noise[key]) continue;
-        const std::string where = std::string("identify.noise.") + key;
-        const double v = Number(noise[key], where);
-        if (!(v > 0.0) || v > 1000.0)
-          throw Error(noise[key], where + ": must be > 0 and <= 1000 (mm)");
+        const double v = RangedNumber(noise[key], std::string("identify.noise.") + key);
         (key[0] == 'h' ? id.noise_hand_mm : id.noise_elbow_mm) = v;
       }
       if (id.noise_hand_mm <= 0.0)
@@ -740,9 +725,7 @@ class ProblemParser {
         Section(f, "identify.free_ends");
         if (!f["tolerance"])
           throw Error(f, "identify.free_ends: needs tolerance (rad, per joint)");
-        id.free_ends_tolerance = Number(f["tolerance"], "identify.free_ends.tolerance");
-        if (!(id.free_ends_tolerance > 0.0 && id.free_ends_tolerance <= 0.5))
-          throw Error(f["tolerance"], "identify.free_ends.tolerance: must be > 0 and <= 0.5 (rad)");
+        id.free_ends_tolerance = RangedNumber(f["tolerance"], "identify.free_ends.tolerance");
       }
     }
     if (const YAML::Node p = i["prior"]) ParsePrior(p, i["noise"], *spec, &id);
@@ -789,9 +772,7 @@ class ProblemParser {
         throw Error(g["mean"], "identify.prior.gaussian.mean: must sum to 1 (on the simplex), "
                                "sums to " + std::to_string(sum));
       if (!g["sd"]) throw Error(g, "identify.prior.gaussian.sd: missing");
-      id->prior_sd = Number(g["sd"], "identify.prior.gaussian.sd");
-      if (!(id->prior_sd > 0.0) || id->prior_sd > 1e12)
-        throw Error(g["sd"], "identify.prior.gaussian.sd: must be > 0 and <= 1e12");
+      id->prior_sd = RangedNumber(g["sd"], "identify.prior.gaussian.sd");
     } else if (const YAML::Node d = p["dirichlet"]) {
       Section(d, "identify.prior.dirichlet");
       id->prior_kind = "dirichlet";
@@ -1135,10 +1116,10 @@ formulation::ReachingSpec MakeReachingSpec(const ProblemSpec& spec, models::ArmM
   // solve does not search them again.
   try {
     r.postures = formulation::ResolveReachPostures(r);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const EndpointSpec& at = what.rfind("task.start", 0) == 0 ? *spec.start : *spec.goal;
-    throw spec.ErrorAt(at.where, what);
+  } catch (const core::KeyError& e) {  // task.start or task.goal
+    throw spec.ErrorAtKey(e.key(), e.what());
+  } catch (const std::invalid_argument& e) {  // inverse kinematics' own: the goal's search
+    throw spec.ErrorAt(spec.goal->where, e.what(), ErrorCode::kBuild, "task.goal");
   }
   return r;
 }

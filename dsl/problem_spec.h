@@ -2,7 +2,8 @@
 // reads YAML or builds anything: the parser (dsl/problem_loader.h), the robot-source block
 // parser (dsl/robot_source_parser.h) and the source registry (dsl/source_registry.h) all
 // produce or read these values, so each of them includes this header rather than one another
-// (the problem_loader <-> robot_source_loader include cycle of issue 14).
+// (the problem_loader <-> robot_source_loader include cycle of issue 14). The defaults of the
+// scalar members are the schema's (dsl/problem_schema.h), written there once.
 #ifndef INVOC_DSL_PROBLEM_SPEC_H_
 #define INVOC_DSL_PROBLEM_SPEC_H_
 
@@ -14,8 +15,9 @@
 #include "core/transcription.h"
 #include "costs/cost_registry.h"
 #include "dsl/model_loader.h"
+#include "dsl/input_error.h"
+#include "dsl/problem_schema.h"
 #include "formulation/reaching_problem.h"
-#include "dsl/yaml_error.h"
 #include "problems/motion_onset.h"
 #include "problems/robot_source.h"
 #include "problems/tum_kitchen.h"
@@ -32,7 +34,7 @@ struct Location {
 struct EndpointSpec {
   std::vector<double> q;         ///< rad, active joints in model order; empty for a position
   std::vector<double> position;  ///< m, base frame; empty for joint angles
-  std::string point = "hand";
+  std::string point = DefaultString("task.start.point");
   Location where;    ///< the endpoint's map
   Location values;   ///< the q or position list
   bool is_position() const { return q.empty(); }
@@ -58,11 +60,13 @@ struct CostSpec {
 struct ExpressionConstraintSpec {
   std::string name;
   std::string expression;
-  double lower = -core::kInf, upper = core::kInf;
+  double lower = DefaultNumber("bounds.expressions.lower");
+  double upper = DefaultNumber("bounds.expressions.upper");
   /// `equal: [a, b, c]`: a vector expression equal to these, one equality per component.
   std::vector<double> equal_vector;
   double at = -1.0;             ///< ≥ 0: a point constraint at at·T (the nearest node)
-  double from = 0.0, to = 1.0;  ///< a window [from·T, to·T]
+  double from = DefaultNumber("bounds.expressions.from");  ///< a window [from·T, to·T]
+  double to = DefaultNumber("bounds.expressions.to");
   Location where;             ///< the entry's map
   Location expression_where;  ///< the expression's first character
 };
@@ -79,21 +83,24 @@ struct ColumnMapSpec {
 struct RobotSourceSpec {
   problems::RobotSourceOptions options;
   std::string weights_file;               ///< identify result.json the weights came from, or ""
-  std::string human_model = "human-arm";  ///< for the human reach (default scale)
+  std::string human_model = DefaultString("source.robot.human.model");  ///< the default scale's
   std::string base_link, tip_link, elbow_link;  ///< a URDF robot's chain and elbow link
   std::map<std::string, Location> where;  ///< option key (RobotSourceError::key) → place
 };
 
 /// The `transfer:` block: duration, controller and safety margins.
 struct TransferSpec {
-  double rate = 100.0;            ///< Hz, controller rate of the sampled reference
-  double kp = 20.0;               ///< 1/s, P gain of the simulated joint controller
-  bool free_duration = true;      ///< `duration: free` (default) or `fixed`
-  double time_weight = 5.0;       ///< w_T of the cost of time with a free T
-  double max_duration = 30.0;     ///< s
-  double velocity_margin = 0.005;  ///< the OCP's velocity bounds: limit × (1 − margin)
-  double joint_margin = 0.1;      ///< deg: the OCP's joint ranges shrunk by this at both ends
-  double settle = 1.0;            ///< s simulated after the reference has stopped
+  double rate = DefaultNumber("transfer.rate");  ///< Hz, controller rate of the sampled reference
+  double kp = DefaultNumber("transfer.kp");      ///< 1/s, P gain of the simulated joint controller
+  /// `duration: free` (default) or `fixed`
+  bool free_duration = DefaultString("transfer.duration") == "free";
+  double time_weight = DefaultNumber("transfer.time_weight");  ///< w_T of the cost of time
+  double max_duration = DefaultNumber("transfer.max_duration");  ///< s
+  /// The OCP's velocity bounds: limit × (1 − margin).
+  double velocity_margin = DefaultNumber("transfer.velocity_margin");
+  /// deg: the OCP's joint ranges shrunk by this at both ends.
+  double joint_margin = DefaultNumber("transfer.joint_margin");
+  double settle = DefaultNumber("transfer.settle");  ///< s simulated after the reference stops
   Location where;
 };
 
@@ -101,10 +108,10 @@ struct TransferSpec {
 struct SourceSpec {
   std::string kind;      ///< "tracking"
   std::string file;      ///< path resolved against the problem file's folder
-  std::string format = "csv";
+  std::string format = DefaultString("source.tracking.format");
   std::optional<ColumnMapSpec> columns;  ///< nullopt: the trajectory.csv column names
-  std::string length_unit = "m";         ///< m | cm | mm (column-mapped files)
-  std::string time_unit = "s";           ///< s | ms (column-mapped files)
+  std::string length_unit = DefaultString("source.tracking.length_unit");  ///< m | cm | mm
+  std::string time_unit = DefaultString("source.tracking.time_unit");      ///< s | ms
   double rate = 0.0;                     ///< Hz for files without a time column; 0: not given
   Location where;
   Location file_where;  ///< the `file` value
@@ -119,34 +126,34 @@ struct SourceSpec {
 
 /// The `identify:` block.
 struct IdentifySpec {
-  std::string method = "kkt";     ///< kkt | nested | nested-gradient
-  std::string distance = "path";  ///< path | time
-  bool match_elbow = false;
+  std::string method = DefaultString("identify.method");      ///< kkt | nested | nested-gradient
+  std::string distance = DefaultString("identify.distance");  ///< path | time
+  bool match_elbow = DefaultBool("identify.match_elbow");
   /// Whether the lower level keeps the file's `bounds` (an MPCC); unset: when the file has a
   /// `bounds` block. false with a `bounds` block: the limits are only checked afterwards.
   std::optional<bool> lower_level_limits;
   std::string nlopt_algorithm;    ///< "" : the method's default
-  int max_evaluations = 300;
+  int max_evaluations = DefaultInteger("identify.max_evaluations");
   double max_time = -1.0;  ///< nested methods: wall-clock limit of the outer loop (s); < 0: none
   /// "costs" (the costs' weights), "equal", or "map" (initial_weight_map, others 0).
-  std::string initial_weights = "costs";
+  std::string initial_weights = DefaultString("identify.initial_weights");
   std::map<std::string, double> initial_weight_map;
-  int path_fit_degree = 12;
+  int path_fit_degree = DefaultInteger("identify.path_fit_degree");
   Location where;
   /// Polynomial smoothing of the recording before it is compared and before start and goal are
   /// taken from it (formulation/recording_smoothing.h): degree d (0: none), rest ends.
-  int smoothing = 10;
-  bool smoothing_rest_ends = true;
+  int smoothing = DefaultInteger("identify.smoothing");
+  bool smoothing_rest_ends = DefaultBool("identify.smoothing_rest_ends");
   /// identify.single_terms: solve each candidate term alone for the single-term RMSDs (Fig. 7 of
   /// the paper, single_terms.svg); false skips those K forward solves.
-  bool single_terms = true;
+  bool single_terms = DefaultBool("identify.single_terms");
   /// identify.noise: tracker noise σ per coordinate (mm) for the weights' confidence region
   /// (pipeline/weight_uncertainty.h); 0: not given (estimated).
   double noise_hand_mm = 0.0;
   double noise_elbow_mm = 0.0;
   /// identify.trim: onset and offset found from the hand speed (problems/motion_onset.h) and the
   /// samples outside them dropped before anything else; false (the default): the whole recording.
-  bool trim = false;
+  bool trim = DefaultBool("identify.trim");
   problems::MotionOnsetOptions trim_options;
   Location trim_where;
   /// identify.free_ends: {tolerance: rad}: start and goal postures chosen by the upper level
@@ -169,7 +176,7 @@ struct SolverSpec {
   int max_iter = -1;                         ///< < 0: Ipopt's default
   double max_cpu_time = -1.0;                ///< < 0: Ipopt's default
   double max_wall_time = -1.0;               ///< s, per solve; < 0: none
-  int print_level = 0;
+  int print_level = DefaultInteger("solver.print_level");
 };
 
 /// A parsed, validated problem file. Plain values: nothing is built yet.
@@ -187,8 +194,8 @@ struct ProblemSpec {
   std::map<std::string, Location> parameter_locations;
   Location model_where;
 
-  int intervals = 50;
-  core::Scheme scheme = core::Scheme::kTrapezoidal;
+  int intervals = DefaultInteger("discretization.intervals");
+  core::Scheme scheme = core::ParseScheme(DefaultString("discretization.scheme"));
   std::optional<double> duration;  ///< s; required for solve (free: the initial T)
   /// `discretization.duration: {free: true, min, max, initial}`: T a decision variable.
   bool duration_free = false;
@@ -201,9 +208,9 @@ struct ProblemSpec {
   Location task_where;
 
   std::vector<CostSpec> costs;
-  double regularization = 1e-4;
-  bool joint_bounds = true;
-  bool velocity_bounds = true;
+  double regularization = DefaultNumber("regularization");
+  bool joint_bounds = DefaultBool("bounds.joints");
+  bool velocity_bounds = DefaultBool("bounds.velocities");
   formulation::MotionLimits limits;  ///< the rest of the `bounds` block
   std::vector<ExpressionConstraintSpec> constraint_expressions;  ///< `bounds.expressions`
   /// `initial_guess: FILE` (resolved; a trajectory.csv or a result folder holding one), or the
@@ -225,7 +232,17 @@ struct ProblemSpec {
   /// The weight of each term: as given, or 1/n for a term without one.
   std::vector<double> Weights() const;
   /// An InputError at a location of this file.
-  InputError ErrorAt(const Location& where, const std::string& message) const;
+  InputError ErrorAt(const Location& where, const std::string& message,
+                     ErrorCode code = ErrorCode::kInvalid, const std::string& key = std::string()) const;
+  /// Where the key of dotted path `key` is in this file: an endpoint's map (task.start...,
+  /// task.goal...), a cost term's key (costs.NAME...), a section's or value's place
+  /// (discretization.intervals, discretization.duration, discretization, task, bounds,
+  /// initial_guess, model, parameters.NAME, source, identify); else, and where the file does
+  /// not have the key, the file's root.
+  Location WhereOf(const std::string& key) const;
+  /// An InputError at WhereOf(key), carrying `key` (kBuild: a problem that cannot be built).
+  InputError ErrorAtKey(const std::string& key, const std::string& message,
+                        ErrorCode code = ErrorCode::kBuild) const;
 };
 
 }  // namespace invoc::dsl

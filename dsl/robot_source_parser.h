@@ -15,6 +15,7 @@
 
 #include "costs/cost_registry.h"
 #include "dsl/problem_spec.h"
+#include "dsl/yaml_error.h"
 #include "models/arm_model.h"
 #include "problems/robot_source.h"
 

@@ -43,20 +43,47 @@ std::string Lower(std::string s) {
 }
 }  // namespace
 
-InputError::InputError(std::string file, int line, int column, std::string message)
+// InputError (dsl/input_error.h) is defined here, next to its formatting: input_error.h is the
+// yaml-free declaration the layers above dsl/ include.
+const char* ErrorCodeName(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kInvalid: return "invalid";
+    case ErrorCode::kSyntax: return "syntax";
+    case ErrorCode::kUnknownKey: return "unknown-key";
+    case ErrorCode::kMissingKey: return "missing-key";
+    case ErrorCode::kBadType: return "bad-type";
+    case ErrorCode::kOutOfRange: return "out-of-range";
+    case ErrorCode::kUnknownName: return "unknown-name";
+    case ErrorCode::kBuild: return "build";
+  }
+  return "invalid";
+}
+
+InputError::InputError(std::string file, int line, int column, std::string message,
+                       ErrorCode code, std::string key)
     : std::runtime_error(Format(file, line, column, Printable(message))),
       file_(std::move(file)),
       line_(line),
       column_(column),
-      message_(Printable(message)) {}
+      message_(Printable(message)),
+      code_(code),
+      key_(std::move(key)) {}
 
-InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message) {
-  if (mark.line < 0) return InputError(file, 0, 0, message);
-  return InputError(file, mark.line + 1, mark.column + 1, message);
+InputError ErrorAt(const std::string& file, const YAML::Mark& mark, const std::string& message,
+                   ErrorCode code, const std::string& key) {
+  if (mark.line < 0) return InputError(file, 0, 0, message, code, key);
+  return InputError(file, mark.line + 1, mark.column + 1, message, code, key);
 }
 
-InputError ErrorAt(const std::string& file, const YAML::Node& node, const std::string& message) {
-  return ErrorAt(file, node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(), message);
+InputError ErrorAt(const std::string& file, const YAML::Node& node, const std::string& message,
+                   ErrorCode code, const std::string& key) {
+  return ErrorAt(file, node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(), message, code,
+                 key);
+}
+
+std::string KeyPath(const std::string& where, const std::string& key) {
+  if (where.empty() || where.find(' ') != std::string::npos) return key;
+  return key.empty() ? where : where + "." + key;
 }
 
 int EditDistance(const std::string& a, const std::string& b) {
@@ -99,7 +126,7 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& file_label
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ErrorAt(file_label, e.mark, e.msg);
+    throw ErrorAt(file_label, e.mark, e.msg, ErrorCode::kSyntax);
   }
 }
 
@@ -109,19 +136,23 @@ YAML::Node LoadYamlFile(const std::string& path) {
 
 void CheckMapKeys(const std::string& file, const YAML::Node& node, const std::string& where,
                   const std::vector<std::string>& allowed) {
-  if (!node.IsMap()) throw ErrorAt(file, node, where + ": expected a map");
+  if (!node.IsMap())
+    throw ErrorAt(file, node, where + ": expected a map", ErrorCode::kBadType, KeyPath(where, ""));
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
       throw ErrorAt(file, kv.first,
-                    "unknown key '" + key + "' in " + where + DidYouMean(key, allowed));
+                    "unknown key '" + key + "' in " + where + DidYouMean(key, allowed),
+                    ErrorCode::kUnknownKey, KeyPath(where, key));
   }
 }
 
 YAML::Node RequireKey(const std::string& file, const YAML::Node& node, const std::string& where,
                       const std::string& key) {
   YAML::Node v = node[key];
-  if (!v.IsDefined() || v.IsNull()) throw ErrorAt(file, node, where + ": missing '" + key + "'");
+  if (!v.IsDefined() || v.IsNull())
+    throw ErrorAt(file, node, where + ": missing '" + key + "'", ErrorCode::kMissingKey,
+                  KeyPath(where, key));
   return v;
 }
 

@@ -159,7 +159,7 @@ void CheckYamlText(const std::string& text, const std::string& file_label) {
     YAML::Parser parser(in);
     parser.HandleNextDocument(guard);
   } catch (const YAML::Exception& e) {
-    throw ErrorAt(file_label, e.mark, e.msg);
+    throw ErrorAt(file_label, e.mark, e.msg, ErrorCode::kSyntax);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/key_error.h"
 #include "models/inverse_kinematics.h"
 
 namespace invoc::formulation {
@@ -11,7 +12,7 @@ std::vector<double> ReachPosture(const models::ArmModel& model, const std::strin
                                  const std::vector<double>& position,
                                  const std::vector<double>& seed, const std::string& what) {
   if (position.size() != 3)
-    throw std::invalid_argument(what + ": a position needs 3 coordinates");
+    throw core::KeyError(what, what + ": a position needs 3 coordinates");
   const models::InverseKinematics ik(model, {point});
   models::IkOptions options;
   options.initial_guess = seed;
@@ -25,7 +26,7 @@ std::vector<double> ReachPosture(const models::ArmModel& model, const std::strin
                   "joint limits (closest %.1f mm away)",
                   what.c_str(), point.c_str(), position[0], position[1], position[2],
                   model.name.c_str(), 1e3 * r.rms_error);
-    throw std::invalid_argument(buf);
+    throw core::KeyError(what, buf);
   }
   return r.q;
 }

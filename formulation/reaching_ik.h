@@ -11,8 +11,8 @@ namespace invoc::formulation {
 
 /// Joint angles (within the model's limits) that put `point` at `position` (m, base frame),
 /// found by inverse kinematics from `seed` (models/inverse_kinematics.h). Deterministic for equal
-/// inputs. Throws std::invalid_argument, naming `what` (e.g. "task.goal"), when the position is
-/// out of reach by more than 0.1 mm.
+/// inputs. Throws core::KeyError with key `what` (e.g. "task.goal"), naming it in the message,
+/// when the position is out of reach by more than 0.1 mm.
 std::vector<double> ReachPosture(const models::ArmModel& model, const std::string& point,
                                  const std::vector<double>& position,
                                  const std::vector<double>& seed, const std::string& what);

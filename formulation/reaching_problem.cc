@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/key_error.h"
 #include "formulation/motion_resample.h"
 #include "formulation/reaching_ik.h"
 #include "models/dynamics.h"
@@ -112,10 +113,17 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     if (!info) {
       std::string known;
       for (const auto& name : registry.Names()) known += (known.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("unknown cost term '" + t.name + "'; known terms: " + known);
+      throw core::KeyError("costs." + t.name,
+                           "unknown cost term '" + t.name + "'; known terms: " + known);
     }
     ocp.term_names.push_back(t.name);
-    ocp.terms.push_back(info->integrand(arm, t.options));
+    try {  // a term's options that do not fit the model are that term's error
+      ocp.terms.push_back(info->integrand(arm, t.options));
+    } catch (const core::KeyError&) {
+      throw;
+    } catch (const std::invalid_argument& e) {
+      throw core::KeyError("costs." + t.name, e.what());
+    }
     ocp.weights.push_back(t.weight);
   }
 
@@ -193,8 +201,8 @@ ReachingProblem::ReachingProblem(const ReachingSpec& spec, const costs::CostRegi
     double ref = spec_.terms[i].reference ? *spec_.terms[i].reference : integrals[i];
     if (!(ref > 0.0) || !std::isfinite(ref)) {
       if (spec_.terms[i].reference)
-        throw std::invalid_argument("cost term " + spec_.terms[i].name +
-                                    ": reference must be positive");
+        throw core::KeyError("costs." + spec_.terms[i].name,
+                             "cost term " + spec_.terms[i].name + ": reference must be positive");
       // The term vanishes on the reference motion (a planar jerk of a vertical reach, say):
       // fall back to the unnormalised term rather than dividing by zero.
       ref = 1.0;
@@ -368,13 +376,13 @@ ReachPostures ResolveReachPostures(const ReachingSpec& spec) {
       const auto names = spec.model.ActiveJointNames();
       for (std::size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
       os << "), got " << e.q.size();
-      throw std::invalid_argument(os.str());
+      throw core::KeyError(which, os.str());
     }
   };
   auto check_position = [&](const Endpoint& e, const char* which) {
     if (e.position.size() != 3)
-      throw std::invalid_argument(std::string(which) + ": a position needs 3 coordinates, got " +
-                                  std::to_string(e.position.size()));
+      throw core::KeyError(which, std::string(which) + ": a position needs 3 coordinates, got " +
+                                      std::to_string(e.position.size()));
   };
   std::vector<double> neutral(n, 0.0);
   const auto lower = spec.model.LowerLimits(), upper = spec.model.UpperLimits();

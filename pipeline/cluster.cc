@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 
 namespace invoc::pipeline {
 namespace {

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "dsl/problem_loader.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "solvers/solve_status.h"
 
 namespace invoc::pipeline {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/key_error.h"
 #include "dsl/plausibility.h"
 #include "solvers/solve_status.h"
 
@@ -36,13 +37,10 @@ std::string StageDetail(const dsl::ProblemSpec& spec, const formulation::Reachin
 
 }  // namespace
 
-dsl::InputError LocateBuildError(const dsl::ProblemSpec& spec, const std::string& what) {
-  auto starts = [&](const std::string& p) { return what.compare(0, p.size(), p) == 0; };
-  if (starts("task.goal") && spec.goal) return spec.ErrorAt(spec.goal->where, what);
-  if (starts("task.start") && spec.start) return spec.ErrorAt(spec.start->where, what);
-  for (const dsl::CostSpec& c : spec.costs)
-    if (what.find(c.name) != std::string::npos) return spec.ErrorAt(c.where, what);
-  return spec.ErrorAt(spec.root_where, what);
+dsl::InputError LocateBuildError(const dsl::ProblemSpec& spec, const std::invalid_argument& e) {
+  if (const auto* keyed = dynamic_cast<const core::KeyError*>(&e))
+    return spec.ErrorAtKey(keyed->key(), e.what());
+  return spec.ErrorAt(spec.root_where, e.what(), dsl::ErrorCode::kBuild);
 }
 
 SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec& reaching,
@@ -53,7 +51,7 @@ SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec&
   try {
     problem = std::make_unique<formulation::ReachingProblem>(reaching);
   } catch (const std::invalid_argument& e) {
-    throw LocateBuildError(spec, e.what());
+    throw LocateBuildError(spec, e);
   }
   SolveResult result;
   result.timing.setup_s = Seconds(t_setup, Clock::now());

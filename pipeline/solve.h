@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -79,10 +80,11 @@ struct SolveResult {
 SolveResult Solve(const dsl::ProblemSpec& spec, const formulation::ReachingSpec& reaching,
                   const SolveOptions& options = {}, Observer& observer = SilentObserver());
 
-/// A std::invalid_argument of formulation::ReachingProblem as a dsl::InputError at the part of
-/// `spec` it concerns (task.goal, task.start, a cost term, else the file's root). Matches the
-/// message's text — until dsl/ carries structured errors (issue 14).
-dsl::InputError LocateBuildError(const dsl::ProblemSpec& spec, const std::string& what);
+/// A std::invalid_argument of formulation::ReachingProblem as a dsl::InputError (code kBuild,
+/// the same message) at the part of `spec` it concerns: a core::KeyError's key where the file
+/// has it (ProblemSpec::WhereOf: task.start, task.goal, costs.NAME, ...), any other error at the
+/// file's root.
+dsl::InputError LocateBuildError(const dsl::ProblemSpec& spec, const std::invalid_argument& e);
 
 }  // namespace invoc::pipeline
 

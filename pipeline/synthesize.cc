@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "solvers/ipopt_solver.h"
 
 namespace invoc::pipeline {

@@ -8,7 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "dsl/problem_loader.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "problems/csv_reader.h"
 #include "python/common.h"
 

@@ -4,7 +4,7 @@ invoc_test_executable(dsl_model_tests
 
 # Problem files (dsl/problem_loader.h) and docs/dsl.md against the registries.
 invoc_test_executable(dsl_problem_tests
-  SOURCES problem_loader_test.cc docs_test.cc source_registry_test.cc
+  SOURCES problem_loader_test.cc docs_test.cc source_registry_test.cc problem_schema_test.cc
   LIBS invoc::dsl)
 
 # `invoc model BAD.yaml` reports FILE:LINE:COL on stderr and exits 2 (docs/cli.md, "Contracts").

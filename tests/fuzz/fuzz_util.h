@@ -16,7 +16,7 @@
 #include <fstream>
 #include <string>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "problems/csv_reader.h"
 
 namespace invoc::fuzz {

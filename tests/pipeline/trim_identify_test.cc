@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "pipeline/identify.h"
 #include "pipeline/identify_input.h"
 #include "problems/trajectory_csv.h"

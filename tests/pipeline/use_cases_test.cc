@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/key_error.h"
 #include "dsl/problem_loader.h"
 #include "dsl/source_loader.h"
 #include "dsl/yaml_error.h"
@@ -93,14 +95,16 @@ TEST(PipelineSolve, AnUnreachableGoalIsALocatedInputError) {
 TEST(PipelineSolve, LocateBuildErrorPlacesAMessageAtItsKey) {
   const LoadedProblem l = LoadForwardProblem(SourcePath("examples/planar-reach.yaml"));
   ASSERT_TRUE(l.spec.goal.has_value());
-  const dsl::InputError at_goal = LocateBuildError(l.spec, "task.goal: out of reach");
+  const dsl::InputError at_goal =
+      LocateBuildError(l.spec, core::KeyError("task.goal", "task.goal: out of reach"));
   const dsl::InputError goal = l.spec.ErrorAt(l.spec.goal->where, "");
   const dsl::InputError root = l.spec.ErrorAt(l.spec.root_where, "");
   ASSERT_NE(goal.line(), root.line());  // the goal's map is not the file's first line
   EXPECT_EQ(at_goal.line(), goal.line());
   EXPECT_EQ(at_goal.column(), goal.column());
   EXPECT_EQ(at_goal.message(), "task.goal: out of reach");
-  const dsl::InputError at_root = LocateBuildError(l.spec, "something else");
+  const dsl::InputError at_root =
+      LocateBuildError(l.spec, std::invalid_argument("something else"));
   EXPECT_EQ(at_root.line(), root.line());
   EXPECT_EQ(at_root.message(), "something else");
 }

@@ -4,7 +4,7 @@
 // 1 mm given in the file; 30 replicas of the identified motion with fresh noise identified again.
 #include "pipeline/weight_bootstrap.h"
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 
 namespace invoc::dsl {
 namespace {

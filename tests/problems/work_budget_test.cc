@@ -27,7 +27,7 @@
 #include "dsl/model_loader.h"
 #include "dsl/problem_loader.h"
 #include "dsl/source_loader.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "problems/clustering.h"
 #include "problems/dtw.h"
 #include "problems/robot_execution.h"
