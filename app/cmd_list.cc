@@ -15,6 +15,7 @@
 #include "dsl/problem_loader.h"
 #include "dsl/source_registry.h"
 #include "pipeline/method_registry.h"
+#include "pipeline/model_query.h"
 
 namespace invoc::app {
 namespace {
@@ -83,20 +84,9 @@ struct ListOptions {
   std::string file;  ///< for `symbols`
 };
 
-/// A problem file's model (with its parameter overrides), else a model's name or file.
-models::ArmModel ModelOf(const std::string& file) {
-  const std::string ext = file.size() > 5 ? file.substr(file.size() - 5) : "";
-  if (ext == ".yaml" || (file.size() > 4 && file.substr(file.size() - 4) == ".yml")) {
-    const YAML::Node root = dsl::LoadYamlFile(file);
-    if (root.IsMap() && root["costs"])
-      return dsl::LoadProblemModel(dsl::LoadProblemFile(file));
-  }
-  return dsl::LoadModel(file);
-}
-
 int PrintSymbols(const std::string& file) {
   if (file.empty()) throw std::invalid_argument("list symbols: give a problem file or a model");
-  const models::ArmModel model = ModelOf(file);
+  const models::ArmModel model = pipeline::ModelOfFile(file);
   std::cout << "symbols of expressions (costs: NAME: {expression}, bounds.expressions) for model "
             << model.name << "\n";
   for (const dsl::NodeSymbolInfo& s : dsl::ListNodeSymbols(model)) {
