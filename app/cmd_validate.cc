@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/command.h"
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 #include "pipeline/validate.h"
 #include "problems/csv_reader.h"
 

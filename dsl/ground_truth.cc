@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dsl/yaml_error.h"
+#include "dsl/input_error.h"
 
 namespace invoc::dsl {
 
