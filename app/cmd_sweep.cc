@@ -228,10 +228,7 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   if (writer) {
     folder = OpenOutputFolder("sweep", out, InputFilesOf(input.spec),
                               {"results.jsonl", "result.json", "weights.svg", "report.html"});
-    if (!folder) {
-      if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
-      return kExitBadInput;
-    }
+    if (!folder) return kExitBadInput;
   }
   pipeline::SweepOptions sweep;
   sweep.workers = opts.jobs > 0 ? opts.jobs
@@ -254,16 +251,12 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     std::unique_ptr<solvers::SweepJournalWriter> journal;
     if (writer) {
       journal = OpenJournal(opts, input, plan, out, mpi);
-      if (!journal) {
-        if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
-        return kExitBadInput;
-      }
+      if (!journal) return kExitBadInput;
       sweep.finished = journal->runs();
     }
     SweepPrinter printer(opts.quiet, journal.get());
     result = pipeline::Sweep(input, plan.starts, sweep, printer);
-    // MPI ranks ≠ 0 write nothing; rank 0's refusal is their exit status too.
-    if (!result.root) return result.refused_status != 0 ? result.refused_status : kExitSuccess;
+    if (!result.root) return kExitSuccess;  // MPI ranks ≠ 0 write nothing
     if (!opts.quiet && printer.tty()) std::fprintf(stderr, "\n");
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";
