@@ -1,7 +1,9 @@
 // The MA27-compatible LDLᵀ plug-in (solvers/hsl_ldl, docs/linear_solvers.md) against MUMPS on
 // B1-inverse (docs/benchmarks.md): planar arm, recording at N = 50 (w = 0.5, 0.3, 0.2), the
-// identification from equal weights at N = 25, 50, 100 with the KKT single-level method, tol 1e-8.
-// Both solves (lower level and KKT NLP) use the solver named; MUMPS with invoc's defaults.
+// identification from equal weights at N = 25, 50, 100 with the KKT single-level method, tol 1e-8;
+// and B2-inverse (human arm, recording at N = 40, w = 0.25, 0.45, 0.30) at N = 40. Both solves
+// (lower level and KKT NLP) use the solver named: MUMPS with invoc's defaults (SCOTCH ordering),
+// MUMPS with AMD (mumps_pivot_order 0, the plug-in's ordering), the plug-in.
 //
 // Prints per solver: iterations (lower level, KKT NLP), status, the median over 5 runs of Ipopt's
 // own timing split summed over both solves (solvers/ipopt_statistics.h, wall ms): overall,
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/bench_specs.h"
@@ -28,16 +31,19 @@ namespace {
 
 using namespace invoc;
 
+/// "mumps", "mumps-amd" or "ma27".
 solvers::IpoptSolverOptions Options(const std::string& linear_solver) {
   solvers::IpoptSolverOptions o;
   o.ipopt["tol"] = "1e-8";
-  o.ipopt["linear_solver"] = linear_solver;
+  o.ipopt["linear_solver"] = linear_solver == "ma27" ? "ma27" : "mumps";
+  if (linear_solver == "mumps-amd") o.ipopt["mumps_pivot_order"] = "0";
   o.max_iter = 500;
   return o;
 }
 
-models::Recording Data() {
-  formulation::ReachingProblem fwd(bench::B1Spec(50, {0.5, 0.3, 0.2}));
+models::Recording Data(bool b2) {
+  formulation::ReachingProblem fwd(b2 ? bench::B2Spec(40, {0.25, 0.45, 0.30})
+                                      : bench::B1Spec(50, {0.5, 0.3, 0.2}));
   const auto r = solvers::IpoptSolver(Options("mumps")).Solve(fwd.transcription().nlp());
   const formulation::Motion m = fwd.Extract(r.x.data());
   models::Recording rec;
@@ -53,9 +59,10 @@ struct Run {
   solvers::IpoptSolveStatistics t;
 };
 
-Run Identify(const models::Recording& data, int n, const std::string& linear_solver) {
+Run Identify(const models::Recording& data, bool b2, int n, const std::string& linear_solver) {
   formulation::IdentifySpec spec;
-  spec.llp = bench::B1Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  spec.llp = b2 ? bench::B2Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3})
+                : bench::B1Spec(n, {1.0 / 3, 1.0 / 3, 1.0 / 3});
   spec.data = data;
   spec.distance = formulation::Distance::kTime;
   formulation::IdentifyProblem problem(spec);
@@ -89,23 +96,24 @@ int main() {
   if (!plugin)
     std::printf("ma27 not available: Ipopt's loader did not find libhsl.so (run with "
                 "LD_LIBRARY_PATH=<build>/solvers/hsl_ldl); MUMPS only.\n");
-  const models::Recording data = Data();
-  std::vector<std::string> solvers_run = {"mumps"};
+  const models::Recording data[2] = {Data(false), Data(true)};
+  std::vector<std::string> solvers_run = {"mumps", "mumps-amd"};
   if (plugin) solvers_run.push_back("ma27");
   constexpr int kRuns = 5;
-  std::printf("B1-inverse, KKT method, both solves with the linear solver named; wall ms, median "
+  std::printf("B1-/B2-inverse, KKT method, both solves with the linear solver named; wall ms, median "
               "of %d runs, summed over the lower level and the KKT NLP\n",
               kRuns);
-  std::printf("%4s %-14s %6s %6s %-8s %8s %8s %8s %8s %8s %8s  %s\n", "N", "solver", "it_LL",
+  std::printf("%-3s %4s %-14s %6s %6s %-8s %8s %8s %8s %8s %8s %8s  %s\n", "", "N", "solver", "it_LL",
               "it_KKT", "status", "overall", "init", "symbol", "numeric", "solve", "funcs",
               "weights (max |Δw| to MUMPS)");
-  for (int n : {25, 50, 100}) {
+  const std::pair<bool, int> cases[] = {{false, 25}, {false, 50}, {false, 100}, {true, 40}};
+  for (const auto& [b2, n] : cases) {
     std::vector<double> w_mumps;
     for (const std::string& s : solvers_run) {
       std::vector<double> overall, init, symbolic, numeric, backsolve, functions;
       Run run;
       for (int k = 0; k < kRuns; ++k) {
-        run = Identify(data, n, s);
+        run = Identify(data[b2], b2, n, s);
         overall.push_back(1e3 * run.t.overall_wall_s);
         init.push_back(1e3 * run.t.initialize_wall_s);
         symbolic.push_back(1e3 * run.t.symbolic_wall_s);
@@ -117,8 +125,8 @@ int main() {
       double dw = 0.0;
       for (size_t i = 0; i < run.w.size() && i < w_mumps.size(); ++i)
         dw = std::max(dw, std::abs(run.w[i] - w_mumps[i]));
-      std::printf("%4d %-14s %6d %6d %-8s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  ", n,
-                  s == "ma27" ? "ma27 (plug-in)" : "mumps", run.lower_iterations, run.iterations,
+      std::printf("%-3s %4d %-14s %6d %6d %-8s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  ",
+                  b2 ? "B2" : "B1", n, s == "ma27" ? "ma27 (plug-in)" : s.c_str(), run.lower_iterations, run.iterations,
                   run.status.c_str(), Median(overall), Median(init), Median(symbolic),
                   Median(numeric), Median(backsolve), Median(functions));
       for (double w : run.w) std::printf("%.6f ", w);
