@@ -228,7 +228,10 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
   if (writer) {
     folder = OpenOutputFolder("sweep", out, InputFilesOf(input.spec),
                               {"results.jsonl", "result.json", "weights.svg", "report.html"});
-    if (!folder) return kExitBadInput;
+    if (!folder) {
+      if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
+      return kExitBadInput;
+    }
   }
   pipeline::SweepOptions sweep;
   sweep.workers = opts.jobs > 0 ? opts.jobs
@@ -251,12 +254,16 @@ int RunSweepCommand(const SweepCommandOptions& opts) {
     std::unique_ptr<solvers::SweepJournalWriter> journal;
     if (writer) {
       journal = OpenJournal(opts, input, plan, out, mpi);
-      if (!journal) return kExitBadInput;
+      if (!journal) {
+        if (mpi) solvers::RefuseSweepMpi(kExitBadInput);  // the other ranks wait in the sweep
+        return kExitBadInput;
+      }
       sweep.finished = journal->runs();
     }
     SweepPrinter printer(opts.quiet, journal.get());
     result = pipeline::Sweep(input, plan.starts, sweep, printer);
-    if (!result.root) return kExitSuccess;  // MPI ranks ≠ 0 write nothing
+    // MPI ranks ≠ 0 write nothing; rank 0's refusal is their exit status too.
+    if (!result.root) return result.refused_status != 0 ? result.refused_status : kExitSuccess;
     if (!opts.quiet && printer.tty()) std::fprintf(stderr, "\n");
   } catch (const dsl::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -196,6 +196,7 @@ SweepResult Sweep(const IdentifyInput& input, const std::vector<std::vector<doub
                                                     : solvers::RunSweep(starts, factory, sopts);
   if (!outcome.root) {  // MPI ranks ≠ 0: the coordinator has the results
     result.root = false;
+    result.refused_status = outcome.refused_status;
     return result;
   }
   // Under MPI, rank 0 only hands out runs and builds no problem: build one worker here (set-up

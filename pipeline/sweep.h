@@ -75,7 +75,10 @@ struct SweepResult {
   /// "S of D runs solved, K distinct solutions[; interrupted by SIGINT][; the sweep is
   /// incomplete (--resume continues it)]".
   std::string message;
-  bool root = true;  ///< false on MPI ranks other than 0: nothing else is set
+  bool root = true;  ///< false on MPI ranks other than 0: nothing else is set but
+  /// refused_status: rank 0 refused the sweep before it began (solvers::RefuseSweepMpi), the
+  /// exit status every rank takes (0: not refused).
+  int refused_status = 0;
   std::vector<std::string> terms;            ///< the weights' cost terms
   std::vector<solvers::SweepRun> runs;       ///< every finished run (resumed too), by index
   std::vector<solvers::SweepSolution> solutions;  ///< distinct local solutions, best first

@@ -1028,6 +1028,15 @@ SweepOutcome RunSweepMpi(const std::vector<std::vector<double>>& starts,
   if (!error.empty()) throw std::runtime_error(error);
   return outcome;
 }
+
+void RefuseSweepMpi(int status) {
+  void* plugin = dlopen(INVOC_SWEEP_MPI_PLUGIN, RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+  if (!plugin)
+    throw std::runtime_error(std::string("cannot load the MPI sweep plugin: ") + dlerror());
+  const auto entry = reinterpret_cast<void (*)(int)>(dlsym(plugin, "invoc_sweep_mpi_refuse"));
+  if (!entry) throw std::runtime_error(std::string("MPI sweep plugin: ") + dlerror());
+  entry(status);
+}
 #else
 bool SweepMpiBuilt() { return false; }
 
@@ -1035,6 +1044,8 @@ SweepOutcome RunSweepMpi(const std::vector<std::vector<double>>&, const SweepWor
                          const SweepOptions&) {
   throw std::runtime_error("this invoc was built without MPI (INVOC_WITH_MPI, libopenmpi-dev)");
 }
+
+void RefuseSweepMpi(int) {}
 #endif
 
 }  // namespace invoc::solvers

@@ -151,6 +151,9 @@ struct SweepOutcome {
   int interrupt_signal = 0;
   int retried = 0;             ///< crashed runs given another attempt in this session
   bool root = true;            ///< false on MPI ranks other than 0 (they write nothing)
+  /// MPI ranks other than 0: rank 0 refused the sweep before it began (RefuseSweepMpi) with this
+  /// exit status, and nothing ran; 0 otherwise.
+  int refused_status = 0;
   int workers = 1;
   double wall_s = 0.0;
 };
@@ -207,6 +210,14 @@ bool SweepMpiLaunched();
 /// is not built.
 SweepOutcome RunSweepMpi(const std::vector<std::vector<double>>& starts,
                          const SweepWorkerFactory& factory, const SweepOptions& options);
+/// Rank 0's side of a sweep it refuses before it begins (its output folder or journal, checked
+/// on rank 0 alone), in place of RunSweepMpi: every rank still passes MPI_Init and MPI_Finalize
+/// — a rank that exits without them makes Open MPI kill the job, other launchers hang — and
+/// the other ranks' RunSweepMpi return at once with refused_status = `status` (> 0), running
+/// nothing, so that every rank exits with it; rank 0 alone says why. The first thing every
+/// RunSweepMpi does is that word from rank 0 (an MPI_Bcast of 0, or of the refusal's status).
+/// Does nothing without MPI or with one rank.
+void RefuseSweepMpi(int status);
 
 /// Distinct local solutions: successful runs grouped by their final weights (greedy, runs taken
 /// in order of objective then index; a run joins the first cluster whose first member is within

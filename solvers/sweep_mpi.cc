@@ -93,22 +93,38 @@ void Work(const std::vector<std::vector<double>>& starts, const SweepWorkerFacto
   }
 }
 
+/// MPI_Init unless done; the number of ranks.
+int InitMpi() {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
 }  // namespace
 
 bool SweepMpiBuilt() { return true; }
 
 SweepOutcome RunSweepMpi(const std::vector<std::vector<double>>& starts,
                          const SweepWorkerFactory& factory, const SweepOptions& options) {
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) MPI_Init(nullptr, nullptr);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const int size = InitMpi();
   SweepOutcome outcome;
   if (size < 2) {
     MPI_Finalize();
     return RunSweep(starts, factory, options);  // one rank: the threaded sweep
+  }
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  // Rank 0's word first (RefuseSweepMpi): 0 to go, else the status of its refusal.
+  int refused = 0;
+  MPI_Bcast(&refused, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (refused != 0) {
+    MPI_Finalize();
+    outcome.root = false;
+    outcome.refused_status = refused;
+    return outcome;
   }
   try {
     if (rank == 0) {
@@ -126,6 +142,12 @@ SweepOutcome RunSweepMpi(const std::vector<std::vector<double>>& starts,
   return outcome;
 }
 
+void RefuseSweepMpi(int status) {
+  // Rank 0's word to the others waiting in RunSweepMpi's first MPI_Bcast.
+  if (InitMpi() >= 2) MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Finalize();
+}
+
 }  // namespace invoc::solvers
 
 /// The plugin's entry point (dlsym'd by solvers/sweep.cc): RunSweepMpi, with an exception's
@@ -140,4 +162,9 @@ extern "C" __attribute__((visibility("default"))) void invoc_sweep_mpi_run(
   } catch (const std::exception& e) {
     *error = e.what();
   }
+}
+
+/// The refusal's entry point (dlsym'd by solvers/sweep.cc): RefuseSweepMpi.
+extern "C" __attribute__((visibility("default"))) void invoc_sweep_mpi_refuse(int status) {
+  invoc::solvers::RefuseSweepMpi(status);
 }

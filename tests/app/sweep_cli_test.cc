@@ -232,6 +232,44 @@ TEST_F(SweepCli, MpiRanksGiveTheThreadedResults) {
 #endif
 }
 
+TEST_F(SweepCli, MpiRanksAllEndWithRankZerosRefusalSaidOnce) {
+#ifndef INVOC_TEST_MPIEXEC
+  GTEST_SKIP() << "MPI is not built (INVOC_WITH_MPI, libopenmpi-dev): the MPI sweep is skipped";
+#else
+  // A folder with finished runs (2 runs, 1 worker), then mpirun without --resume/--overwrite:
+  // rank 0 refuses the journal. Every rank passes MPI_Init and MPI_Finalize (solvers::
+  // RefuseSweepMpi) and exits with status 2 by itself; the reason is said once, by rank 0.
+  // Open MPI is told not to abort the job at rank 0's non-zero exit (as a launcher that does not
+  // would): before the fix rank 1 then waited for rank 0 for ever (timeout's 124 here). Each
+  // rank's own status is written by a wrapper beside the journal.
+  const fs::path out = *root_ / "mpi-refused";
+  const CliRun first = Shell(
+      InvocCommand("sweep \"" + kFile + "\" --inits 2 -j 1 -q --out \"" + out.string() + "\""),
+      *root_);
+  ASSERT_LE(first.status, 1) << first.err;
+  const std::string journal = Slurp(out / "results.jsonl");
+  const fs::path wrapper = *root_ / "rank-status.sh";
+  std::ofstream(wrapper) << "#!/bin/sh\n\"$@\"; s=$?; echo $s > \"" << out.string()
+                         << "/rank_${OMPI_COMM_WORLD_RANK}.status\"; exit $s\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  const CliRun r = Shell(
+      "timeout 120 " + std::string(INVOC_TEST_MPIEXEC) +
+          " --allow-run-as-root --oversubscribe --mca orte_abort_on_non_zero_status 0 -np 2 " +
+          wrapper.string() + " " +
+          InvocCommand("sweep \"" + kFile + "\" --inits 2 --out \"" + out.string() + "\""),
+      *root_);
+  // (mpirun's own status is 0 with orte_abort_on_non_zero_status off: the ranks' are the ones.)
+  EXPECT_EQ(r.status, 0) << r.err << r.out;
+  for (const char* rank : {"0", "1"})
+    EXPECT_EQ(Slurp(out / (std::string("rank_") + rank + ".status")), "2\n") << "rank " << rank;
+  const std::string said = "holds 2 runs of an earlier sweep";
+  const auto at = r.err.find(said);
+  EXPECT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(said, at + 1), std::string::npos) << "said twice: " << r.err;
+  EXPECT_EQ(Slurp(out / "results.jsonl"), journal);  // nothing was changed
+#endif
+}
+
 /// kFile with its identify.method replaced, in `dir` beside a copy of its recording.
 fs::path WithMethod(const fs::path& dir, const std::string& method) {
   const std::string data = std::string(INVOC_SOURCE_DIR) + "/tests/data/sweep/";
