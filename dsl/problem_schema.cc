@@ -335,15 +335,15 @@ const std::vector<SchemaKey>& ProblemSchema() {
        "free: T a variable of the one solve, in [discretization.duration's min, max] or [0.1 s, "
        "max_duration], costed by time_weight; fixed: T = discretization.duration or the human's"}.String("free"),
       SchemaKey{"transfer.time_weight", "number", "",
-       "weight w_T of the cost of time w_T T / T0 added to the file's terms with a free T, >= 0"}.Number(5),
+       "weight w_T of the cost of time w_T T / T0 added to the file's terms with a free T, >= 0"}.Number(5).In(0.0, 1e6, "must be in [0, 1e6]"),
       {"transfer.duration_factor", "number", "",
        "no longer used (the duration search gave way to one solve, issue 20): an error"},
       SchemaKey{"transfer.max_duration", "number", "", "longest duration allowed (s), > 0 and <= 3600"}.Number(30),
       SchemaKey{"transfer.velocity_margin", "number", "",
        "the OCP's velocity bounds are the limits x (1 - margin), in [0, 1): room for the sampled "
-       "output between the nodes"}.Number(0.005),
+       "output between the nodes"}.Number(0.005).In(0.0, 1.0, "must be in [0, 1)", false, true),
       SchemaKey{"transfer.joint_margin", "number", "",
-       "deg: the OCP's joint ranges are the model's shrunk by this at both ends, >= 0"}.Number(0.1),
+       "deg: the OCP's joint ranges are the model's shrunk by this at both ends, >= 0"}.Number(0.1).In(0.0, core::kInf, "must be >= 0 (deg)"),
       SchemaKey{"transfer.settle", "number", "", "s simulated after the reference has stopped, 0..3600"}.Number(1),
   };
   return schema;

@@ -276,24 +276,21 @@ TransferSpec ParseTransferBlock(const std::string& file, const YAML::Node& node)
       throw r.Error(node["duration"], "transfer.duration: expected free or fixed");
     t.free_duration = node["duration"].Scalar() == "free";
   }
-  if (node["time_weight"]) {
-    t.time_weight = r.Number(node["time_weight"], "transfer.time_weight");
-    if (!(t.time_weight >= 0.0) || t.time_weight > 1e6)
-      throw r.Error(node["time_weight"], "transfer.time_weight: must be in [0, 1e6]");
-  }
+  // A number inside its schema range (dsl/problem_schema.cc), else the range's message.
+  auto ranged = [&](const char* key) {
+    const std::string path = std::string("transfer.") + key;
+    const double v = r.Number(node[key], path);
+    const SchemaRange& range = RangeOf(path);
+    if (!range.Contains(v))
+      throw ErrorAt(file, node[key], path + ": " + range.message, ErrorCode::kOutOfRange, path);
+    return v;
+  };
+  if (node["time_weight"]) t.time_weight = ranged("time_weight");
   if (node["max_duration"])
     t.max_duration = at_most(
         "max_duration", r.Positive(node["max_duration"], "transfer.max_duration"), 3600, "s");
-  if (node["velocity_margin"]) {
-    t.velocity_margin = r.Number(node["velocity_margin"], "transfer.velocity_margin");
-    if (t.velocity_margin < 0 || t.velocity_margin >= 1)
-      throw r.Error(node["velocity_margin"], "transfer.velocity_margin: must be in [0, 1)");
-  }
-  if (node["joint_margin"]) {
-    t.joint_margin = r.Number(node["joint_margin"], "transfer.joint_margin");
-    if (t.joint_margin < 0)
-      throw r.Error(node["joint_margin"], "transfer.joint_margin: must be >= 0 (deg)");
-  }
+  if (node["velocity_margin"]) t.velocity_margin = ranged("velocity_margin");
+  if (node["joint_margin"]) t.joint_margin = ranged("joint_margin");
   if (node["settle"]) {
     t.settle = r.Number(node["settle"], "transfer.settle");
     if (t.settle < 0) throw r.Error(node["settle"], "transfer.settle: must be >= 0 (s)");

@@ -204,6 +204,8 @@ TEST(ProblemSchema, TheParsersRangesAreTheTables) {
       {"regularization", "0", "-1e-12"},               {"solver.print_level", "12", "13"},
       {"solver.max_iter", "0", "-1"},                  {"solver.max_cpu_time", "1e-9", "0"},
       {"identify.path_fit_degree", "40", "41"},        {"identify.max_evaluations", "1", "0"},
+      {"transfer.time_weight", "1e6", "1.000001e6"},   {"transfer.velocity_margin", "0", "1"},
+      {"transfer.joint_margin", "0", "-1e-12"},
   };
   for (const Case& c : cases) {
     const std::string section = c.path.substr(0, c.path.find('.'));
