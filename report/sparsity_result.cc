@@ -314,7 +314,8 @@ std::vector<std::pair<std::string, std::string>> SparsitySpyPlots(
     const pipeline::SparsityResult& result, const std::string& label) {
   std::vector<std::pair<std::string, std::string>> svgs;
   for (const pipeline::SparsityCaseResult& c : result.cases)
-    for (const auto& [r, spy] : {std::pair(&c.forward, &c.forward_spy), std::pair(&c.kkt, &c.kkt_spy)})
+    for (const auto& [r, spy] :
+         {std::pair(&c.forward, &c.forward_spy), std::pair(&c.kkt, &c.kkt_spy)})
       svgs.emplace_back("spy_" + r->name + "_" + CaseLabel(c.c) + ".svg",
                         SpySvg(*r, *spy, label + ": " + r->name + " NLP, N = " +
                                              std::to_string(c.c.intervals) + ", " +

@@ -10,9 +10,10 @@ invoc_test_executable(pipeline_sweep_test
   SOURCES sweep_test.cc
   LIBS invoc::pipeline)
 
-# Solve, cluster and sparsity in-process: result structs and observer events (use_cases_test.cc).
+# Solve, cluster and sparsity in-process: result structs and observer events (use_cases_test.cc);
+# the plans before a solve, --vary's cases and a sweep's starts and identity (plans_test.cc).
 invoc_test_executable(pipeline_use_cases_test
-  SOURCES use_cases_test.cc
+  SOURCES use_cases_test.cc plans_test.cc
   LIBS invoc::pipeline)
 
 # The linearised confidence region of the weights (weight_uncertainty.h): coverage of the hidden
