@@ -223,7 +223,8 @@ TEST(NodeExpression, KktOfTermsAtATimePassesTheDerivativeCheck) {
 TEST(NodeExpression, ATermAtTheFinalTimeDrivesTheHandToItsTarget) {
   // The goal fixes the elbow's position only (q.shoulder = 0.9 at rest): the final elbow angle,
   // hence the hand, is free. A term at the final time, the squared distance of the hand to the
-  // point forward kinematics gives for q = (0.9, 1.2), with reference 1e-8 m^2, brings it there:
+  // point forward kinematics gives for q = (0.9, 1.2), with reference 1e-8 m^2, brings it there
+  // (w d^2 / 1e-8 against costs of order 1 leaves d far below 1e-6 m):
   // checked by forward kinematics of the solved final joints, and against the solve without it.
   const models::ArmModel model = LoadModel("planar-2link");
   const models::ArmFunctions fk(model);
@@ -254,8 +255,10 @@ TEST(NodeExpression, ATermAtTheFinalTimeDrivesTheHandToItsTarget) {
   const double free_error = final_hand_error(kBuiltin);
   const double driven = final_hand_error(std::string(kBuiltin) + "  reach: {expression: '" +
                                          target + "', at: 1, weight: 1, reference: 1.0e-8}\n");
+  std::printf("final hand error: %.3g m free, %.3g m with the term at the final time\n",
+              free_error, driven);
   EXPECT_GT(free_error, 0.01);  // without the term the hand ends elsewhere
-  EXPECT_LT(driven, 1e-4) << "free " << free_error;
+  EXPECT_LT(driven, 1e-6) << "free " << free_error;  // measured 9e-9 m
 }
 
 TEST(NodeExpression, ATermAtATimeJoinsTheCandidateSetOfAnIdentification) {
@@ -269,8 +272,10 @@ TEST(NodeExpression, ATermAtATimeJoinsTheCandidateSetOfAnIdentification) {
   ASSERT_FALSE(data.t.empty());
   const auto w = IdentifyKkt(costs, data);
   ASSERT_EQ(w.size(), 2u);
-  EXPECT_NEAR(w[0], 0.7, 1e-3);
-  EXPECT_NEAR(w[1], 0.3, 1e-3);
+  std::printf("identified weights %.9f %.9f (truth 0.7 0.3)\n", w[0], w[1]);
+  // Same grid, exact data: measured to 1e-9.
+  EXPECT_NEAR(w[0], 0.7, 1e-6);
+  EXPECT_NEAR(w[1], 0.3, 1e-6);
 }
 
 TEST(NodeExpression, KktOfUserTermsAndConstraintsPassesTheDerivativeCheck) {

@@ -3,12 +3,16 @@
 // recording) writes the contract's columns alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dsl/problem_loader.h"
+#include "formulation/reaching_problem.h"
 #include "report/result_files.h"
+#include "solvers/ipopt_solver.h"
 
 namespace invoc::report {
 namespace {
@@ -76,6 +80,54 @@ TEST(TrajectoryCsvTest, ABlockOfTheWrongShapeIsLeftOutRatherThanMisaligned) {
   EXPECT_EQ(lines[0].find("F_"), std::string::npos);
   EXPECT_EQ(lines[0].find("Fd_"), std::string::npos);
   EXPECT_EQ(Split(lines[1], ',').size(), Split(lines[0], ',').size());
+}
+
+TEST(TrajectoryCsvTest, TheForceRatesOfAMuscleModelAreTheSolutionsOwn) {
+  // examples/reach-minjerk.yaml (human arm, 7 muscle pairs) on N = 10: the Fd_ columns are the
+  // controls Ḟ of the solution, so they satisfy the trapezoidal defects of F with the F_ columns,
+  // F_{k+1} − F_k = h/2 (Ḟ_k + Ḟ_{k+1}), to the solver's constraint tolerance (read back from the
+  // file's text, 17 digits).
+  dsl::ProblemSpec spec = dsl::ParseProblem(
+      "model: human-arm\n"
+      "discretization: {intervals: 10, scheme: trapezoidal, duration: 0.9}\n"
+      "task: {start: {q: [0.3, 0.2, 0.0, 1.4, 0.0]}, goal: {hand: [0.40, -0.16, -0.05]}}\n"
+      "costs: {hand_jerk: {weight: 1.0}}\n",
+      "test.yaml", ".");
+  models::ArmModel model = dsl::LoadProblemModel(spec);
+  formulation::ReachingProblem problem(dsl::MakeReachingSpec(spec, std::move(model)));
+  solvers::IpoptSolverOptions o;
+  o.ipopt["tol"] = "1e-10";
+  const auto r = solvers::IpoptSolver(o).Solve(problem.transcription().nlp());
+  ASSERT_TRUE(r.solved()) << r.Summary();
+  const formulation::Motion motion = problem.Extract(r.x.data());
+  const auto lines = Split(TrajectoryCsv(motion, problem.spec().model.ActiveJointNames()), '\n');
+  const auto header = Split(lines[0], ',');
+  std::vector<std::size_t> f, fd;
+  for (const auto& m : motion.muscle_names)
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (header[c] == "F_" + m + "[N]") f.push_back(c);
+      if (header[c] == "Fd_" + m + "[N/s]") fd.push_back(c);
+    }
+  ASSERT_EQ(f.size(), 7u);
+  ASSERT_EQ(fd.size(), 7u);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<double> row;
+    for (const auto& cell : Split(lines[k], ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 11u);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+    const double h = rows[k + 1][0] - rows[k][0];
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      worst = std::max(worst, std::abs(rows[k + 1][f[j]] - rows[k][f[j]] -
+                                       h / 2 * (rows[k][fd[j]] + rows[k + 1][fd[j]])));
+      scale = std::max(scale, std::abs(rows[k][f[j]]));
+    }
+  }
+  EXPECT_GT(scale, 1.0);  // the forces are not all zero (N)
+  EXPECT_LT(worst, 1e-8) << "largest defect " << worst << " N";
 }
 
 }  // namespace
