@@ -12,6 +12,7 @@
 #include "formulation/identify_problem.h"
 #include "formulation/motion_limits.h"
 #include "pipeline/weight_bootstrap.h"
+#include "solvers/ipopt_solver.h"
 #include "solvers/solve_status.h"
 
 namespace invoc::pipeline {
@@ -59,7 +60,12 @@ void AnnounceStart(const IdentifyInput& in, const IdentifyResult& r, Observer& o
   observer.OnStage("initial weights", text);
 }
 
-/// Each term alone (w = eᵢ): its own forward optimum and that optimum's RMSD (Fig. 7).
+/// Each term alone (w = eᵢ): its own forward optimum and that optimum's RMSD (Fig. 7). Serially,
+/// after the rest: a helper process that solved them beside the identifiability and uncertainty
+/// work (a thread cannot: Debian's sequential MUMPS is not thread-safe, solvers/sweep.h) was
+/// measured and not kept — with the shared analyses the three solves take 17–56 ms of a
+/// 0.2–0.5 s B1 identify, 130–145 ms of 0.7–0.9 s on the human arm, and the fork, the
+/// copy-on-write faults and the wait cost as much as the overlap saved (docs/benchmarks.md).
 void SingleTerms(formulation::IdentifyProblem& problem, const solvers::IpoptSolverOptions& options,
                  IdentifyResult* r) {
   formulation::ReachingProblem& reaching = problem.reaching();
@@ -128,6 +134,11 @@ IdentifyResult Identify(const IdentifyInput& in, const IdentifyOptions& options,
   AnnounceStart(in, r, observer);
 
   // --- solve ---------------------------------------------------------------------------------
+  // Every Ipopt solve of identify shares MUMPS's analysis of its pattern (solvers::IpoptSession):
+  // the lower level's start, the kkt method's verifying re-solve, the weights' uncertainty
+  // re-solve and the single terms are one pattern, analysed once.
+  solvers::IpoptSession ipopt_session;
+  const solvers::IpoptSession::Scope ipopt_scope(ipopt_session);
   std::unique_ptr<MethodSession> session =
       MakeMethodSession(r.method, *problem, solver_options, method_options);
   MethodResult m = session->Solve(in.initial_weights, observer);
