@@ -40,6 +40,11 @@ if(TARGET invoc)
   # within 1e-6 m; then --warm-start from that result stops within 3 Ipopt iterations.
   add_test(NAME dsl.example_via_point
            COMMAND sh -c "out=$(mktemp -d) && inv=\"$<TARGET_FILE:invoc>\" && \"$inv\" solve \"${INVOC_ROOT}/examples/dsl/via-point.yaml\" --out \"$out/r\" --quiet && q=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i==\"t\")t=i;if($i==\"q_shoulder\")a=i;if($i==\"q_elbow\")b=i};next} ($t>0.4-1e-9 && $t<0.4+1e-9){print $a\",\"$b}' \"$out/r/trajectory.csv\") && \"$inv\" model planar-2link --fk \"$q\" | awk '$1==\"hand\"{dx=$2-0.25; dy=$3-0.45; ok=(dx*dx+dy*dy<1e-12)} END{exit !ok}' && \"$inv\" solve \"${INVOC_ROOT}/examples/dsl/via-point.yaml\" --out \"$out/w\" --warm-start \"$out/r\" --quiet && awk '/^  \"iterations\": /{gsub(/,/,\"\"); n=$2; seen=1} END{exit !(seen && n<=3)}' \"$out/w/result.json\"; s=$?; rm -rf \"$out\"; exit $s")
+  # final-hand-target: a term at the final time (at: 1) on the hand's squared distance to the
+  # hand of (0.9, 1.2), the goal fixing only the elbow: `invoc model --fk` of the last row's
+  # joints puts the hand there within 1e-6 m (measured 9e-9 m; 7.8 cm without the term).
+  add_test(NAME dsl.example_final_hand_target
+           COMMAND sh -c "out=$(mktemp -d) && inv=\"$<TARGET_FILE:invoc>\" && \"$inv\" solve \"${INVOC_ROOT}/examples/dsl/final-hand-target.yaml\" --out \"$out/r\" --quiet && q=$(awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i==\"q_shoulder\")a=i;if($i==\"q_elbow\")b=i};next} {l=$a\",\"$b} END{print l}' \"$out/r/trajectory.csv\") && \"$inv\" model planar-2link --fk \"$q\" | awk '$1==\"hand\"{dx=$2-0.021051414599954438; dy=$3-0.53632252664513702; ok=(dx*dx+dy*dy<1e-12)} END{exit !ok}'; s=$?; rm -rf \"$out\"; exit $s")
   # identify --warm-start from its own result: the lower level starts at the identified motion
   # and the weights are the truth's again (0.5, 0.3, 0.2) to 1e-6.
   add_test(NAME dsl.cli_identify_warm_start
