@@ -12,6 +12,8 @@
 //
 // Run with the plug-in on Ipopt's loader path:
 //   LD_LIBRARY_PATH=build/solvers/hsl_ldl build/bench/hsl_ldl_benchmark
+// With `--log`: B2-inverse N = 40 once per solver with Ipopt's log (print_level 5), to compare
+// the iterations' regularisation (lg(rg)) and step sizes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,9 +33,12 @@ namespace {
 
 using namespace invoc;
 
+int g_print_level = 0;
+
 /// "mumps", "mumps-amd" or "ma27".
 solvers::IpoptSolverOptions Options(const std::string& linear_solver) {
   solvers::IpoptSolverOptions o;
+  o.print_level = g_print_level;
   o.ipopt["tol"] = "1e-8";
   o.ipopt["linear_solver"] = linear_solver == "ma27" ? "ma27" : "mumps";
   if (linear_solver == "mumps-amd") o.ipopt["mumps_pivot_order"] = "0";
@@ -90,13 +95,24 @@ double Median(std::vector<double> v) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const bool log = argc > 1 && std::string(argv[1]) == "--log";
   const std::vector<std::string> available = solvers::IpoptLinearSolvers();
   const bool plugin = std::find(available.begin(), available.end(), "ma27") != available.end();
   if (!plugin)
     std::printf("ma27 not available: Ipopt's loader did not find libhsl.so (run with "
                 "LD_LIBRARY_PATH=<build>/solvers/hsl_ldl); MUMPS only.\n");
   const models::Recording data[2] = {Data(false), Data(true)};
+  if (log) {
+    g_print_level = 5;
+    for (const char* s : {"mumps", "ma27"}) {
+      std::printf("=== B2-inverse N = 40, %s ===\n", s);
+      std::fflush(stdout);
+      Identify(data[1], true, 40, s);
+      std::fflush(stdout);
+    }
+    return 0;
+  }
   std::vector<std::string> solvers_run = {"mumps", "mumps-amd"};
   if (plugin) solvers_run.push_back("ma27");
   constexpr int kRuns = 5;
