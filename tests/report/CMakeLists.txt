@@ -1,6 +1,6 @@
-# report/: the writers (issue 18). trajectory.csv's columns.
+# report/: the writers (issue 18). trajectory.csv's columns; the spy plots' SVG (spy_plot_test.cc).
 invoc_test_executable(report_files_test
-  SOURCES trajectory_csv_test.cc
+  SOURCES trajectory_csv_test.cc spy_plot_test.cc
   LIBS invoc::report)
 
 # The reports of a solve, an identify, a sweep, the kitchen pipeline and a transfer rendered in
