@@ -324,7 +324,8 @@ class ProblemParser {
     if (registry_.Find(name)) return;
     const auto names = registry_.Names();
     throw Error(key, "unknown cost term '" + name + "'" + DidYouMean(name, names) +
-                         " (known terms: " + Join(names) + ")");
+                         " (known terms: " + Join(names) + ")",
+                ErrorCode::kUnknownName, "costs." + name);
   }
 
   std::string Axes(const YAML::Node& n, const std::string& where) const {

@@ -18,15 +18,18 @@ namespace {
 /// invoc.InputError, made once by RegisterProblems (a module-lifetime reference).
 PyObject* g_input_error = nullptr;
 
-/// Raises invoc.InputError(str) with file, line, column and message attributes.
+/// Raises invoc.InputError(str) with file, line, column, message, code and key attributes.
 void SetInputError(const std::string& what, const std::string& file, int line, int column,
-                   const std::string& message) {
+                   const std::string& message, dsl::ErrorCode code = dsl::ErrorCode::kInvalid,
+                   const std::string& key = std::string()) {
   py::object type = py::reinterpret_borrow<py::object>(g_input_error);
   py::object e = type(what);
   e.attr("file") = file;
   e.attr("line") = line;
   e.attr("column") = column;
   e.attr("message") = message;
+  e.attr("code") = dsl::ErrorCodeName(code);
+  e.attr("key") = key;
   PyErr_SetObject(g_input_error, e.ptr());
 }
 
@@ -152,7 +155,9 @@ PyRecording MakeRecording(const py::handle& t, const py::handle& hand, const py:
 void RegisterProblems(py::module_& m) {
   g_input_error = PyErr_NewExceptionWithDoc(
       "invoc.InputError",
-      "Bad input, with its location: file, line, column (1-based; 0 = unknown) and message.\n"
+      "Bad input, with its location: file, line, column (1-based; 0 = unknown) and message;\n"
+      "code names the kind (invalid, syntax, unknown-key, missing-key, bad-type, out-of-range,\n"
+      "unknown-name, build) and key the dotted path of the key concerned ('' for none).\n"
       "str(e) reads 'FILE:LINE:COL: message' as the command line prints it. For a problem\n"
       "given as a dict, file is '<dict>' and line/column refer to Problem.yaml.",
       PyExc_ValueError, nullptr);
@@ -161,7 +166,7 @@ void RegisterProblems(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const dsl::InputError& e) {
-      SetInputError(e.what(), e.file(), e.line(), e.column(), e.message());
+      SetInputError(e.what(), e.file(), e.line(), e.column(), e.message(), e.code(), e.key());
     } catch (const problems::DataError& e) {
       SetInputError(e.what(), e.file(), e.line(), 0, e.message());
     }

@@ -58,6 +58,7 @@ def test_unknown_key_in_a_file_is_located(tmp_path):
     e = info.value
     assert (e.file, e.line, e.column) == (str(text), 6, 3)
     assert "regularisation" in e.message
+    assert (e.code, e.key) == ("unknown-name", "costs.regularisation")
     assert str(e) == f"{text}:6:3: {e.message}"
     # The command line reports the same error, word for word.
     proc = subprocess.run([str(CLI), "validate", str(text)], capture_output=True, text=True)
@@ -74,6 +75,7 @@ def test_unknown_key_in_a_dict_is_located_in_its_yaml():
     assert e.file == "<dict>"
     assert (e.line, e.column) == (expected_line, 1)
     assert "did you mean 'discretization'" in e.message
+    assert (e.code, e.key) == ("unknown-key", "discretisation")
 
 
 def test_wrong_type_in_a_dict():
@@ -81,6 +83,7 @@ def test_wrong_type_in_a_dict():
     with pytest.raises(invoc.InputError) as info:
         invoc.problem_from_dict(bad)
     assert info.value.line == _yaml.dump(bad).splitlines().index("discretization:") + 2
+    assert (info.value.code, info.value.key) == ("bad-type", "discretization.intervals")
     assert isinstance(info.value, ValueError)
 
 
@@ -91,6 +94,7 @@ def test_unreachable_goal_is_located():
         invoc.solve(bad)
     assert info.value.file == "<dict>" and info.value.line > 0
     assert "reach" in info.value.message
+    assert (info.value.code, info.value.key) == ("build", "task.goal")
 
 
 def test_missing_file():
