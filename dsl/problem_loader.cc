@@ -791,6 +791,13 @@ class ProblemParser {
   // back_to_minimum} (problems/motion_onset.h).
   void ParseTrim(const YAML::Node& trim, IdentifySpec* id) const {
     id->trim_where = LocationOf(trim);
+    // The schema's defaults (identify.trim.*), for `trim: speed` and the keys a map leaves out.
+    problems::MotionOnsetOptions& o = id->trim_options;
+    o.fraction = DefaultNumber("identify.trim.fraction");
+    o.floor_m_s = DefaultNumber("identify.trim.floor_m_s");
+    o.min_duration_s = DefaultNumber("identify.trim.min_duration_s");
+    o.smoothing_s = DefaultNumber("identify.trim.smoothing_s");
+    o.back_to_minimum = DefaultBool("identify.trim.back_to_minimum");
     if (trim.IsScalar()) {
       const std::string s = trim.Scalar();
       if (s == "speed" || s == "on" || s == "true") id->trim = true;
@@ -801,7 +808,6 @@ class ProblemParser {
     Section(trim, "identify.trim");
     id->trim = true;
     if (trim["rule"]) Enum(trim["rule"], "identify.trim.rule", {"speed"});
-    problems::MotionOnsetOptions& o = id->trim_options;
     if (trim["fraction"]) o.fraction = Number(trim["fraction"], "identify.trim.fraction");
     if (trim["floor_m_s"]) o.floor_m_s = Number(trim["floor_m_s"], "identify.trim.floor_m_s");
     if (trim["min_duration_s"])

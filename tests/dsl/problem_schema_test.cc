@@ -39,6 +39,13 @@ identify: {}
 transfer: {}
 )";
 
+// identify.trim as a map without its keys: the options' defaults (trim itself is then on).
+const char* const kTrim = R"(model: planar-2link
+discretization: { duration: 1.0 }
+costs: [hand_jerk]
+identify: { trim: { rule: speed } }
+)";
+
 const char* const kRobot = R"(model: icub-arm
 discretization: { duration: 1.0 }
 costs: [hand_jerk]
@@ -112,6 +119,16 @@ const std::map<std::string, Getter>& Getters() {
        [](const ProblemSpec& s) { return Bool(s.identify->smoothing_rest_ends); }},
       {"identify.single_terms", [](const ProblemSpec& s) { return Bool(s.identify->single_terms); }},
       {"identify.trim", [](const ProblemSpec& s) { return Bool(s.identify->trim); }},
+      {"identify.trim.fraction",
+       [](const ProblemSpec& s) { return Num(s.identify->trim_options.fraction); }},
+      {"identify.trim.floor_m_s",
+       [](const ProblemSpec& s) { return Num(s.identify->trim_options.floor_m_s); }},
+      {"identify.trim.min_duration_s",
+       [](const ProblemSpec& s) { return Num(s.identify->trim_options.min_duration_s); }},
+      {"identify.trim.smoothing_s",
+       [](const ProblemSpec& s) { return Num(s.identify->trim_options.smoothing_s); }},
+      {"identify.trim.back_to_minimum",
+       [](const ProblemSpec& s) { return Bool(s.identify->trim_options.back_to_minimum); }},
       {"transfer.rate", [](const ProblemSpec& s) { return Num(s.transfer->rate); }},
       {"transfer.kp", [](const ProblemSpec& s) { return Num(s.transfer->kp); }},
       {"transfer.duration",
@@ -138,6 +155,7 @@ void ExpectSame(const SchemaValue& table, const SchemaValue& parsed, const std::
 TEST(ProblemSchema, EveryTypedDefaultIsTheParsersValueForAFileWithoutTheKey) {
   const ProblemSpec minimal = ParseProblem(kMinimal, "minimal.yaml", kRoot);
   const ProblemSpec robot = ParseProblem(kRobot, "robot.yaml", kRoot);
+  const ProblemSpec trim = ParseProblem(kTrim, "trim.yaml", kRoot);
   int typed = 0;
   for (const SchemaKey& k : ProblemSchema()) {
     if (k.value.kind == SchemaValue::Kind::kNone) continue;
@@ -145,9 +163,20 @@ TEST(ProblemSchema, EveryTypedDefaultIsTheParsersValueForAFileWithoutTheKey) {
     const auto it = Getters().find(k.path);
     ASSERT_NE(it, Getters().end()) << k.path << " has a typed default but no getter here";
     const bool is_robot = k.path.rfind("source.robot.", 0) == 0;
-    ExpectSame(k.value, it->second(is_robot ? robot : minimal), k.path);
+    const bool is_trim = k.path.rfind("identify.trim.", 0) == 0;
+    ExpectSame(k.value, it->second(is_robot ? robot : is_trim ? trim : minimal), k.path);
   }
   EXPECT_EQ(typed, static_cast<int>(Getters().size()));  // no getter of a key without a default
+}
+
+TEST(ProblemSchema, TheTrimDefaultsAreTheOnsetDetectorsOwn) {
+  // problems/ keeps its own defaults for callers without a file; the two must not drift.
+  const problems::MotionOnsetOptions o;
+  EXPECT_EQ(DefaultNumber("identify.trim.fraction"), o.fraction);
+  EXPECT_EQ(DefaultNumber("identify.trim.floor_m_s"), o.floor_m_s);
+  EXPECT_EQ(DefaultNumber("identify.trim.min_duration_s"), o.min_duration_s);
+  EXPECT_EQ(DefaultNumber("identify.trim.smoothing_s"), o.smoothing_s);
+  EXPECT_EQ(DefaultBool("identify.trim.back_to_minimum"), o.back_to_minimum);
 }
 
 TEST(ProblemSchema, TheDocumentedTextOfATypedDefaultIsItsValue) {
