@@ -35,7 +35,9 @@
 // pivots on a saddle-point matrix K = [W+Σ+δ_x I, Jᵀ; J, −δ_c I] (a constraint row eliminated
 // before its variables has pivot −δ_c, often 0): static pivoting. With τ_k = 10⁻⁸·max_j |K_kj|
 // (the largest entry of row k of K; 10⁻⁸·max|K| for an empty row) a pivot |d_k| < τ_k is
-// replaced by ±τ_k (the sign of d_k; for d_k = 0 the sign of K_kk, − when K_kk = 0). In exact
+// replaced by ±τ_k (the sign of d_k; + for d_k = 0: in exact arithmetic the sign does not
+// change the inertia when K is τ-far from singular, and on B2-inverse "+" keeps Ipopt at MUMPS's
+// 6 iterations where "− when K_kk = 0" took 10, docs/linear_solvers.md). In exact
 // arithmetic the result is the exact LDLᵀ of K + Δ, Δ diagonal (in the permuted order) with
 // |Δ_kk| ≤ 2τ_k, so the inertia returned (INFO(15) = #{d_k < 0}) is K's whenever every
 // eigenvalue of K exceeds max|Δ| in magnitude (Weyl); MA27CD then removes the perturbation by
@@ -209,12 +211,10 @@ void ma27bd_(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double
 
   // τ_k from the rows of K (unpermuted index j = P[k]).
   double amax = 0.0;
-  std::vector<double> rowmax(n, 0.0), diag(n, 0.0);
+  std::vector<double> rowmax(n, 0.0);
   for (ipfint j = 0; j < n; ++j)
-    for (ipfint p = f.Ap[j]; p < f.Ap[j + 1]; ++p) {
+    for (ipfint p = f.Ap[j]; p < f.Ap[j + 1]; ++p)
       rowmax[j] = std::max(rowmax[j], std::abs(Ax[p]));
-      if (f.Ai[p] == j) diag[j] += Ax[p];
-    }
   for (ipfint j = 0; j < n; ++j) amax = std::max(amax, rowmax[j]);
   if (!std::isfinite(amax)) {
     info[0] = -5;  // non-finite entries: "singular", Ipopt then perturbs or gives up
@@ -281,8 +281,7 @@ void ma27bd_(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double
       return;
     }
     if (std::abs(D[k]) < tau[k]) {
-      const bool positive = D[k] > 0.0 || (D[k] == 0.0 && diag[kk] > 0.0);
-      D[k] = positive ? tau[k] : -tau[k];
+      D[k] = D[k] >= 0.0 ? tau[k] : -tau[k];
       perturbed[k] = 1;
     }
   }
