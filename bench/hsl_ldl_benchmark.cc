@@ -116,10 +116,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> solvers_run = {"mumps", "mumps-amd"};
   if (plugin) solvers_run.push_back("ma27");
   constexpr int kRuns = 5;
-  std::printf("B1-/B2-inverse, KKT method, both solves with the linear solver named; wall ms, median "
+  std::printf("B1-/B2-inverse, KKT method, both solves with the linear solver named; wall ms, "
+              "median "
               "of %d runs, summed over the lower level and the KKT NLP\n",
               kRuns);
-  std::printf("%-3s %4s %-14s %6s %6s %-8s %8s %8s %8s %8s %8s %8s  %s\n", "", "N", "solver", "it_LL",
+  std::printf("%-3s %4s %-14s %6s %6s %-8s %8s %8s %8s %8s %8s %8s  %s\n", "", "N", "solver",
+              "it_LL",
               "it_KKT", "status", "overall", "init", "symbol", "numeric", "solve", "funcs",
               "weights (max |Δw| to MUMPS)");
   const std::pair<bool, int> cases[] = {{false, 25}, {false, 50}, {false, 100}, {true, 40}};
@@ -142,7 +144,8 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < run.w.size() && i < w_mumps.size(); ++i)
         dw = std::max(dw, std::abs(run.w[i] - w_mumps[i]));
       std::printf("%-3s %4d %-14s %6d %6d %-8s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f  ",
-                  b2 ? "B2" : "B1", n, s == "ma27" ? "ma27 (plug-in)" : s.c_str(), run.lower_iterations, run.iterations,
+                  b2 ? "B2" : "B1", n, s == "ma27" ? "ma27 (plug-in)" : s.c_str(),
+                  run.lower_iterations, run.iterations,
                   run.status.c_str(), Median(overall), Median(init), Median(symbolic),
                   Median(numeric), Median(backsolve), Median(functions));
       for (double w : run.w) std::printf("%.6f ", w);

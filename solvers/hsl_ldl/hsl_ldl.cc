@@ -22,7 +22,8 @@
 // MC19AD(N, NZ, A, IRN, ICN, R, C, W) is provided too, as a symmetric equilibration: Ipopt
 // scales row and column i by exp((R(i) + C(i))/2), and R = C = log d with d from Ruiz's
 // iteration d_i ← d_i / sqrt(max_j |d_i a_ij d_j|) (40 sweeps: the log of each scaled row
-// maximum halves per sweep, so entries spanning 1e±12 end within double round-off of 1). It is not HSL MC19's Curtis–Reid least-squares scaling.
+// maximum halves per sweep, so entries spanning 1e±12 end within double round-off of 1). It is
+// not HSL MC19's Curtis–Reid least-squares scaling.
 //
 // So the whole factor lives in Ipopt's arrays A and IW (no state in this library):
 //   IKEEP = [P (AMD order) | Parent (elimination tree) | Lnz (column counts)], from MA27AD;
@@ -36,8 +37,8 @@
 // before its variables has pivot −δ_c, often 0): static pivoting. With τ_k = 10⁻⁸·max_j |K_kj|
 // (the largest entry of row k of K; 10⁻⁸·max|K| for an empty row) a pivot |d_k| < τ_k is
 // replaced by ±τ_k (the sign of d_k; + for d_k = 0: in exact arithmetic the sign does not
-// change the inertia when K is τ-far from singular, and on B2-inverse "+" keeps Ipopt at MUMPS's
-// 6 iterations where "− when K_kk = 0" took 10, docs/linear_solvers.md). In exact
+// change the inertia when K is τ-far from singular, and on B2-inverse "+" keeps Ipopt, in most
+// runs, at MUMPS's 6 iterations where "− when K_kk = 0" took 10, docs/linear_solvers.md). In exact
 // arithmetic the result is the exact LDLᵀ of K + Δ, Δ diagonal (in the permuted order) with
 // |Δ_kk| ≤ 2τ_k, so the inertia returned (INFO(15) = #{d_k < 0}) is K's whenever every
 // eigenvalue of K exceeds max|Δ| in magnitude (Weyl); MA27CD then removes the perturbation by
