@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "dsl/problem_schema.h"
 #include "pipeline/methods/builtin_methods.h"
 #include "solvers/bilevel_nested.h"
 #include "solvers/solve_status.h"
@@ -149,9 +150,10 @@ MethodInfo NestedMethod(bool use_gradient) {
   MethodOption evaluations;
   evaluations.name = "max_evaluations";
   evaluations.type = OptionType::kInteger;
-  evaluations.default_value = 300;
-  evaluations.min = 1;
-  evaluations.max = 1000000;
+  // The problem file's identify.max_evaluations: its default and range are the schema's.
+  evaluations.default_value = dsl::DefaultInteger("identify.max_evaluations");
+  evaluations.min = dsl::RangeOf("identify.max_evaluations").lo;
+  evaluations.max = dsl::RangeOf("identify.max_evaluations").hi;
   evaluations.doc = "the limit of outer objective evaluations";
   MethodOption time;
   time.name = "max_time";
