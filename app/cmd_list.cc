@@ -9,13 +9,13 @@
 #include "app/command.h"
 #include "core/transcription.h"
 #include "costs/cost_registry.h"
+#include "dsl/file_kind.h"
 #include "dsl/model_catalog.h"
 #include "dsl/model_loader.h"
 #include "dsl/node_expression.h"
 #include "dsl/problem_loader.h"
 #include "dsl/source_registry.h"
 #include "pipeline/method_registry.h"
-#include "pipeline/model_query.h"
 
 namespace invoc::app {
 namespace {
@@ -86,7 +86,7 @@ struct ListOptions {
 
 int PrintSymbols(const std::string& file) {
   if (file.empty()) throw std::invalid_argument("list symbols: give a problem file or a model");
-  const models::ArmModel model = pipeline::ModelOfFile(file);
+  const models::ArmModel model = dsl::ModelOfFile(file);
   std::cout << "symbols of expressions (costs: NAME: {expression}, bounds.expressions) for model "
             << model.name << "\n";
   for (const dsl::NodeSymbolInfo& s : dsl::ListNodeSymbols(model)) {

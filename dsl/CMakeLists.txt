@@ -21,6 +21,8 @@ target_sources(invoc_dsl PRIVATE robot_source_parser.cc robot_source_loader.cc)
 target_link_libraries(invoc_dsl PUBLIC invoc::problems)
 # Problem-source files (cluster and synthetic-set YAML): dsl/source_loader.h.
 target_sources(invoc_dsl PRIVATE source_loader.cc pipeline_loader.cc)
+# A file of any kind, told by its top-level keys (invoc validate, invoc list symbols).
+target_sources(invoc_dsl PRIVATE file_kind.cc)
 # Problem sources by name and the one path from a problem file's source to its recording.
 target_sources(invoc_dsl PRIVATE source_registry.cc)
 # The ground_truth.json of invoc synth (the kitchen pipeline's comparison): dsl/ground_truth.h.

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "dsl/problem_loader.h"
-#include "dsl/yaml_error.h"
 
 namespace invoc::pipeline {
 
@@ -76,16 +75,6 @@ models::ArmModel LoadModelWithOverrides(const std::string& name,
                             std::to_string(e.column()) + ")"
                       : std::string()));
   }
-}
-
-models::ArmModel ModelOfFile(const std::string& file) {
-  const std::string ext = file.size() > 5 ? file.substr(file.size() - 5) : "";
-  if (ext == ".yaml" || (file.size() > 4 && file.substr(file.size() - 4) == ".yml")) {
-    const YAML::Node root = dsl::LoadYamlFile(file);
-    if (root.IsMap() && root["costs"])
-      return dsl::LoadProblemModel(dsl::LoadProblemFile(file));
-  }
-  return dsl::LoadModel(file);
 }
 
 }  // namespace invoc::pipeline

@@ -1,5 +1,6 @@
 // What `invoc model NAME|FILE` computes on: the model with --param overrides, and joint values
-// given as text; the model `invoc list symbols FILE` lists the symbols of. The printing (summary, points, torques) is the command's.
+// given as text (the model of `invoc list symbols FILE` is dsl::ModelOfFile, dsl/file_kind.h).
+// The printing (summary, points, torques) is the command's.
 #ifndef INVOC_PIPELINE_MODEL_QUERY_H_
 #define INVOC_PIPELINE_MODEL_QUERY_H_
 
@@ -26,11 +27,6 @@ models::ArmModel LoadModelWithOverrides(const std::string& name,
 /// message) or std::invalid_argument "WHAT: …".
 std::vector<double> ParseJointValues(const std::string& text, const char* what, int n,
                                      const models::ArmModel& model);
-
-/// The model of `invoc list symbols FILE`: a problem file's (a .yaml/.yml whose root has
-/// `costs`; its model with its parameter overrides), else dsl::LoadModel of a model's name or
-/// file. dsl::InputError for a file that cannot be read or loaded.
-models::ArmModel ModelOfFile(const std::string& file);
 
 }  // namespace invoc::pipeline
 

@@ -1,83 +1,25 @@
 #include "pipeline/validate.h"
 
-#include <algorithm>
-
-#include "dsl/model_loader.h"
-#include "dsl/pipeline_loader.h"
+#include "dsl/file_kind.h"
 #include "dsl/plausibility.h"
 #include "dsl/problem_loader.h"
-#include "dsl/problem_schema.h"
 #include "dsl/robot_source_loader.h"
-#include "dsl/source_loader.h"
-#include "dsl/yaml_error.h"
 #include "pipeline/identify_input.h"
 #include "problems/trajectory_csv.h"
 
 namespace invoc::pipeline {
-namespace {
-
-/// The top-level keys of the other kinds (dsl/source_loader.cc ParseClusterFile and
-/// LoadSynthFile, dsl/pipeline_loader.cc, dsl/model_loader.cc).
-std::vector<std::string> OtherKindsKeys() {
-  std::vector<std::string> keys = {"title",   "description", "source",       "cluster",
-                                   "model",   "problem",     "ground_truth", "identify_from",
-                                   "seed",    "intervals",   "regularization", "tracker",
-                                   "subjects", "motions",    "solver"};
-  const std::vector<std::string>& model = dsl::ModelFileKeys();
-  keys.insert(keys.end(), model.begin(), model.end());
-  return keys;
-}
-
-bool Contains(const std::vector<std::string>& v, const std::string& s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-
-/// The kind of a YAML file by its top-level keys. A problem file whenever a key only problem
-/// files have is present (task, costs, discretization, identify, ...), or a key no kind knows
-/// that is close to one ("cost" for "costs"), so that a problem file's typo gets the problem
-/// schema's "did you mean"; else "pipeline" (`problem`), "synth" (`subjects` or `motions`),
-/// "cluster" (`source`), "model" (`joints`); else "problem", whose loader says what is missing.
-std::string FileKind(const YAML::Node& root) {
-  if (!root.IsMap()) return "problem";
-  const std::vector<std::string> others = OtherKindsKeys();
-  std::vector<std::string> problem_only;  // model, source, solver, ... are shared
-  for (const std::string& k : dsl::SectionKeys(""))
-    if (!Contains(others, k)) problem_only.push_back(k);
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    if (Contains(problem_only, key) ||
-        (!Contains(others, key) && !dsl::ClosestMatch(key, problem_only).empty()))
-      return "problem";
-  }
-  if (root["problem"]) return "pipeline";
-  if (root["subjects"] || root["motions"]) return "synth";
-  if (root["source"]) return "cluster";
-  if (root["joints"]) return "model";
-  return "problem";
-}
-
-}  // namespace
 
 ValidateResult Validate(const std::string& file) {
   ValidateResult v;
-  const YAML::Node root = dsl::LoadYamlFile(file);
-  const std::string kind = FileKind(root);
-  v.kind = kind;
-  if (kind == "model") {
-    const models::ArmModel model = dsl::ParseModelFile(file, root);
-    v.model_name = model.name;
-    v.model_joints = model.dof();
-    v.model_muscle_pairs = static_cast<int>(model.muscles.size());
-    return v;
+  const dsl::FileOfAnyKind f = dsl::LoadFileOfAnyKind(file);
+  v.kind = f.kind;
+  if (f.model) {
+    v.model_name = f.model->name;
+    v.model_joints = f.model->dof();
+    v.model_muscle_pairs = static_cast<int>(f.model->muscles.size());
   }
-  if (kind != "problem") {
-    // Each loader checks its file whole, including the files it names.
-    if (kind == "pipeline") dsl::LoadPipelineFile(file);
-    if (kind == "synth") dsl::LoadSynthFile(file);
-    if (kind == "cluster") dsl::LoadClusterFile(file);
-    return v;
-  }
-  const dsl::ProblemSpec spec = dsl::ParseProblemFile(file, root);
+  if (!f.problem) return v;
+  const dsl::ProblemSpec& spec = *f.problem;
   // What each command resolves before it solves, resolved here the same way, so that what
   // validate accepts the command does not refuse: a transfer file's robot task (start within
   // the ranges, goal reachable), a forward problem's postures (inverse kinematics).
